@@ -1,0 +1,115 @@
+//! Dynamics: the mass matrix of the rotational coordinates and the velocity-product term ∂T/∂q.
+//!
+//! T = ½ M |ċ|² + ½ Σ_i (m_i |v_i − ċ|² + I_i ω_i²) with v_i − ċ = Σ_k J_i[k] q̇_k, so
+//!   M_qq[k][l] = Σ_i m_i J_i[k]·J_i[l] + I_i [k moves i][l moves i]      (coords × coords)
+//! and Lagrange's equations in momentum form read ṗ = Q + ∂T/∂q, with
+//!   ∂T/∂q_k = Σ_i m_i v_i · ∂v_i/∂q_k = Σ_i m_i v_i · J̇_i[k]
+//! (J_i is a gradient, so ∂(J_i q̇)/∂q_k = J̇_i[k]). Planar links have no gyroscopic term.
+
+use crate::kinematics::{perp, Workspace};
+use crate::model::{Model, MAX_COORDS};
+use glam::DVec2;
+
+pub type Matrix = [[f64; MAX_COORDS]; MAX_COORDS];
+
+/// Mass matrix of the rotational coordinates (translation is M·I and decoupled).
+pub fn mass_matrix(model: &Model, ws: &Workspace, m: &mut Matrix) {
+    let n = model.links.len();
+    let nc = model.coords();
+    for k in 0..nc {
+        for l in 0..=k {
+            let mut sum = 0.0;
+            for i in 0..n {
+                let link = &model.links[i];
+                sum += link.mass * ws.jac[i][k].dot(ws.jac[i][l]);
+                if ws.moves[i][k] && ws.moves[i][l] {
+                    sum += link.inertia;
+                }
+            }
+            m[k][l] = sum;
+            m[l][k] = sum;
+        }
+    }
+}
+
+/// ∂T/∂q for the rotational coordinates, given velocities in `ws`.
+///
+/// The root angle's entry is exactly zero: turning the whole body about its COM changes no speed.
+/// It is set to zero rather than computed, so that angular momentum about the COM is conserved
+/// to the last bit in free flight.
+pub fn velocity_forces(model: &Model, ws: &Workspace, out: &mut [f64; MAX_COORDS]) {
+    let n = model.links.len();
+    let nc = model.coords();
+    let first = usize::from(model.floating);
+    if model.floating {
+        out[0] = 0.0;
+    }
+    for k in first..nc {
+        let link_k = crate::kinematics::link_of_coord(model, k);
+        // the pivot of joint k moves with its child link
+        let pivot_vel = ws.point_velocity(link_k, ws.pivot[link_k]);
+        let mut jdot_com = DVec2::ZERO;
+        let mut sum = 0.0;
+        for i in 0..n {
+            if ws.moves[i][k] {
+                let jd = perp(ws.vel[i] - pivot_vel);
+                let m = model.links[i].mass;
+                sum += m * ws.vel[i].dot(jd);
+                jdot_com += m * jd;
+            }
+        }
+        if model.floating {
+            // − Σ m_i v_i · J̇_G[k] = − M ċ · J̇_G[k]
+            sum -= ws.com_vel.dot(jdot_com);
+        }
+        out[k] = sum;
+    }
+}
+
+/// In-place Cholesky factorisation A = L Lᵀ of the leading n×n block (lower triangle kept).
+/// Fails when A is not positive definite, which a mass matrix plus damping never is unless the
+/// state has gone bad.
+pub fn cholesky<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<(), String> {
+    for j in 0..n {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= a[j][k] * a[j][k];
+        }
+        if !(d > 0.0) {
+            return Err(format!("mass matrix is not positive definite (pivot {j} = {d})"));
+        }
+        let d = d.sqrt();
+        a[j][j] = d;
+        for i in (j + 1)..n {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= a[i][k] * a[j][k];
+            }
+            a[i][j] = s / d;
+        }
+    }
+    Ok(())
+}
+
+/// Solves L Lᵀ x = b in place.
+pub fn solve(l: &Matrix, n: usize, b: &mut [f64; MAX_COORDS]) {
+    solve_n(l, n, b);
+}
+
+/// Solves L Lᵀ x = b in place, for any array size.
+pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * b[k];
+        }
+        b[i] = s / l[i][i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..n {
+            s -= l[k][i] * b[k];
+        }
+        b[i] = s / l[i][i];
+    }
+}

@@ -1,0 +1,189 @@
+//! Kinematics: generalised coordinates → link poses, Jacobians, velocities.
+//!
+//! Link frames sit at each link's centre of mass. For a joint of link i with parent p:
+//!   joint point  p_i = c_p + R(φ_p)·a_parent = c_i + R(φ_i)·a_child,   φ_i = φ_p + q_i.
+//! A rotational coordinate k turns everything distal of its pivot (the root COM for the root
+//! angle, the joint point for a joint), so a point x on a link it moves has ∂x/∂q_k = perp(x − pivot_k).
+//! With COM coordinates the whole-body COM must stay put when q_k changes, so the COM's own
+//! Jacobian J_G = Σ m_i J_i / M is subtracted from every column.
+
+use crate::model::{Model, MAX_COORDS, MAX_LINKS};
+use crate::state::State;
+use glam::DVec2;
+
+/// perp(v) = ẑ × v: the velocity of v under a unit counter-clockwise rotation
+#[inline]
+#[must_use]
+pub fn perp(v: DVec2) -> DVec2 {
+    DVec2::new(-v.y, v.x)
+}
+
+/// Per-step scratch: derived from the state, never part of it.
+#[derive(Clone)]
+pub struct Workspace {
+    /// link angle, COM position, and cos/sin of the angle
+    pub angle: [f64; MAX_LINKS],
+    pub rot: [DVec2; MAX_LINKS],
+    pub pos: [DVec2; MAX_LINKS],
+    /// joint point of each non-root link (the root's entry is its COM: the root angle's pivot)
+    pub pivot: [DVec2; MAX_LINKS],
+    /// coordinate k moves link i
+    pub moves: [[bool; MAX_COORDS]; MAX_LINKS],
+    /// linear Jacobian of each link's COM, J[i][k] (COM-corrected when floating)
+    pub jac: [[DVec2; MAX_COORDS]; MAX_LINKS],
+    /// COM Jacobian before correction
+    pub jac_com: [DVec2; MAX_COORDS],
+    /// velocities (world frame): link COM linear, link angular, joint coordinate rates
+    pub vel: [DVec2; MAX_LINKS],
+    pub omega: [f64; MAX_LINKS],
+    pub qd: [f64; MAX_COORDS],
+    pub com_vel: DVec2,
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Workspace {
+    pub fn new() -> Workspace {
+        Workspace {
+            angle: [0.0; MAX_LINKS],
+            rot: [DVec2::X; MAX_LINKS],
+            pos: [DVec2::ZERO; MAX_LINKS],
+            pivot: [DVec2::ZERO; MAX_LINKS],
+            moves: [[false; MAX_COORDS]; MAX_LINKS],
+            jac: [[DVec2::ZERO; MAX_COORDS]; MAX_LINKS],
+            jac_com: [DVec2::ZERO; MAX_COORDS],
+            vel: [DVec2::ZERO; MAX_LINKS],
+            omega: [0.0; MAX_LINKS],
+            qd: [0.0; MAX_COORDS],
+            com_vel: DVec2::ZERO,
+        }
+    }
+
+    /// a point given in link i's frame, in the world
+    #[inline]
+    #[must_use]
+    pub fn world(&self, link: usize, local: DVec2) -> DVec2 {
+        self.pos[link] + self.rot[link].rotate(local)
+    }
+
+    #[inline]
+    #[must_use]
+    pub fn contact_point(&self, model: &Model, c: usize) -> DVec2 {
+        let cp = &model.contacts[c];
+        self.world(cp.link, cp.point)
+    }
+
+    /// velocity of a world point rigidly attached to link i
+    #[inline]
+    #[must_use]
+    pub fn point_velocity(&self, link: usize, x: DVec2) -> DVec2 {
+        self.vel[link] + self.omega[link] * perp(x - self.pos[link])
+    }
+
+    /// linear Jacobian column k of a world point x on link i (COM-corrected when floating)
+    #[inline]
+    #[must_use]
+    pub fn point_jacobian(&self, model: &Model, link: usize, x: DVec2, k: usize) -> DVec2 {
+        let own = if self.moves[link][k] { perp(x - self.pivot_of(model, k)) } else { DVec2::ZERO };
+        if model.floating { own - self.jac_com[k] } else { own }
+    }
+
+    /// the point that coordinate k rotates about
+    #[inline]
+    #[must_use]
+    pub fn pivot_of(&self, model: &Model, k: usize) -> DVec2 {
+        self.pivot[link_of_coord(model, k)]
+    }
+}
+
+/// the link whose angle coordinate k sets relative to its parent (the root for the root angle)
+#[inline]
+#[must_use]
+pub fn link_of_coord(model: &Model, k: usize) -> usize {
+    if model.floating { k } else { k + 1 }
+}
+
+/// Link angles and positions from the state's coordinates.
+pub fn positions(model: &Model, s: &State, ws: &mut Workspace) {
+    let n = model.links.len();
+    let off = usize::from(model.floating);
+    ws.angle[0] = if model.floating { s.q[0] } else { model.root_angle };
+    ws.rot[0] = DVec2::from_angle(ws.angle[0]);
+    ws.pos[0] = if model.floating { DVec2::ZERO } else { model.root_position };
+    for i in 1..n {
+        let l = &model.links[i];
+        let p = l.parent.unwrap_or(0);
+        ws.angle[i] = ws.angle[p] + s.q[off + i - 1];
+        ws.rot[i] = DVec2::from_angle(ws.angle[i]);
+        let joint = ws.pos[p] + ws.rot[p].rotate(l.parent_anchor);
+        ws.pivot[i] = joint;
+        ws.pos[i] = joint - ws.rot[i].rotate(l.child_anchor);
+    }
+    if model.floating {
+        // shift so that the mass-weighted centre lands on the state's COM
+        let mut g = DVec2::ZERO;
+        for i in 0..n {
+            g += model.links[i].mass * ws.pos[i];
+        }
+        let shift = DVec2::new(s.com[0], s.com[1]) - g / model.mass;
+        for i in 0..n {
+            ws.pos[i] += shift;
+            ws.pivot[i] += shift;
+        }
+    }
+    ws.pivot[0] = ws.pos[0];
+}
+
+/// Jacobians of every link COM for the rotational coordinates.
+pub fn jacobians(model: &Model, ws: &mut Workspace) {
+    let n = model.links.len();
+    let nc = model.coords();
+    for i in 0..n {
+        ws.moves[i] = [false; MAX_COORDS];
+        if let Some(p) = model.links[i].parent {
+            ws.moves[i] = ws.moves[p];
+        }
+        if model.floating {
+            ws.moves[i][i] = true;
+        } else if i > 0 {
+            ws.moves[i][i - 1] = true;
+        }
+    }
+    for k in 0..nc {
+        let pivot = ws.pivot_of(model, k);
+        let mut jg = DVec2::ZERO;
+        for i in 0..n {
+            let col = if ws.moves[i][k] { perp(ws.pos[i] - pivot) } else { DVec2::ZERO };
+            ws.jac[i][k] = col;
+            jg += model.links[i].mass * col;
+        }
+        ws.jac_com[k] = jg / model.mass;
+        if model.floating {
+            for i in 0..n {
+                ws.jac[i][k] -= ws.jac_com[k];
+            }
+        }
+    }
+}
+
+/// Link velocities from coordinate rates `ws.qd` and `ws.com_vel`.
+pub fn velocities(model: &Model, ws: &mut Workspace) {
+    let n = model.links.len();
+    let nc = model.coords();
+    for i in 0..n {
+        let mut v = if model.floating { ws.com_vel } else { DVec2::ZERO };
+        let mut w = 0.0;
+        for k in 0..nc {
+            v += ws.jac[i][k] * ws.qd[k];
+            if ws.moves[i][k] {
+                w += ws.qd[k];
+            }
+        }
+        ws.vel[i] = v;
+        ws.omega[i] = w;
+    }
+}

@@ -1,0 +1,169 @@
+//! Glimpse's planar physics, for the browser, its workers and Node.
+//!
+//! This file is the wasm boundary only: `Sim` wraps `sim::Sim` (all physics lives in the other
+//! modules and is tested natively), errors become JS `Error`s, and only numbers, strings and
+//! typed arrays cross.
+#![deny(clippy::unwrap_used)]
+
+pub mod contact;
+pub mod dynamics;
+pub mod forces;
+pub mod hash;
+pub mod integrate;
+pub mod kinematics;
+pub mod mapping;
+pub mod model;
+pub mod pd;
+pub mod sim;
+pub mod snapshot;
+pub mod state;
+pub mod step;
+
+use wasm_bindgen::prelude::*;
+
+fn js(e: String) -> JsError {
+    JsError::new(&e)
+}
+
+#[wasm_bindgen]
+pub struct Sim(sim::Sim);
+
+#[wasm_bindgen]
+impl Sim {
+    /// "luxo" | "biped" | …; an unknown name throws an Error naming the choices.
+    #[wasm_bindgen(constructor)]
+    pub fn new(character: &str) -> Result<Sim, JsError> {
+        sim::Sim::new(character).map(Sim).map_err(js)
+    }
+
+    pub fn characters() -> Vec<String> {
+        sim::Sim::characters()
+    }
+
+    /// The character's JSON as embedded.
+    #[wasm_bindgen(js_name = characterSpec)]
+    pub fn character_spec(name: &str) -> Result<String, JsError> {
+        sim::Sim::character_spec(name).map(str::to_string).map_err(js)
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn character(&self) -> String {
+        self.0.model.name.clone()
+    }
+
+    /// actuated joints
+    #[wasm_bindgen(getter)]
+    pub fn dof(&self) -> usize {
+        self.0.dof()
+    }
+
+    /// fixed step, s
+    #[wasm_bindgen(getter)]
+    pub fn dt(&self) -> f64 {
+        self.0.dt()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.0.time()
+    }
+
+    /// steps since the start
+    #[wasm_bindgen(js_name = stepCount)]
+    pub fn step_count(&self) -> f64 {
+        self.0.state.step as f64
+    }
+
+    #[wasm_bindgen(js_name = setTargets)]
+    pub fn set_targets(&mut self, angles: &[f64]) -> Result<(), JsError> {
+        self.0.set_targets(angles).map_err(js)
+    }
+
+    pub fn targets(&self) -> Vec<f64> {
+        self.0.targets()
+    }
+
+    pub fn mappings(&self) -> Vec<String> {
+        self.0.mappings()
+    }
+
+    #[wasm_bindgen(js_name = setMapping)]
+    pub fn set_mapping(&mut self, name: &str) -> Result<(), JsError> {
+        self.0.set_mapping(name).map_err(js)
+    }
+
+    pub fn mapping(&self) -> String {
+        self.0.mapping().to_string()
+    }
+
+    #[wasm_bindgen(js_name = setMirror)]
+    pub fn set_mirror(&mut self, on: bool) {
+        self.0.set_mirror(on);
+    }
+
+    pub fn mirror(&self) -> bool {
+        self.0.state.mirror
+    }
+
+    /// Evaluates the active mapping at (u, v) ∈ [0,1]² (clamped) into the PD targets.
+    #[wasm_bindgen(js_name = setInput)]
+    pub fn set_input(&mut self, u: f64, v: f64) -> Result<(), JsError> {
+        self.0.set_input(u, v).map_err(js)
+    }
+
+    pub fn step(&mut self, n: u32) -> Result<(), JsError> {
+        self.0.step(n).map_err(js)
+    }
+
+    /// everything that affects the future, versioned and checksummed
+    pub fn snapshot(&mut self) -> Vec<u8> {
+        self.0.snapshot()
+    }
+
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), JsError> {
+        self.0.restore(bytes).map_err(js)
+    }
+
+    /// 16 hex digits: 64-bit hash of the snapshot bytes
+    #[wasm_bindgen(js_name = stateHash)]
+    pub fn state_hash(&mut self) -> String {
+        hash::hex(self.0.state_hash())
+    }
+
+    /// [x, y, angle] per link, world frame, y up, metres
+    #[wasm_bindgen(js_name = linkPoses)]
+    pub fn link_poses(&mut self) -> Vec<f64> {
+        self.0.link_poses()
+    }
+
+    #[wasm_bindgen(js_name = jointAngles)]
+    pub fn joint_angles(&self) -> Vec<f64> {
+        self.0.joint_angles()
+    }
+
+    /// [x, y] centre of mass
+    pub fn com(&mut self) -> Vec<f64> {
+        let c = self.0.com();
+        vec![c.x, c.y]
+    }
+
+    pub fn failed(&mut self) -> bool {
+        self.0.failed()
+    }
+
+    /// Holds (u, v) from the current state for `seconds` or until failure. Layout (f64):
+    /// [steps taken, failed 0/1, frames F, links L, F × L × (x, y, angle) strobe, L × (x, y, angle) final].
+    /// A strobe frame every `strobeEvery` steps (0: none). The Sim is left at the rollout's end.
+    pub fn rollout(&mut self, u: f64, v: f64, seconds: f64, strobe_every: u32) -> Result<Vec<f64>, JsError> {
+        self.0.rollout(u, v, seconds, strobe_every).map_err(js)
+    }
+
+    #[wasm_bindgen(js_name = setGravity)]
+    pub fn set_gravity(&mut self, gx: f64, gy: f64) -> Result<(), JsError> {
+        self.0.set_gravity(gx, gy).map_err(js)
+    }
+
+    /// kinetic + gravitational energy, J
+    pub fn energy(&mut self) -> Result<f64, JsError> {
+        self.0.energy().map_err(js)
+    }
+}

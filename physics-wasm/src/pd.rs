@@ -1,0 +1,29 @@
+//! PD actuators and joint limits: τ = ks (θd − θ) − kd θ̇ on every joint.
+//!
+//! Treated linearly implicitly (Tan, Liu & Turk's stable PD): with θ' = θ + dt·θ̇',
+//!   τ = ks (θd − θ − dt θ̇') − kd θ̇'  =  r − d θ̇',   r = ks (θd − θ),  d = kd + dt·ks.
+//! This stays stable for any gain on the lightest link at the chosen dt; the price is extra
+//! damping dt·ks (at the biped's hip, 400 N·m/rad × 1/240 s ≈ 1.7 N·m·s/rad).
+//! Torque limits are exact: a joint whose implicit torque comes out beyond its limit is re-solved
+//! with the limit as a constant torque (integrate.rs).
+//! Joint limits are stiff one-sided springs, implicit in the same way.
+
+use crate::forces::Forces;
+use crate::model::Model;
+use crate::state::State;
+
+pub fn actuators(model: &Model, s: &State, f: &mut Forces) {
+    let dt = model.dt;
+    for (j, joint) in model.joints.iter().enumerate() {
+        let k = model.joint_coord(j);
+        let theta = s.q[k];
+        f.pd_r[k] = joint.ks * (s.targets[j] - theta);
+        f.pd_d[k] = joint.kd + dt * joint.ks;
+        f.pd_limit[k] = joint.torque_limit;
+        let beyond = if theta < joint.min { joint.min - theta } else if theta > joint.max { joint.max - theta } else { 0.0 };
+        if beyond != 0.0 {
+            f.implicit_r[k] += model.limit_ks * beyond;
+            f.implicit_d[k] += model.limit_kd + dt * model.limit_ks;
+        }
+    }
+}

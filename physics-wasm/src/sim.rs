@@ -1,0 +1,315 @@
+//! The simulator as a plain Rust value: model + state + scratch. lib.rs only wraps this for JS,
+//! so every behaviour is tested natively and under wasm alike.
+
+use crate::forces::ContactRows;
+use crate::kinematics::Workspace;
+use crate::model::{Model, MAX_COORDS};
+use crate::state::State;
+use crate::{hash, mapping, snapshot, step};
+use glam::DVec2;
+
+include!(concat!(env!("OUT_DIR"), "/characters.rs"));
+
+pub struct Sim {
+    pub model: Model,
+    pub state: State,
+    ws: Workspace,
+    rows: Box<ContactRows>,
+    scratch: Vec<u8>,
+}
+
+/// Rollout output, as `Sim::rollout` returns it (all f64):
+///   [0] steps taken   [1] failed (0/1)   [2] frames F   [3] links L
+///   then F strobe frames of L × (x, y, angle), then the final pose, L × (x, y, angle).
+pub const ROLLOUT_HEADER: usize = 4;
+
+impl Sim {
+    pub fn characters() -> Vec<String> {
+        CHARACTERS.iter().map(|(n, _)| (*n).to_string()).collect()
+    }
+
+    pub fn character_spec(name: &str) -> Result<&'static str, String> {
+        CHARACTERS.iter().find(|(n, _)| *n == name).map(|(_, j)| *j).ok_or_else(|| {
+            format!("unknown character '{name}'; the choices are: {}", Sim::characters().join(", "))
+        })
+    }
+
+    pub fn new(name: &str) -> Result<Sim, String> {
+        Sim::from_json(Sim::character_spec(name)?)
+    }
+
+    pub fn from_json(json: &str) -> Result<Sim, String> {
+        let model = Model::from_json(json)?;
+        let state = State::initial(&model);
+        let mut sim = Sim { model, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), scratch: Vec::new() };
+        let (u, v) = (sim.state.input[0], sim.state.input[1]);
+        sim.set_input(u, v)?;
+        Ok(sim)
+    }
+
+    pub fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    pub fn dt(&self) -> f64 {
+        self.model.dt
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time(&self.model)
+    }
+
+    pub fn set_targets(&mut self, angles: &[f64]) -> Result<(), String> {
+        let dof = self.dof();
+        if angles.len() != dof {
+            return Err(format!("setTargets: '{}' has {dof} joints, got {} angles", self.model.name, angles.len()));
+        }
+        if let Some(i) = angles.iter().position(|a| !a.is_finite()) {
+            return Err(format!("setTargets: angle {i} is {}, not finite", angles[i]));
+        }
+        self.state.targets[..dof].copy_from_slice(angles);
+        Ok(())
+    }
+
+    pub fn mappings(&self) -> Vec<String> {
+        self.model.mappings.iter().map(|m| m.name.clone()).collect()
+    }
+
+    pub fn set_mapping(&mut self, name: &str) -> Result<(), String> {
+        let i = self.model.mapping_index(name).ok_or_else(|| {
+            format!("setMapping: '{}' has no mapping '{name}'; the choices are: {}", self.model.name, self.mappings().join(", "))
+        })?;
+        self.state.mapping = i as u32;
+        self.reapply_input();
+        Ok(())
+    }
+
+    pub fn mapping(&self) -> &str {
+        &self.model.mappings[self.state.mapping as usize].name
+    }
+
+    pub fn set_mirror(&mut self, on: bool) {
+        self.state.mirror = on;
+        self.reapply_input();
+    }
+
+    /// Evaluates the active mapping at (u, v), clamped to the input square, into the PD targets.
+    pub fn set_input(&mut self, u: f64, v: f64) -> Result<(), String> {
+        if !u.is_finite() || !v.is_finite() {
+            return Err(format!("setInput: input ({u}, {v}) is not finite"));
+        }
+        self.state.input = [u.clamp(0.0, 1.0), v.clamp(0.0, 1.0)];
+        self.reapply_input();
+        Ok(())
+    }
+
+    fn reapply_input(&mut self) {
+        let m = &self.model.mappings[self.state.mapping as usize];
+        let mut t = [0.0; MAX_COORDS];
+        mapping::evaluate(m, self.state.input[0], self.state.input[1], self.state.mirror, self.model.dof(), &mut t);
+        let dof = self.model.dof();
+        self.state.targets[..dof].copy_from_slice(&t[..dof]);
+    }
+
+    /// n fixed steps; stops at the first step that blows up, keeping the state before it.
+    pub fn step(&mut self, n: u32) -> Result<(), String> {
+        for _ in 0..n {
+            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows)?;
+        }
+        Ok(())
+    }
+
+    pub fn snapshot(&mut self) -> Vec<u8> {
+        let mut out = Vec::new();
+        snapshot::write(&self.model, &self.state, &mut out);
+        out
+    }
+
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.state = snapshot::read(&self.model, bytes).map_err(|e| format!("restore: {e}"))?;
+        Ok(())
+    }
+
+    pub fn state_hash(&mut self) -> u64 {
+        let mut buf = std::mem::take(&mut self.scratch);
+        snapshot::write(&self.model, &self.state, &mut buf);
+        let h = hash::hash64(&buf);
+        self.scratch = buf;
+        h
+    }
+
+    /// [x, y, angle] per link, world frame, y up, metres
+    pub fn link_poses(&mut self) -> Vec<f64> {
+        let mut out = Vec::with_capacity(3 * self.model.links.len());
+        self.push_poses(&mut out);
+        out
+    }
+
+    fn push_poses(&mut self, out: &mut Vec<f64>) {
+        crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+        for i in 0..self.model.links.len() {
+            out.extend_from_slice(&[self.ws.pos[i].x, self.ws.pos[i].y, self.ws.angle[i]]);
+        }
+    }
+
+    pub fn joint_angles(&self) -> Vec<f64> {
+        let off = usize::from(self.model.floating);
+        self.state.q[off..off + self.dof()].to_vec()
+    }
+
+    pub fn targets(&self) -> Vec<f64> {
+        self.state.targets[..self.dof()].to_vec()
+    }
+
+    pub fn com(&mut self) -> DVec2 {
+        crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+        let mut g = DVec2::ZERO;
+        for (i, l) in self.model.links.iter().enumerate() {
+            g += l.mass * self.ws.pos[i];
+        }
+        g / self.model.mass
+    }
+
+    /// The character's failure condition: its failure link tilted past the limit, or a
+    /// failing contact point (head, hip) touching the ground.
+    pub fn failed(&mut self) -> bool {
+        crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+        self.failed_at_positions()
+    }
+
+    fn failed_at_positions(&self) -> bool {
+        if let Some(f) = &self.model.failure {
+            let a = self.ws.angle[f.link];
+            let tilt = libm::remainder(a, std::f64::consts::TAU);
+            if tilt.abs() > f.max_tilt {
+                return true;
+            }
+        }
+        self.model.contacts.iter().enumerate().any(|(c, cp)| cp.fails && self.ws.contact_point(&self.model, c).y < 0.0)
+    }
+
+    /// From the current state, holds input (u, v) and steps until `seconds` have passed or the
+    /// character fails. Returns the layout of ROLLOUT_HEADER; the Sim is left at the end.
+    pub fn rollout(&mut self, u: f64, v: f64, seconds: f64, strobe_every: u32) -> Result<Vec<f64>, String> {
+        if !seconds.is_finite() || seconds < 0.0 || seconds > 60.0 {
+            return Err(format!("rollout: seconds must be in [0, 60], got {seconds}"));
+        }
+        self.set_input(u, v)?;
+        let steps = (seconds / self.model.dt).round() as u64;
+        let links = self.model.links.len();
+        let every = u64::from(strobe_every.max(1));
+        let frames = if strobe_every == 0 { 0 } else { steps / every };
+        let mut out = Vec::with_capacity(ROLLOUT_HEADER + 3 * links * (frames as usize + 1));
+        out.extend_from_slice(&[0.0, 0.0, 0.0, links as f64]);
+        let mut taken = 0u64;
+        let mut failed = false;
+        let mut strobed = 0u64;
+        while taken < steps {
+            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows)?;
+            taken += 1;
+            crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+            if strobe_every != 0 && taken % every == 0 && strobed < frames {
+                for i in 0..links {
+                    out.extend_from_slice(&[self.ws.pos[i].x, self.ws.pos[i].y, self.ws.angle[i]]);
+                }
+                strobed += 1;
+            }
+            if self.failed_at_positions() {
+                failed = true;
+                break;
+            }
+        }
+        out[0] = taken as f64;
+        out[1] = if failed { 1.0 } else { 0.0 };
+        out[2] = strobed as f64;
+        self.push_poses(&mut out);
+        Ok(out)
+    }
+
+    pub fn set_gravity(&mut self, gx: f64, gy: f64) -> Result<(), String> {
+        if !gx.is_finite() || !gy.is_finite() {
+            return Err(format!("setGravity: ({gx}, {gy}) is not finite"));
+        }
+        self.state.gravity = [gx, gy];
+        Ok(())
+    }
+
+    /// Mechanical energy (kinetic + gravitational; contact springs excluded), read with the
+    /// synchronised momenta p + dt/2·F(q) of the leapfrog, where the stored p are half-step values.
+    pub fn energy(&mut self) -> Result<f64, String> {
+        let (qd, com_vel) = self.synchronised_rates()?;
+        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+        let nc = self.model.coords();
+        let mut t = 0.5 * self.model.mass * com_vel.length_squared();
+        for k in 0..nc {
+            for l in 0..nc {
+                t += 0.5 * qd[k] * d.mass[k][l] * qd[l];
+            }
+        }
+        let g = DVec2::new(self.state.gravity[0], self.state.gravity[1]);
+        let v: f64 = self.model.links.iter().enumerate().map(|(i, l)| -l.mass * g.dot(self.ws.pos[i])).sum();
+        Ok(t + v)
+    }
+
+    /// Angular momentum about the whole body's COM, kg·m²/s (synchronised like `energy`).
+    pub fn angular_momentum(&mut self) -> Result<f64, String> {
+        let (qd, com_vel) = self.synchronised_rates()?;
+        step::derive(&self.model, &self.state, &mut self.ws)?;
+        self.ws.qd = qd;
+        self.ws.com_vel = com_vel;
+        crate::kinematics::velocities(&self.model, &mut self.ws);
+        let g = self.com();
+        let mut l = 0.0;
+        for (i, link) in self.model.links.iter().enumerate() {
+            l += link.inertia * self.ws.omega[i] + link.mass * (self.ws.pos[i] - g).perp_dot(self.ws.vel[i] - com_vel);
+        }
+        Ok(l)
+    }
+
+    /// COM velocity, synchronised with the positions.
+    pub fn com_velocity(&mut self) -> Result<DVec2, String> {
+        Ok(self.synchronised_rates()?.1)
+    }
+
+    /// q̇ and ċ at the positions' time: half a kick of the conservative forces beyond the stored p.
+    fn synchronised_rates(&mut self) -> Result<([f64; MAX_COORDS], DVec2), String> {
+        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+        let nc = self.model.coords();
+        let mut dtdq = [0.0; MAX_COORDS];
+        crate::dynamics::velocity_forces(&self.model, &self.ws, &mut dtdq);
+        let mut f = crate::forces::Forces::zero();
+        step::gravity(&self.model, &self.state, &self.ws, &mut f);
+        let half = 0.5 * self.model.dt;
+        let mut p = self.state.p;
+        for k in 0..nc {
+            p[k] += half * (f.q[k] + dtdq[k]);
+        }
+        let mut l = d.mass;
+        crate::dynamics::cholesky(&mut l, nc)?;
+        crate::dynamics::solve(&l, nc, &mut p);
+        let com_vel = if self.model.floating {
+            (DVec2::new(self.state.com_momentum[0], self.state.com_momentum[1]) + half * self.model.mass * DVec2::new(self.state.gravity[0], self.state.gravity[1])) / self.model.mass
+        } else {
+            DVec2::ZERO
+        };
+        Ok((p, com_vel))
+    }
+
+    /// Sets joint rates (and the root's) directly, for tests of free motion: q̇ → p = M q̇.
+    pub fn set_rates(&mut self, com_vel: DVec2, qd: &[f64]) -> Result<(), String> {
+        let nc = self.model.coords();
+        if qd.len() != nc {
+            return Err(format!("setRates: needs {nc} rates"));
+        }
+        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+        for k in 0..nc {
+            self.state.p[k] = (0..nc).map(|l| d.mass[k][l] * qd[l]).sum();
+        }
+        self.state.com_momentum = [self.model.mass * com_vel.x, self.model.mass * com_vel.y];
+        Ok(())
+    }
+
+    pub fn set_com(&mut self, x: f64, y: f64) {
+        self.state.com = [x, y];
+    }
+}

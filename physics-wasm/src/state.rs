@@ -1,0 +1,86 @@
+//! State: everything that changes and affects the future (MuJoCo's mjData, mjSTATE_INTEGRATION).
+//!
+//! Two equal `State`s of the same `Model` produce bit-identical next steps: the step reads nothing
+//! else (no clock, no globals, no unordered maps). The snapshot is exactly this struct.
+//!
+//! Coordinates of a floating character are the whole body's centre of mass `com` (2), the root
+//! link's absolute angle, and one relative angle per joint (`q`, coords). COM coordinates decouple
+//! translation from the rest of the mass matrix, so linear momentum and angular momentum about
+//! the COM are integrated exactly (see integrate.rs). A fixed-root character has joints only.
+
+use crate::model::{Model, MAX_CONTACTS, MAX_COORDS, MAX_MAPPINGS};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct State {
+    /// steps taken since the start; time = step · dt
+    pub step: u64,
+    /// environment: gravity, m/s² (part of the state so that a snapshot carries it)
+    pub gravity: [f64; 2],
+    /// floating: centre of mass of the whole body, m                     (2)
+    pub com: [f64; 2],
+    /// floating: linear momentum, kg·m/s                                   (2)
+    pub com_momentum: [f64; 2],
+    /// root angle (floating) then joint angles, rad                        (coords)
+    pub q: [f64; MAX_COORDS],
+    /// generalised momenta conjugate to q (half-step momenta of the leapfrog)   (coords)
+    pub p: [f64; MAX_COORDS],
+    /// desired joint angles of the PD actuators, rad                       (dof)
+    pub targets: [f64; MAX_COORDS],
+    /// contact points touching the ground: 1.0 or 0.0                      (contacts)
+    pub contact_active: [f64; MAX_CONTACTS],
+    /// stick anchors along the ground, m (0 when not touching)            (contacts)
+    pub anchors: [f64; MAX_CONTACTS],
+    /// the input the targets came from, and the mapping that made them
+    pub input: [f64; 2],
+    pub mapping: u32,
+    pub mirror: bool,
+}
+
+impl State {
+    /// The character at rest in its initial pose, its lowest contact point on the ground.
+    pub fn initial(model: &Model) -> State {
+        let mut s = State::zeroed(model);
+        s.input = model.neutral_input;
+        let off = usize::from(model.floating);
+        if model.floating {
+            s.q[0] = model.root_angle;
+        }
+        for j in 0..model.dof() {
+            s.q[off + j] = model.initial[j];
+            s.targets[j] = model.initial[j];
+        }
+        if model.floating {
+            let mut ws = crate::kinematics::Workspace::new();
+            s.com = [model.root_position.x, model.root_position.y];
+            crate::kinematics::positions(model, &s, &mut ws);
+            let lowest = (0..model.contacts.len()).map(|c| ws.contact_point(model, c).y).fold(f64::INFINITY, f64::min);
+            if lowest.is_finite() {
+                s.com[1] -= lowest;
+            }
+        }
+        s
+    }
+
+    /// All zeros but gravity and a centred input: the blank that restore fills in.
+    pub fn zeroed(model: &Model) -> State {
+        debug_assert!(MAX_MAPPINGS <= u32::MAX as usize);
+        State {
+            step: 0,
+            gravity: [model.gravity.x, model.gravity.y],
+            com: [0.0; 2],
+            com_momentum: [0.0; 2],
+            q: [0.0; MAX_COORDS],
+            p: [0.0; MAX_COORDS],
+            targets: [0.0; MAX_COORDS],
+            contact_active: [0.0; MAX_CONTACTS],
+            anchors: [0.0; MAX_CONTACTS],
+            input: [0.5, 0.5],
+            mapping: 0,
+            mirror: false,
+        }
+    }
+
+    pub fn time(&self, model: &Model) -> f64 {
+        self.step as f64 * model.dt
+    }
+}

@@ -1,0 +1,143 @@
+//! Physics truths. Each runs natively (`cargo test`) and in wasm (`wasm-pack test --node`).
+
+mod support;
+use glam::DVec2;
+use physics_wasm::sim::Sim;
+use support::*;
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test;
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn free_flight_conserves_angular_momentum_and_follows_the_parabola() {
+    // Luxo thrown high and spinning, its joints moving under PD: only gravity acts from outside
+    let mut sim = Sim::new("luxo").unwrap();
+    sim.set_com(0.0, 30.0);
+    sim.set_input(0.9, 0.1).unwrap();
+    sim.set_rates(DVec2::new(1.5, 8.0), &[6.0, -3.0, 4.0, -5.0]).unwrap();
+    let l0 = sim.angular_momentum().unwrap();
+    let c0 = sim.com();
+    let v0 = sim.com_velocity().unwrap();
+    let g = DVec2::new(0.0, -9.81);
+    let mut worst_l: f64 = 0.0;
+    let mut worst_c: f64 = 0.0;
+    for k in 1..=steps_for(&sim, 2.0) {
+        sim.step(1).unwrap();
+        let t = f64::from(k) * sim.dt();
+        let exact = c0 + v0 * t + 0.5 * g * t * t;
+        worst_c = worst_c.max((sim.com() - exact).length());
+        worst_l = worst_l.max(((sim.angular_momentum().unwrap() - l0) / l0).abs());
+    }
+    let joints = sim.joint_angles();
+    assert!(joints.iter().any(|a| a.abs() > 0.1), "the joints should have moved: {joints:?}");
+    assert!(worst_l < 1e-9, "angular momentum about the COM drifted by {worst_l:e} (relative)");
+    assert!(worst_c < 1e-9, "COM left the parabola by {worst_c:e} m");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn passive_pendulum_keeps_its_energy() {
+    let mut sim = pendulum(0.0, 0.0, -9.81);
+    sim.set_targets(&[0.0]).unwrap();
+    sim.state.q[0] = 70f64.to_radians();
+    let rest = {
+        let mut r = pendulum(0.0, 0.0, -9.81);
+        r.energy().unwrap()
+    };
+    let e0 = sim.energy().unwrap();
+    let swing = e0 - rest;
+    let mut worst: f64 = 0.0;
+    for _ in 0..steps_for(&sim, 10.0) {
+        sim.step(1).unwrap();
+        worst = worst.max((sim.energy().unwrap() - e0).abs());
+    }
+    let relative = worst / swing;
+    assert!(relative < 1e-3, "energy drifted by {:.4} % of the swing's energy", relative * 100.0);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn characters_rest_on_the_ground_without_sinking_or_creeping() {
+    for name in ["luxo", "biped"] {
+        let mut sim = Sim::new(name).unwrap();
+        sim.step(steps_for(&sim, 1.0)).unwrap();
+        let feet = grounded_x(&mut sim);
+        assert!(feet.len() >= 2, "{name} should stand on at least two contact points, has {}", feet.len());
+        let mut deepest: f64 = 0.0;
+        for _ in 0..steps_for(&sim, 9.0) {
+            sim.step(1).unwrap();
+            deepest = deepest.max(penetration(&mut sim));
+        }
+        assert!(deepest <= 0.002, "{name}: penetration {deepest:.5} m exceeds 2 mm");
+        let later = grounded_x(&mut sim);
+        assert_eq!(later.len(), feet.len(), "{name}: contact points lifted or landed while resting");
+        let creep = feet.iter().zip(&later).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(creep < 2e-5, "{name}: a contact point crept {creep:e} m along the ground between 1 s and 10 s");
+    }
+}
+
+/// Rests the block, then tilts gravity by α. Returns the displacement between 0.5 s and 2 s after
+/// the tilt (after the springs have taken the new load) and the speed at 2 s.
+fn tilted_block(mu: f64, tan_alpha: f64) -> (f64, f64) {
+    let mut sim = block(mu);
+    sim.step(steps_for(&sim, 1.0)).unwrap();
+    let a = tan_alpha.atan();
+    sim.set_gravity(9.81 * a.sin(), -9.81 * a.cos()).unwrap();
+    sim.step(steps_for(&sim, 0.5)).unwrap();
+    let x0 = sim.com().x;
+    sim.step(steps_for(&sim, 1.4)).unwrap();
+    let x1 = sim.com().x;
+    sim.step(steps_for(&sim, 0.1)).unwrap();
+    let x2 = sim.com().x;
+    (x2 - x0, (x2 - x1) / 0.1)
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn friction_sticks_inside_the_cone_and_slides_outside() {
+    for mu in [0.3, 0.8] {
+        let (moved, speed) = tilted_block(mu, mu - 0.01);
+        assert!(moved.abs() < 1e-5 && speed.abs() < 1e-4, "μ={mu}, tan α = μ − 0.01: should stick, moved {moved:e} m, at {speed:e} m/s");
+        let tan_alpha: f64 = mu + 0.01;
+        let (moved, speed) = tilted_block(mu, tan_alpha);
+        // sliding: a = g (sin α − μ cos α) once the springs have let go
+        let a = tan_alpha.atan();
+        let accel = 9.81 * (a.sin() - mu * a.cos());
+        let expected = accel * 1.5 * 1.5 / 2.0;
+        assert!(moved > expected, "μ={mu}, tan α = μ + 0.01: should slide at least {expected:.4} m in 1.5 s, moved {moved:.5} m");
+        assert!(speed > accel * 1.4, "μ={mu}: sliding at {speed:.4} m/s, Coulomb's acceleration {accel:.4} m/s² gives more than {:.4}", accel * 1.4);
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn pd_joint_settles_with_the_damping_its_gains_predict() {
+    // I θ̈ = ks (θd − θ) − kd θ̇: ζ = kd / (2 √(ks I)), overshoot exp(−π ζ / √(1 − ζ²))
+    let (ks, kd) = (4.0, 0.6);
+    let mut sim = pendulum(ks, kd, 0.0);
+    let target = 0.5;
+    sim.set_targets(&[target]).unwrap();
+    let mut peak: f64 = 0.0;
+    for _ in 0..steps_for(&sim, 30.0) {
+        sim.step(1).unwrap();
+        peak = peak.max(sim.joint_angles()[0]);
+    }
+    let zeta = kd / (2.0 * (ks * PENDULUM_I).sqrt());
+    let predicted = (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+    let measured = (peak - target) / target;
+    assert!((measured - predicted).abs() < 0.05 * predicted, "overshoot {measured:.4}, gains predict {predicted:.4} (ζ = {zeta:.3})");
+    let settled = (sim.joint_angles()[0] - target).abs();
+    assert!(settled < 1e-6, "still {settled:e} rad from target after 30 s");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn characters_stand_ten_seconds_in_their_neutral_pose() {
+    for name in ["luxo", "biped"] {
+        let mut sim = Sim::new(name).unwrap();
+        for _ in 0..steps_for(&sim, 10.0) {
+            sim.step(1).unwrap();
+            assert!(!sim.failed(), "{name} failed at t = {:.3} s", sim.time());
+        }
+    }
+}

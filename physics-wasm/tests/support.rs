@@ -1,0 +1,72 @@
+//! Shared by the test files: characters built for tests, and helpers.
+#![allow(dead_code)]
+
+use physics_wasm::sim::Sim;
+
+/// A link hanging from a fixed pivot (the root link, which never moves).
+pub fn pendulum(ks: f64, kd: f64, gravity: f64) -> Sim {
+    Sim::from_json(&format!(r#"{{
+      "name": "pendulum", "dt": 0.004166666666666667, "gravity": [0, {gravity}],
+      "root": {{ "link": "pivot", "position": [0, 2], "angleDeg": 0, "floating": false }},
+      "links": [ {{ "name": "pivot", "mass": 1, "inertia": 0.01 }},
+                 {{ "name": "bob", "mass": 2, "inertia": 0.02 }} ],
+      "joints": [ {{ "name": "swing", "parent": "pivot", "child": "bob", "parentAnchor": [0, 0], "childAnchor": [0, 0.5],
+                    "minDeg": -1000, "maxDeg": 1000, "ks": {ks}, "kd": {kd}, "torqueLimit": 1e9 }} ],
+      "contacts": [], "ground": {{ "kn": 1000, "cn": 0, "kt": 1000, "ct": 0, "mu": 1 }},
+      "jointLimits": {{ "ks": 0, "kd": 0 }},
+      "initialDeg": [0],
+      "mappings": [ {{ "name": "hold", "nu": 1, "nv": 1, "posesDeg": [[[0]]] }} ]
+    }}"#)).expect("pendulum model")
+}
+
+/// moment of inertia of the pendulum's bob about its pivot: I + m r²
+pub const PENDULUM_I: f64 = 0.02 + 2.0 * 0.25;
+
+/// A flat free block resting on two corner contacts.
+pub fn block(mu: f64) -> Sim {
+    Sim::from_json(&format!(r#"{{
+      "name": "block", "dt": 0.004166666666666667, "gravity": [0, -9.81],
+      "root": {{ "link": "block", "position": [0, 0.02], "angleDeg": 0, "floating": true }},
+      "links": [ {{ "name": "block", "mass": 2, "inertia": 0.0168 }} ],
+      "joints": [],
+      "contacts": [ {{ "name": "left", "link": "block", "point": [-0.15, -0.02] }},
+                    {{ "name": "middle", "link": "block", "point": [0, -0.02] }},
+                    {{ "name": "right", "link": "block", "point": [0.15, -0.02] }} ],
+      "ground": {{ "kn": 20000, "cn": 200, "kt": 20000, "ct": 200, "mu": {mu} }},
+      "jointLimits": {{ "ks": 0, "kd": 0 }},
+      "initialDeg": [],
+      "mappings": [ {{ "name": "none", "nu": 1, "nv": 1, "posesDeg": [[[]]] }} ]
+    }}"#)).expect("block model")
+}
+
+pub fn steps_for(sim: &Sim, seconds: f64) -> u32 {
+    (seconds / sim.dt()).round() as u32
+}
+
+/// deepest penetration of any contact point, m
+pub fn penetration(sim: &mut Sim) -> f64 {
+    let poses = sim.link_poses();
+    let mut deepest: f64 = 0.0;
+    for cp in &sim.model.contacts {
+        let (x, y, a) = (poses[3 * cp.link], poses[3 * cp.link + 1], poses[3 * cp.link + 2]);
+        let _ = x;
+        let py = y + a.sin() * cp.point.x + a.cos() * cp.point.y;
+        deepest = deepest.max(-py);
+    }
+    deepest
+}
+
+/// world x of every contact point touching the ground
+pub fn grounded_x(sim: &mut Sim) -> Vec<f64> {
+    let poses = sim.link_poses();
+    let mut out = Vec::new();
+    for cp in &sim.model.contacts {
+        let (x, y, a) = (poses[3 * cp.link], poses[3 * cp.link + 1], poses[3 * cp.link + 2]);
+        let px = x + a.cos() * cp.point.x - a.sin() * cp.point.y;
+        let py = y + a.sin() * cp.point.x + a.cos() * cp.point.y;
+        if py < 0.0 {
+            out.push(px);
+        }
+    }
+    out
+}

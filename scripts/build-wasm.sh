@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds physics-wasm/pkg with wasm-pack (target web, wasm-opt off: it would be downloaded),
+# skipping the build when nothing under physics-wasm changed since the last one.
+set -euo pipefail
+cd "$(dirname "$0")/../physics-wasm"
+export PATH="$HOME/.cargo/bin:$PATH"
+stamp=pkg/physics_wasm_bg.wasm
+if [ -f "$stamp" ] && [ -z "$(find src characters Cargo.toml Cargo.lock -newer "$stamp" 2>/dev/null | head -n 1)" ]; then
+  exit 0
+fi
+echo "[setup] building physics-wasm (wasm-pack --target web)"
+wasm-pack build --target web --release --no-opt --no-pack 2>&1 | grep -v 'failed to get wasm-pack version' || true
+[ -f "$stamp" ] || { echo "[setup] wasm build failed: $stamp missing" >&2; exit 1; }
+touch "$stamp"

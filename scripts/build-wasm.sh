@@ -9,6 +9,10 @@ if [ -f "$stamp" ] && [ -z "$(find src characters Cargo.toml Cargo.lock -newer "
   exit 0
 fi
 echo "[setup] building physics-wasm (wasm-pack --target web)"
-wasm-pack build --target web --release --no-opt --no-pack 2>&1 | grep -v 'failed to get wasm-pack version' || true
-[ -f "$stamp" ] || { echo "[setup] wasm build failed: $stamp missing" >&2; exit 1; }
+if ! out=$(wasm-pack build --target web --release --no-opt --no-pack 2>&1); then
+  printf '%s\n' "$out" >&2
+  echo "[setup] wasm build failed" >&2
+  exit 1
+fi
+printf '%s\n' "$out" | grep -v 'failed to get wasm-pack version' | tail -n 3
 touch "$stamp"

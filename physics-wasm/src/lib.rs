@@ -150,11 +150,39 @@ impl Sim {
         self.0.failed()
     }
 
+    /// the character's highlight criterion holds now (upright, grounded, balanced)
+    pub fn good(&mut self) -> bool {
+        self.0.good()
+    }
+
     /// Holds (u, v) from the current state for `seconds` or until failure. Layout (f64):
-    /// [steps taken, failed 0/1, frames F, links L, F × L × (x, y, angle) strobe, L × (x, y, angle) final].
+    /// [steps taken, failed 0/1, frames F, links L, good 0/1, F × L × (x, y, angle) strobe,
+    ///  L × (x, y, angle) final]. The mapping is re-evaluated every step.
     /// A strobe frame every `strobeEvery` steps (0: none). The Sim is left at the rollout's end.
     pub fn rollout(&mut self, u: f64, v: f64, seconds: f64, strobe_every: u32) -> Result<Vec<f64>, JsError> {
         self.0.rollout(u, v, seconds, strobe_every).map_err(js)
+    }
+
+    /// Multiplies every PD gain, in [0.1, 4]; carried by snapshots.
+    #[wasm_bindgen(js_name = setGainScale)]
+    pub fn set_gain_scale(&mut self, scale: f64) -> Result<(), JsError> {
+        self.0.set_gain_scale(scale).map_err(js)
+    }
+
+    #[wasm_bindgen(js_name = gainScale)]
+    pub fn gain_scale(&self) -> f64 {
+        self.0.state.gain_scale
+    }
+
+    /// The desired pose (root where it is, joints at their targets), laid out like linkPoses.
+    #[wasm_bindgen(js_name = targetPoses)]
+    pub fn target_poses(&mut self) -> Vec<f64> {
+        self.0.target_poses()
+    }
+
+    /// The input (u, v) the targets came from.
+    pub fn input(&self) -> Vec<f64> {
+        self.0.state.input.to_vec()
     }
 
     #[wasm_bindgen(js_name = setGravity)]

@@ -67,6 +67,16 @@ pub struct Ground {
     pub mu: f64,
 }
 
+/// What makes a prediction worth highlighting (paper §3.3): the named link near upright, the named
+/// contact points on the ground, and optionally the COM over the span of the touching points.
+#[derive(Clone, Debug)]
+pub struct Highlight {
+    pub link: usize,
+    pub max_tilt: f64,
+    pub grounded: Vec<usize>,
+    pub com_over_support: bool,
+}
+
 #[derive(Clone, Debug)]
 pub struct Failure {
     /// the link whose tilt from its upright angle may not pass `max_tilt`
@@ -106,6 +116,7 @@ pub struct Model {
     pub limit_ks: f64,
     pub limit_kd: f64,
     pub failure: Option<Failure>,
+    pub highlight: Option<Highlight>,
     /// initial joint angles, rad
     pub initial: Vec<f64>,
     /// the input (u, v) that holds the initial pose under the first mapping
@@ -161,6 +172,8 @@ struct SpecFile {
     joint_limits: SpecLimits,
     #[serde(default)]
     failure: Option<SpecFailure>,
+    #[serde(default)]
+    highlight: Option<SpecHighlight>,
     initial_deg: Vec<f64>,
     /// the input that holds the initial pose under the first mapping
     #[serde(default = "centre")]
@@ -242,6 +255,17 @@ struct SpecLimits {
 struct SpecFailure {
     link: String,
     max_tilt_deg: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct SpecHighlight {
+    link: String,
+    max_tilt_deg: f64,
+    #[serde(default)]
+    grounded: Vec<String>,
+    #[serde(default)]
+    com_over_support: bool,
 }
 
 #[derive(Deserialize)]
@@ -391,6 +415,15 @@ impl Model {
                 max_tilt: finite("failure.maxTiltDeg", f.max_tilt_deg).map_err(err)?.to_radians(),
             }),
         };
+        let highlight = match &s.highlight {
+            None => None,
+            Some(h) => Some(Highlight {
+                link: find(&h.link).ok_or_else(|| err(format!("highlight: no link '{}'", h.link)))?,
+                max_tilt: finite("highlight.maxTiltDeg", h.max_tilt_deg).map_err(err)?.to_radians(),
+                grounded: h.grounded.iter().map(|n| contacts.iter().position(|c| &c.name == n).ok_or_else(|| err(format!("highlight: no contact '{n}'")))).collect::<Result<_, _>>()?,
+                com_over_support: h.com_over_support,
+            }),
+        };
         let dof = joints.len();
         if s.initial_deg.len() != dof {
             return Err(err(format!("initialDeg needs {dof} angles, got {}", s.initial_deg.len())));
@@ -424,6 +457,7 @@ impl Model {
             limit_ks: finite("jointLimits.ks", s.joint_limits.ks).map_err(err)?.max(0.0),
             limit_kd: finite("jointLimits.kd", s.joint_limits.kd).map_err(err)?.max(0.0),
             failure,
+            highlight,
             initial,
             neutral_input: {
                 let [u, v] = s.neutral_input;

@@ -17,8 +17,9 @@ pub fn actuators(model: &Model, s: &State, f: &mut Forces) {
     for (j, joint) in model.joints.iter().enumerate() {
         let k = model.joint_coord(j);
         let theta = s.q[k];
-        f.pd_r[k] = joint.ks * (s.targets[j] - theta);
-        f.pd_d[k] = joint.kd + dt * joint.ks;
+        let (ks, kd) = (joint.ks * s.gain_scale, joint.kd * s.gain_scale);
+        f.pd_r[k] = ks * (s.targets[j] - theta);
+        f.pd_d[k] = kd + dt * ks;
         f.pd_limit[k] = joint.torque_limit;
         let beyond = if theta < joint.min { joint.min - theta } else if theta > joint.max { joint.max - theta } else { 0.0 };
         if beyond != 0.0 {

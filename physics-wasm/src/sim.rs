@@ -19,9 +19,9 @@ pub struct Sim {
 }
 
 /// Rollout output, as `Sim::rollout` returns it (all f64):
-///   [0] steps taken   [1] failed (0/1)   [2] frames F   [3] links L
+///   [0] steps taken   [1] failed (0/1)   [2] frames F   [3] links L   [4] good (0/1)
 ///   then F strobe frames of L × (x, y, angle), then the final pose, L × (x, y, angle).
-pub const ROLLOUT_HEADER: usize = 4;
+pub const ROLLOUT_HEADER: usize = 5;
 
 impl Sim {
     pub fn characters() -> Vec<String> {
@@ -188,6 +188,43 @@ impl Sim {
         self.model.contacts.iter().enumerate().any(|(c, cp)| cp.fails && self.ws.contact_point(&self.model, c).y < 0.0)
     }
 
+    /// The character's highlight criterion (a prediction worth jumping out): upright, grounded,
+    /// balanced, as its data says. Never true while failed.
+    pub fn good(&mut self) -> bool {
+        crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+        !self.failed_at_positions() && self.good_at_positions()
+    }
+
+    fn good_at_positions(&self) -> bool {
+        let Some(h) = &self.model.highlight else { return false };
+        let tilt = libm::remainder(self.ws.angle[h.link], std::f64::consts::TAU);
+        if tilt.abs() > h.max_tilt {
+            return false;
+        }
+        if h.grounded.iter().any(|&c| self.ws.contact_point(&self.model, c).y > 0.002) {
+            return false;
+        }
+        if h.com_over_support {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for c in 0..self.model.contacts.len() {
+                let x = self.ws.contact_point(&self.model, c);
+                if x.y <= 0.002 {
+                    lo = lo.min(x.x);
+                    hi = hi.max(x.x);
+                }
+            }
+            let mut g = DVec2::ZERO;
+            for (i, l) in self.model.links.iter().enumerate() {
+                g += l.mass * self.ws.pos[i];
+            }
+            let gx = g.x / self.model.mass;
+            if !(lo..=hi).contains(&gx) {
+                return false;
+            }
+        }
+        true
+    }
+
     /// From the current state, holds input (u, v) and steps until `seconds` have passed or the
     /// character fails. Returns the layout of ROLLOUT_HEADER; the Sim is left at the end.
     pub fn rollout(&mut self, u: f64, v: f64, seconds: f64, strobe_every: u32) -> Result<Vec<f64>, String> {
@@ -196,15 +233,19 @@ impl Sim {
         }
         self.set_input(u, v)?;
         let steps = (seconds / self.model.dt).round() as u64;
+        let (u, v) = (self.state.input[0], self.state.input[1]);
         let links = self.model.links.len();
         let every = u64::from(strobe_every.max(1));
         let frames = if strobe_every == 0 { 0 } else { steps / every };
         let mut out = Vec::with_capacity(ROLLOUT_HEADER + 3 * links * (frames as usize + 1));
-        out.extend_from_slice(&[0.0, 0.0, 0.0, links as f64]);
+        out.extend_from_slice(&[0.0, 0.0, 0.0, links as f64, 0.0]);
         let mut taken = 0u64;
         let mut failed = false;
         let mut strobed = 0u64;
         while taken < steps {
+            // the mapping is evaluated every step, as the main loop does with a held input
+            self.state.input = [u, v];
+            self.reapply_input();
             step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows)?;
             taken += 1;
             crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
@@ -222,8 +263,37 @@ impl Sim {
         out[0] = taken as f64;
         out[1] = if failed { 1.0 } else { 0.0 };
         out[2] = strobed as f64;
+        out[4] = if !failed && self.good_at_positions() { 1.0 } else { 0.0 };
         self.push_poses(&mut out);
         Ok(out)
+    }
+
+    /// Multiplies every PD gain by `scale` ∈ [0.1, 4]; part of the state, so snapshots carry it.
+    pub fn set_gain_scale(&mut self, scale: f64) -> Result<(), String> {
+        if !scale.is_finite() || !(snapshot::GAIN_SCALE_MIN..=snapshot::GAIN_SCALE_MAX).contains(&scale) {
+            return Err(format!("setGainScale: {scale} is outside [{}, {}]", snapshot::GAIN_SCALE_MIN, snapshot::GAIN_SCALE_MAX));
+        }
+        self.state.gain_scale = scale;
+        Ok(())
+    }
+
+    /// The desired pose drawn as the wireframe: the root where it is, every joint at its target.
+    pub fn target_poses(&mut self) -> Vec<f64> {
+        let mut s = self.state.clone();
+        let off = usize::from(self.model.floating);
+        let dof = self.dof();
+        s.q[off..off + dof].copy_from_slice(&self.state.targets[..dof]);
+        crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
+        let root = (self.ws.pos[0], self.ws.angle[0]);
+        crate::kinematics::positions(&self.model, &s, &mut self.ws);
+        let shift = root.0 - self.ws.pos[0];
+        let mut out = Vec::with_capacity(3 * self.model.links.len());
+        for i in 0..self.model.links.len() {
+            let p = self.ws.pos[i] + shift;
+            out.extend_from_slice(&[p.x, p.y, self.ws.angle[i]]);
+        }
+        let _ = root.1;
+        out
     }
 
     pub fn set_gravity(&mut self, gx: f64, gy: f64) -> Result<(), String> {

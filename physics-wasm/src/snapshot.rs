@@ -5,7 +5,8 @@
 //!   0  magic "GLMS"   4  version u16   6  coords u8   7  contacts u8
 //!   8  character identity u64 (hash of its JSON)       16  payload length u32, dof u32
 //!   24 payload: step u64, then f64s — gravity 2, com 2, com momentum 2, q coords, p coords,
-//!      targets dof, contact flags contacts, anchors contacts, input 2, mapping 1, mirror 1
+//!      targets dof, contact flags contacts, anchors contacts, input 2, mapping 1, mirror 1,
+//!      gain scale 1
 //!   .. checksum u64 = hash64 of everything before it
 
 use crate::hash::hash64;
@@ -17,9 +18,12 @@ pub const VERSION: u16 = 1;
 const HEADER: usize = 24;
 /// positions, momenta, angles larger than this are not physical here; the step refuses them too
 pub const BOUND: f64 = 1.0e6;
+/// the range of the performer's PD gain scale
+pub const GAIN_SCALE_MIN: f64 = 0.1;
+pub const GAIN_SCALE_MAX: f64 = 4.0;
 
 pub fn payload_words(model: &Model) -> usize {
-    1 + 2 + 2 + 2 + 2 * model.coords() + model.dof() + 2 * model.contacts.len() + 2 + 1 + 1
+    1 + 2 + 2 + 2 + 2 * model.coords() + model.dof() + 2 * model.contacts.len() + 2 + 1 + 1 + 1
 }
 
 pub fn size(model: &Model) -> usize {
@@ -44,6 +48,7 @@ pub fn write(model: &Model, s: &State, out: &mut Vec<u8>) {
     s.contact_active[..nct].iter().chain(&s.anchors[..nct]).chain(&s.input).for_each(|&x| put(x));
     put(f64::from(s.mapping));
     put(if s.mirror { 1.0 } else { 0.0 });
+    put(s.gain_scale);
     let sum = hash64(out);
     out.extend_from_slice(&sum.to_le_bytes());
 }
@@ -101,6 +106,10 @@ pub fn read(model: &Model, bytes: &[u8]) -> Result<State, String> {
     for a in 0..2 { s.input[a] = next("input")?; }
     let mapping = next("mapping")?;
     let mirror = next("mirror")?;
+    s.gain_scale = next("gain scale")?;
+    if !(GAIN_SCALE_MIN..=GAIN_SCALE_MAX).contains(&s.gain_scale) {
+        return Err(format!("snapshot gain scale {} lies outside [{GAIN_SCALE_MIN}, {GAIN_SCALE_MAX}]", s.gain_scale));
+    }
     for c in 0..nct {
         let flag = s.contact_active[c];
         if flag != 0.0 && flag != 1.0 {

@@ -34,6 +34,8 @@ pub struct State {
     pub input: [f64; 2],
     pub mapping: u32,
     pub mirror: bool,
+    /// multiplies every joint's PD gains (a performer's setting that changes the physics)
+    pub gain_scale: f64,
 }
 
 impl State {
@@ -77,6 +79,7 @@ impl State {
             input: [0.5, 0.5],
             mapping: 0,
             mirror: false,
+            gain_scale: 1.0,
         }
     }
 

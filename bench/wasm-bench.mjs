@@ -1,0 +1,62 @@
+// npm run bench: the physics core in wasm under Node, one JSON line per measurement.
+// Step cost, rollout throughput (restore, then 0.5 s with targets recomputed every step,
+// repeated ≥ 3 s), snapshot and restore cost and size, for every character.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import os from 'node:os';
+import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
+
+const wasm = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
+await init({ module_or_path: wasm });
+
+const machine = `${os.cpus()[0]?.model ?? 'cpu'} ×${os.cpus().length}, node ${process.version}`;
+const emit = (o) => console.log(JSON.stringify({ ...o, machine }));
+const now = () => performance.now() / 1000;
+
+/** runs fn repeatedly for at least `seconds`, returns [iterations, wall seconds] */
+function timed(fn, seconds) {
+  let n = 0;
+  const t0 = now();
+  let t = t0;
+  while (t - t0 < seconds) {
+    fn();
+    n++;
+    t = now();
+  }
+  return [n, t - t0];
+}
+
+for (const name of Sim.characters()) {
+  const sim = new Sim(name);
+  // a moving input so the character is doing something, not resting
+  const start = sim.snapshot();
+  let phase = 0;
+  const [stepBatches, stepWall] = timed(() => {
+    phase += 0.01;
+    sim.setInput(0.5 + 0.4 * Math.sin(phase), 0.5 + 0.4 * Math.cos(phase * 0.7));
+    try { sim.step(100); } catch { sim.restore(start); }
+  }, 2);
+  const steps = stepBatches * 100;
+  emit({ bench: 'step', character: name, dt: sim.dt, us_per_step: (stepWall * 1e6) / steps, sim_seconds_per_wall_second: (steps * sim.dt) / stepWall });
+
+  sim.restore(start);
+  sim.step(Math.round(1 / sim.dt));
+  const from = sim.snapshot();
+  const rolloutSteps = Math.round(0.5 / sim.dt);
+  let k = 0;
+  const [rollouts, rolloutWall] = timed(() => {
+    sim.restore(from);
+    const u = (k % 5) / 4, v = ((k >> 2) % 5) / 4;
+    k++;
+    // the worker's path: rollout() re-evaluates the mapping every step, strobe every 12 steps
+    sim.rollout(u, v, 0.5, 12);
+  }, 3);
+  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (rollouts * 0.5) / rolloutWall });
+
+  let snap;
+  const [snaps, snapWall] = timed(() => { snap = sim.snapshot(); }, 1);
+  emit({ bench: 'snapshot', character: name, bytes: snap.length, us_each: (snapWall * 1e6) / snaps });
+  const [restores, restoreWall] = timed(() => { sim.restore(snap); }, 1);
+  emit({ bench: 'restore', character: name, bytes: snap.length, us_each: (restoreWall * 1e6) / restores });
+  sim.free();
+}

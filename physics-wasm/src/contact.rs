@@ -14,19 +14,19 @@
 
 use crate::forces::{ContactRows, Forces, MAX_RATES};
 use crate::kinematics::Workspace;
-use crate::model::Model;
+use crate::model::{Model, MAX_COORDS};
 use crate::state::State;
 use glam::DVec2;
 
 /// the Jacobian row of a world point x on `link` along direction `dir`, over x' = (ċ', q̇')
-fn row_jacobian(model: &Model, ws: &Workspace, link: usize, x: DVec2, dir: DVec2, g: &mut [f64; MAX_RATES]) {
+fn row_jacobian(model: &Model, jac: &[DVec2; MAX_COORDS], dir: DVec2, g: &mut [f64; MAX_RATES]) {
     let off = if model.floating { 2 } else { 0 };
     if model.floating {
         g[0] = dir.x;
         g[1] = dir.y;
     }
     for k in 0..model.coords() {
-        g[off + k] = ws.point_jacobian(model, link, x, k).dot(dir);
+        g[off + k] = jac[k].dot(dir);
     }
 }
 
@@ -53,8 +53,10 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, f: &mut Forces, rows
             s.anchors[c] = x.x;
             continue;
         }
+        let mut jac = [DVec2::ZERO; MAX_COORDS];
+        ws.point_jacobian(model, link, x, &mut jac);
         let r = &mut rows.0[f.rows];
-        row_jacobian(model, ws, link, x, DVec2::Y, &mut r.g);
+        row_jacobian(model, &jac, DVec2::Y, &mut r.g);
         r.f0 = gr.kn * depth;
         r.c = gr.cn + dt * gr.kn;
         r.contact = c;
@@ -67,10 +69,10 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, f: &mut Forces, rows
         if trial.abs() > limit {
             let ft = limit.copysign(trial);
             s.anchors[c] = x.x + ft / gr.kt;
-            add_explicit(model, ws, link, x, DVec2::new(ft, 0.0), f);
+            add_explicit(model, &jac, DVec2::new(ft, 0.0), f);
         } else {
             let r = &mut rows.0[f.rows];
-            row_jacobian(model, ws, link, x, DVec2::X, &mut r.g);
+            row_jacobian(model, &jac, DVec2::X, &mut r.g);
             r.f0 = spring;
             r.c = gr.ct + dt * gr.kt;
             r.contact = c;
@@ -80,12 +82,12 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, f: &mut Forces, rows
     }
 }
 
-fn add_explicit(model: &Model, ws: &Workspace, link: usize, x: DVec2, force: DVec2, f: &mut Forces) {
+fn add_explicit(model: &Model, jac: &[DVec2; MAX_COORDS], force: DVec2, f: &mut Forces) {
     if model.floating {
         f.com += force;
     }
     for k in 0..model.coords() {
-        f.q[k] += ws.point_jacobian(model, link, x, k).dot(force);
+        f.q[k] += jac[k].dot(force);
     }
 }
 

@@ -12,22 +12,29 @@ use glam::DVec2;
 
 pub type Matrix = [[f64; MAX_COORDS]; MAX_COORDS];
 
-/// Mass matrix of the rotational coordinates (translation is M·I and decoupled).
+/// Mass matrix of the rotational coordinates (translation is M·I and decoupled). With the own
+/// (uncorrected) Jacobians, Σ_i m_i (own_i − J_G)[k]·(own_i − J_G)[l] = Σ_i m_i own_i[k]·own_i[l]
+/// − M J_G[k]·J_G[l], so each link only visits the pairs of coordinates that move it.
 pub fn mass_matrix(model: &Model, ws: &Workspace, m: &mut Matrix) {
-    let n = model.links.len();
     let nc = model.coords();
+    for row in m.iter_mut().take(nc) {
+        row[..nc].fill(0.0);
+    }
+    for (i, link) in model.links.iter().enumerate() {
+        let moving = &model.moving[i];
+        for (a, &k) in moving.iter().enumerate() {
+            let jk = ws.own[i][k];
+            for &l in &moving[..=a] {
+                m[k][l] += link.mass * jk.dot(ws.own[i][l]) + link.inertia;
+            }
+        }
+    }
     for k in 0..nc {
         for l in 0..=k {
-            let mut sum = 0.0;
-            for i in 0..n {
-                let link = &model.links[i];
-                sum += link.mass * ws.jac[i][k].dot(ws.jac[i][l]);
-                if ws.moves[i][k] && ws.moves[i][l] {
-                    sum += link.inertia;
-                }
+            if model.floating {
+                m[k][l] -= model.mass * ws.jac_com[k].dot(ws.jac_com[l]);
             }
-            m[k][l] = sum;
-            m[l][k] = sum;
+            m[l][k] = m[k][l];
         }
     }
 }
@@ -38,7 +45,6 @@ pub fn mass_matrix(model: &Model, ws: &Workspace, m: &mut Matrix) {
 /// It is set to zero rather than computed, so that angular momentum about the COM is conserved
 /// to the last bit in free flight.
 pub fn velocity_forces(model: &Model, ws: &Workspace, out: &mut [f64; MAX_COORDS]) {
-    let n = model.links.len();
     let nc = model.coords();
     let first = usize::from(model.floating);
     if model.floating {
@@ -50,16 +56,14 @@ pub fn velocity_forces(model: &Model, ws: &Workspace, out: &mut [f64; MAX_COORDS
         let pivot_vel = ws.point_velocity(link_k, ws.pivot[link_k]);
         let mut jdot_com = DVec2::ZERO;
         let mut sum = 0.0;
-        for i in 0..n {
-            if ws.moves[i][k] {
-                let jd = perp(ws.vel[i] - pivot_vel);
-                let m = model.links[i].mass;
-                sum += m * ws.vel[i].dot(jd);
-                jdot_com += m * jd;
-            }
+        for &i in &model.moved_by[k] {
+            let jd = perp(ws.vel[i] - pivot_vel);
+            let m = model.links[i].mass;
+            sum += m * ws.vel[i].dot(jd);
+            jdot_com += m * jd;
         }
         if model.floating {
-            // − Σ m_i v_i · J̇_G[k] = − M ċ · J̇_G[k]
+            // the COM correction: − Σ m_i v_i · J̇_G[k] = − ċ · Σ m_i J̇_i[k]
             sum -= ws.com_vel.dot(jdot_com);
         }
         out[k] = sum;

@@ -27,13 +27,11 @@ pub struct Workspace {
     pub pos: [DVec2; MAX_LINKS],
     /// joint point of each non-root link (the root's entry is its COM: the root angle's pivot)
     pub pivot: [DVec2; MAX_LINKS],
-    /// coordinate k moves link i
-    pub moves: [[bool; MAX_COORDS]; MAX_LINKS],
-    /// linear Jacobian of each link's COM, J[i][k] (COM-corrected when floating)
-    pub jac: [[DVec2; MAX_COORDS]; MAX_LINKS],
-    /// COM Jacobian before correction
+    /// own[i][k] = perp(c_i − pivot_k), filled for the coordinates k in model.moving[i] only
+    pub own: [[DVec2; MAX_COORDS]; MAX_LINKS],
+    /// COM Jacobian J_G[k] = Σ m_i own[i][k] / M; a floating body's link Jacobian is own − J_G
     pub jac_com: [DVec2; MAX_COORDS],
-    /// velocities (world frame): link COM linear, link angular, joint coordinate rates
+    /// velocities (world frame): link COM linear, link angular, coordinate rates
     pub vel: [DVec2; MAX_LINKS],
     pub omega: [f64; MAX_LINKS],
     pub qd: [f64; MAX_COORDS],
@@ -53,8 +51,7 @@ impl Workspace {
             rot: [DVec2::X; MAX_LINKS],
             pos: [DVec2::ZERO; MAX_LINKS],
             pivot: [DVec2::ZERO; MAX_LINKS],
-            moves: [[false; MAX_COORDS]; MAX_LINKS],
-            jac: [[DVec2::ZERO; MAX_COORDS]; MAX_LINKS],
+            own: [[DVec2::ZERO; MAX_COORDS]; MAX_LINKS],
             jac_com: [DVec2::ZERO; MAX_COORDS],
             vel: [DVec2::ZERO; MAX_LINKS],
             omega: [0.0; MAX_LINKS],
@@ -84,19 +81,29 @@ impl Workspace {
         self.vel[link] + self.omega[link] * perp(x - self.pos[link])
     }
 
-    /// linear Jacobian column k of a world point x on link i (COM-corrected when floating)
+    /// Linear Jacobian of a world point x on `link`, every rotational coordinate, into `out`
+    /// (COM-corrected when floating).
     #[inline]
-    #[must_use]
-    pub fn point_jacobian(&self, model: &Model, link: usize, x: DVec2, k: usize) -> DVec2 {
-        let own = if self.moves[link][k] { perp(x - self.pivot_of(model, k)) } else { DVec2::ZERO };
-        if model.floating { own - self.jac_com[k] } else { own }
+    pub fn point_jacobian(&self, model: &Model, link: usize, x: DVec2, out: &mut [DVec2; MAX_COORDS]) {
+        let nc = model.coords();
+        if model.floating {
+            for k in 0..nc {
+                out[k] = -self.jac_com[k];
+            }
+        } else {
+            out[..nc].fill(DVec2::ZERO);
+        }
+        for &k in &model.moving[link] {
+            out[k] += perp(x - self.pivot[link_of_coord(model, k)]);
+        }
     }
 
-    /// the point that coordinate k rotates about
+    /// the link Jacobian column J_i[k] (COM-corrected when floating)
     #[inline]
     #[must_use]
-    pub fn pivot_of(&self, model: &Model, k: usize) -> DVec2 {
-        self.pivot[link_of_coord(model, k)]
+    pub fn link_jacobian(&self, model: &Model, i: usize, k: usize) -> DVec2 {
+        let own = if model.moving[i].contains(&k) { self.own[i][k] } else { DVec2::ZERO };
+        if model.floating { own - self.jac_com[k] } else { own }
     }
 }
 
@@ -138,50 +145,37 @@ pub fn positions(model: &Model, s: &State, ws: &mut Workspace) {
     ws.pivot[0] = ws.pos[0];
 }
 
-/// Jacobians of every link COM for the rotational coordinates.
+/// Jacobians of every link COM for the rotational coordinates, sparse: only the coordinates that
+/// move a link touch it.
 pub fn jacobians(model: &Model, ws: &mut Workspace) {
-    let n = model.links.len();
-    let nc = model.coords();
-    for i in 0..n {
-        ws.moves[i] = [false; MAX_COORDS];
-        if let Some(p) = model.links[i].parent {
-            ws.moves[i] = ws.moves[p];
-        }
-        if model.floating {
-            ws.moves[i][i] = true;
-        } else if i > 0 {
-            ws.moves[i][i - 1] = true;
-        }
-    }
-    for k in 0..nc {
-        let pivot = ws.pivot_of(model, k);
+    for k in 0..model.coords() {
+        let pivot = ws.pivot[link_of_coord(model, k)];
         let mut jg = DVec2::ZERO;
-        for i in 0..n {
-            let col = if ws.moves[i][k] { perp(ws.pos[i] - pivot) } else { DVec2::ZERO };
-            ws.jac[i][k] = col;
+        for &i in &model.moved_by[k] {
+            let col = perp(ws.pos[i] - pivot);
+            ws.own[i][k] = col;
             jg += model.links[i].mass * col;
         }
         ws.jac_com[k] = jg / model.mass;
-        if model.floating {
-            for i in 0..n {
-                ws.jac[i][k] -= ws.jac_com[k];
-            }
-        }
     }
 }
 
-/// Link velocities from coordinate rates `ws.qd` and `ws.com_vel`.
+/// Link velocities from coordinate rates `ws.qd` and `ws.com_vel`:
+/// v_i = ċ + Σ_k (own_i[k] − J_G[k]) q̇_k = ċ − Σ_k J_G[k] q̇_k + Σ_{k moves i} own_i[k] q̇_k.
 pub fn velocities(model: &Model, ws: &mut Workspace) {
-    let n = model.links.len();
     let nc = model.coords();
-    for i in 0..n {
-        let mut v = if model.floating { ws.com_vel } else { DVec2::ZERO };
-        let mut w = 0.0;
+    let mut base = ws.com_vel;
+    if model.floating {
         for k in 0..nc {
-            v += ws.jac[i][k] * ws.qd[k];
-            if ws.moves[i][k] {
-                w += ws.qd[k];
-            }
+            base -= ws.jac_com[k] * ws.qd[k];
+        }
+    }
+    for i in 0..model.links.len() {
+        let mut v = base;
+        let mut w = 0.0;
+        for &k in &model.moving[i] {
+            v += ws.own[i][k] * ws.qd[k];
+            w += ws.qd[k];
         }
         ws.vel[i] = v;
         ws.omega[i] = w;

@@ -124,6 +124,10 @@ pub struct Model {
     pub mappings: Vec<Mapping>,
     /// total mass, kg
     pub mass: f64,
+    /// the rotational coordinates that move each link (its own and its ancestors'), ascending
+    pub moving: Vec<Vec<usize>>,
+    /// the links each rotational coordinate moves (itself and its descendants), ascending
+    pub moved_by: Vec<Vec<usize>>,
     /// 64-bit identity of the spec; snapshots of another character are refused by it
     pub identity: u64,
 }
@@ -442,6 +446,19 @@ impl Model {
             }).collect::<Result<Vec<_>, String>>().map_err(err)?).map_err(err)?);
         }
         let mass = links.iter().map(|l| l.mass).sum();
+        let floating = s.root.floating;
+        let coord_of_link = |i: usize| if floating { Some(i) } else { i.checked_sub(1) };
+        let mut moving: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+        for i in 0..links.len() {
+            if let Some(p) = links[i].parent {
+                moving[i] = moving[p].clone();
+            }
+            if let Some(k) = coord_of_link(i) {
+                moving[i].push(k);
+            }
+        }
+        let coords = joints.len() + usize::from(floating);
+        let moved_by: Vec<Vec<usize>> = (0..coords).map(|k| (0..links.len()).filter(|&i| moving[i].contains(&k)).collect()).collect();
         Ok(Model {
             name: s.name.clone(),
             spec: text.to_string(),
@@ -468,6 +485,8 @@ impl Model {
             },
             mappings,
             mass,
+            moving,
+            moved_by,
             identity: identity_of(text),
         })
     }

@@ -3,7 +3,7 @@
 //! Treated linearly implicitly (Tan, Liu & Turk's stable PD): with θ' = θ + dt·θ̇',
 //!   τ = ks (θd − θ − dt θ̇') − kd θ̇'  =  r − d θ̇',   r = ks (θd − θ),  d = kd + dt·ks.
 //! This stays stable for any gain on the lightest link at the chosen dt; the price is extra
-//! damping dt·ks (at the biped's hip, 400 N·m/rad × 1/240 s ≈ 1.7 N·m·s/rad).
+//! damping dt·ks (at the biped's hip, 300 N·m/rad × 1/180 s ≈ 1.7 N·m·s/rad).
 //! Torque limits are exact: a joint whose implicit torque comes out beyond its limit is re-solved
 //! with the limit as a constant torque (integrate.rs).
 //! Joint limits are stiff one-sided springs, implicit in the same way.

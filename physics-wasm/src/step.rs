@@ -39,8 +39,8 @@ pub fn gravity(model: &Model, s: &State, ws: &Workspace, f: &mut Forces) {
     let g = DVec2::new(s.gravity[0], s.gravity[1]);
     for k in 0..model.coords() {
         let mut sum = 0.0;
-        for (i, link) in model.links.iter().enumerate() {
-            sum += link.mass * ws.jac[i][k].dot(g);
+        for &i in &model.moved_by[k] {
+            sum += model.links[i].mass * ws.own[i][k].dot(g);
         }
         f.q[k] += sum;
     }

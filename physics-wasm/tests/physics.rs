@@ -141,3 +141,41 @@ fn characters_stand_ten_seconds_in_their_neutral_pose() {
         }
     }
 }
+
+/// Holds each (u, v, seconds) in turn; returns (highest base lift, net base rotation, failed, good).
+fn perform_luxo(script: &[(f64, f64, f64)]) -> (f64, f64, bool, bool) {
+    let mut sim = Sim::new("luxo").unwrap();
+    sim.step(steps_for(&sim, 0.5)).unwrap();
+    let rest = sim.link_poses()[1];
+    let (mut lift, mut turned, mut last) = (0.0f64, 0.0, sim.link_poses()[2]);
+    for &(u, v, t) in script {
+        sim.set_input(u, v).unwrap();
+        for _ in 0..steps_for(&sim, t) {
+            sim.step(1).unwrap();
+            let p = sim.link_poses();
+            lift = lift.max(p[1] - rest);
+            turned += libm::remainder(p[2] - last, std::f64::consts::TAU);
+            last = p[2];
+            if sim.failed() {
+                return (lift, turned, true, false);
+            }
+        }
+    }
+    (lift, turned, false, sim.good())
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn luxo_hops_and_backflips_with_the_right_timing() {
+    // a crouch, then a quick extension: off the ground and back on its base
+    let (lift, turned, failed, good) = perform_luxo(&[(0.5, 0.0, 0.6), (0.5, 1.0, 0.15), (0.5, 0.0, 0.5), (0.5, 0.5, 1.0)]);
+    assert!(lift > 0.05 && !failed && good && turned.abs() < 0.3, "hop: lift {lift:.3} m, turned {turned:.2} rad, failed {failed}, good {good}");
+    // crouch leaning forward, extend leaning back for 0.1 s, tuck: one turn backwards, landed on the base
+    let (lift, turned, failed, good) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.1), (0.75, 0.0, 0.9), (0.5, 0.5, 0.8)]);
+    assert!(!failed && good, "backflip: failed {failed}, landed on its base {good}");
+    assert!((turned - std::f64::consts::TAU).abs() < 0.5, "backflip turned {:.0}°, not one turn", turned.to_degrees());
+    assert!(lift > 0.2, "backflip rose only {lift:.3} m");
+    // the timing matters: extending for too long in the same pattern does not land
+    let (_, turned_late, failed_late, good_late) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.3), (0.75, 0.0, 0.7), (0.5, 0.5, 0.8)]);
+    assert!(failed_late || !good_late || (turned_late - std::f64::consts::TAU).abs() > 0.5, "a late tuck should not land the same flip");
+}

@@ -6,7 +6,7 @@ use physics_wasm::sim::Sim;
 /// A link hanging from a fixed pivot (the root link, which never moves).
 pub fn pendulum(ks: f64, kd: f64, gravity: f64) -> Sim {
     Sim::from_json(&format!(r#"{{
-      "name": "pendulum", "dt": 0.004166666666666667, "gravity": [0, {gravity}],
+      "name": "pendulum", "dt": 0.005555555555555556, "gravity": [0, {gravity}],
       "root": {{ "link": "pivot", "position": [0, 2], "angleDeg": 0, "floating": false }},
       "links": [ {{ "name": "pivot", "mass": 1, "inertia": 0.01 }},
                  {{ "name": "bob", "mass": 2, "inertia": 0.02 }} ],
@@ -25,7 +25,7 @@ pub const PENDULUM_I: f64 = 0.02 + 2.0 * 0.25;
 /// A flat free block resting on two corner contacts.
 pub fn block(mu: f64) -> Sim {
     Sim::from_json(&format!(r#"{{
-      "name": "block", "dt": 0.004166666666666667, "gravity": [0, -9.81],
+      "name": "block", "dt": 0.005555555555555556, "gravity": [0, -9.81],
       "root": {{ "link": "block", "position": [0, 0.02], "angleDeg": 0, "floating": true }},
       "links": [ {{ "name": "block", "mass": 2, "inertia": 0.0168 }} ],
       "joints": [],

@@ -1,0 +1,160 @@
+// Messages between the pool (main thread) and a rollout worker, shared by both sides. Every message
+// is {id, type, ...}; a reply carries the id of the request it answers. Bytes travel as transfers.
+// Both sides validate what they receive: a worker answers anything it cannot read with an error,
+// and the pool treats an unreadable reply as a broken worker.
+
+export const MessageType = {
+  Init: 'init',
+  Rollout: 'rollout',
+  Ready: 'ready',
+  Results: 'results',
+  Error: 'error',
+} as const;
+
+// ---- main → worker ----
+
+/** Instantiate the physics. A compiled WebAssembly.Module is structured-cloneable; tests may send bytes. */
+export interface InitRequest {
+  id: number;
+  type: typeof MessageType.Init;
+  module: WebAssembly.Module | ArrayBuffer | Uint8Array;
+}
+
+export interface WireSample {
+  /** the sample's index in its job */
+  index: number;
+  u: number;
+  v: number;
+}
+
+/** Restore `snapshot`, then roll out each sample in turn from it. */
+export interface RolloutRequest {
+  id: number;
+  type: typeof MessageType.Rollout;
+  generation: number;
+  character: string;
+  snapshot: Uint8Array;
+  seconds: number;
+  strobeEvery: number;
+  samples: WireSample[];
+}
+
+export type Request = InitRequest | RolloutRequest;
+
+// ---- worker → main ----
+
+export interface ReadyReply {
+  id: number;
+  type: typeof MessageType.Ready;
+}
+
+export type WireResult =
+  | {
+      index: number;
+      /** `Sim.rollout` output, as is */
+      raw: Float64Array;
+      hash: string;
+      /** simulated s per step */
+      dt: number;
+      /** wall ms of restore + rollout */
+      ms: number;
+    }
+  | { index: number; error: string };
+
+export interface ResultsReply {
+  id: number;
+  type: typeof MessageType.Results;
+  generation: number;
+  results: WireResult[];
+}
+
+/** `fatal`: the worker's wasm instance can no longer be trusted (a trap); replace the worker. */
+export interface ErrorReply {
+  id: number;
+  type: typeof MessageType.Error;
+  message: string;
+  fatal: boolean;
+}
+
+export type Reply = ReadyReply | ResultsReply | ErrorReply;
+
+/** The buffers a message can hand over instead of copying. */
+export function transfersOf(msg: Request | Reply): Transferable[] {
+  switch (msg.type) {
+    case MessageType.Rollout:
+      return [msg.snapshot.buffer as ArrayBuffer];
+    case MessageType.Results:
+      return msg.results.flatMap((r) => ('raw' in r ? [r.raw.buffer as ArrayBuffer] : []));
+    default:
+      return [];
+  }
+}
+
+// ---- validation: what arrives is unknown until checked ----
+
+type Obj = Record<string, unknown>;
+const isObj = (x: unknown): x is Obj => typeof x === 'object' && x !== null;
+const isId = (x: unknown): x is number => typeof x === 'number' && Number.isSafeInteger(x);
+const isNum = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
+
+/** The request's id if it has a usable one, so even an unreadable request gets an answer. */
+export function idOf(msg: unknown): number {
+  return isObj(msg) && isId(msg.id) ? msg.id : -1;
+}
+
+/** The request, or why it is not one. */
+export function parseRequest(msg: unknown): Request | string {
+  if (!isObj(msg)) return `a request must be an object, got ${describe(msg)}`;
+  if (!isId(msg.id)) return `a request needs an integer id, got ${describe(msg.id)}`;
+  switch (msg.type) {
+    case MessageType.Init: {
+      const m = msg.module;
+      if (m instanceof WebAssembly.Module || m instanceof ArrayBuffer || m instanceof Uint8Array) return msg as unknown as InitRequest;
+      return `init: module must be a WebAssembly.Module or the .wasm bytes, got ${describe(m)}`;
+    }
+    case MessageType.Rollout: {
+      if (!isId(msg.generation)) return `rollout: generation must be an integer, got ${describe(msg.generation)}`;
+      if (typeof msg.character !== 'string') return `rollout: character must be a string, got ${describe(msg.character)}`;
+      if (!(msg.snapshot instanceof Uint8Array)) return `rollout: snapshot must be a Uint8Array, got ${describe(msg.snapshot)}`;
+      if (!isNum(msg.seconds)) return `rollout: seconds must be a finite number, got ${describe(msg.seconds)}`;
+      if (!isId(msg.strobeEvery) || msg.strobeEvery < 0) return `rollout: strobeEvery must be an integer ≥ 0, got ${describe(msg.strobeEvery)}`;
+      const samples = msg.samples;
+      if (!Array.isArray(samples) || !samples.every((s) => isObj(s) && isId(s.index) && isNum(s.u) && isNum(s.v))) {
+        return 'rollout: samples must be an array of {index, u, v} with finite numbers';
+      }
+      return msg as unknown as RolloutRequest;
+    }
+    default:
+      return `unknown message type ${describe(msg.type)}; expected '${MessageType.Init}' or '${MessageType.Rollout}'`;
+  }
+}
+
+/** The reply, or null when it is not one (the pool then replaces the worker). */
+export function parseReply(msg: unknown): Reply | null {
+  if (!isObj(msg) || !isId(msg.id)) return null;
+  switch (msg.type) {
+    case MessageType.Ready:
+      return msg as unknown as ReadyReply;
+    case MessageType.Error:
+      return typeof msg.message === 'string' && typeof msg.fatal === 'boolean' ? (msg as unknown as ErrorReply) : null;
+    case MessageType.Results: {
+      if (!isId(msg.generation) || !Array.isArray(msg.results)) return null;
+      const ok = msg.results.every(
+        (r) =>
+          isObj(r) &&
+          isId(r.index) &&
+          (typeof r.error === 'string' || (r.raw instanceof Float64Array && typeof r.hash === 'string' && isNum(r.dt) && isNum(r.ms))),
+      );
+      return ok ? (msg as unknown as ResultsReply) : null;
+    }
+    default:
+      return null;
+  }
+}
+
+function describe(x: unknown): string {
+  if (x === null || x === undefined) return String(x);
+  if (typeof x === 'string') return `'${x.length > 40 ? `${x.slice(0, 40)}…` : x}'`;
+  if (typeof x === 'object') return (x as object).constructor?.name ?? 'object';
+  return `${typeof x} ${String(x)}`;
+}

@@ -1,0 +1,106 @@
+// The rollout worker's whole behaviour, as a plain function of (message, context), so Node tests
+// run exactly what the worker runs. rollout.worker.ts only adapts it to self.onmessage.
+import { Sim, initPhysics } from '../physics';
+import { MessageType, idOf, parseRequest, transfersOf, type Reply, type RolloutRequest, type WireResult } from './protocol';
+
+/** The part of `Sim` a rollout needs. */
+export interface RolloutSim {
+  restore(bytes: Uint8Array): void;
+  rollout(u: number, v: number, seconds: number, strobeEvery: number): Float64Array;
+  stateHash(): string;
+  readonly dt: number;
+  free(): void;
+}
+
+export interface Physics {
+  init(source: WebAssembly.Module | BufferSource): Promise<void>;
+  createSim(character: string): RolloutSim;
+}
+
+export const wasmPhysics: Physics = { init: initPhysics, createSim: (character) => new Sim(character) };
+
+export interface RolloutContext {
+  readonly physics: Physics;
+  /** memoised: the first init instantiates, later ones wait for it */
+  ready: Promise<void> | null;
+  /** one Sim per character, reused: restore costs about a microsecond, construction much more */
+  readonly sims: Map<string, RolloutSim>;
+  /** set after a wasm trap; the instance may be corrupt, so every later request fails fatally */
+  broken: string | null;
+}
+
+export function createContext(physics: Physics = wasmPhysics): RolloutContext {
+  return { physics, ready: null, sims: new Map(), broken: null };
+}
+
+export interface Outgoing {
+  reply: Reply;
+  transfer: Transferable[];
+}
+
+/** Answers one message. Never throws: every failure becomes an error reply. */
+export async function handleRequest(msg: unknown, ctx: RolloutContext): Promise<Outgoing> {
+  const id = idOf(msg);
+  try {
+    if (ctx.broken) return error(id, `worker unusable after an earlier wasm trap: ${ctx.broken}`, true);
+    const req = parseRequest(msg);
+    if (typeof req === 'string') return error(id, req, false);
+    if (req.type === MessageType.Init) {
+      ctx.ready ??= ctx.physics.init(req.module);
+      try {
+        await ctx.ready;
+      } catch (e) {
+        return error(id, `init: ${messageOf(e)}`, true);
+      }
+      return out({ id, type: MessageType.Ready });
+    }
+    if (!ctx.ready) return error(id, 'rollout before init', true);
+    try {
+      await ctx.ready;
+    } catch (e) {
+      return error(id, `init had failed: ${messageOf(e)}`, true);
+    }
+    return out(rollouts(req, ctx));
+  } catch (e) {
+    if (e instanceof WebAssembly.RuntimeError) {
+      ctx.broken = messageOf(e);
+      return error(id, `wasm trap: ${ctx.broken}`, true);
+    }
+    return error(id, messageOf(e), false);
+  }
+}
+
+function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
+  let sim = ctx.sims.get(req.character);
+  if (!sim) {
+    sim = ctx.physics.createSim(req.character);
+    ctx.sims.set(req.character, sim);
+  }
+  const results: WireResult[] = [];
+  for (const s of req.samples) {
+    const t0 = performance.now();
+    // a rejected snapshot is the request's fault, not one sample's: it throws out of the batch
+    sim.restore(req.snapshot);
+    try {
+      const raw = sim.rollout(s.u, s.v, req.seconds, req.strobeEvery);
+      results.push({ index: s.index, raw, hash: sim.stateHash(), dt: sim.dt, ms: performance.now() - t0 });
+    } catch (e) {
+      if (e instanceof WebAssembly.RuntimeError) throw e;
+      // a blow-up in one rollout says nothing about the others
+      results.push({ index: s.index, error: messageOf(e) });
+    }
+  }
+  return { id: req.id, type: MessageType.Results, generation: req.generation, results };
+}
+
+function out(reply: Reply): Outgoing {
+  return { reply, transfer: transfersOf(reply) };
+}
+
+function error(id: number, message: string, fatal: boolean): Outgoing {
+  return out({ id, type: MessageType.Error, message, fatal });
+}
+
+function messageOf(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}

@@ -26,14 +26,14 @@ fn js(e: String) -> JsError {
 }
 
 #[wasm_bindgen]
-pub struct Sim(sim::Sim);
+pub struct Sim(sim::Sim, Vec<u8>);
 
 #[wasm_bindgen]
 impl Sim {
     /// "luxo" | "biped" | …; an unknown name throws an Error naming the choices.
     #[wasm_bindgen(constructor)]
     pub fn new(character: &str) -> Result<Sim, JsError> {
-        sim::Sim::new(character).map(Sim).map_err(js)
+        sim::Sim::new(character).map(|s| Sim(s, Vec::with_capacity(1024))).map_err(js)
     }
 
     pub fn characters() -> Vec<String> {
@@ -119,8 +119,16 @@ impl Sim {
         self.0.snapshot()
     }
 
-    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), JsError> {
-        self.0.restore(bytes).map_err(js)
+    /// Malformed, of another character or version: throws, and the state is unchanged.
+    /// The bytes are copied into a buffer the Sim keeps, so a restore allocates nothing.
+    pub fn restore(&mut self, bytes: &js_sys::Uint8Array) -> Result<(), JsError> {
+        let n = bytes.length() as usize;
+        if n > snapshot::MAX_BYTES {
+            return Err(js(format!("restore: a snapshot of {n} bytes is larger than any character's ({} at most)", snapshot::MAX_BYTES)));
+        }
+        self.1.resize(n, 0);
+        bytes.copy_to(&mut self.1[..n]);
+        self.0.restore(&self.1).map_err(js)
     }
 
     /// 16 hex digits: 64-bit hash of the snapshot bytes

@@ -126,8 +126,7 @@ impl Sim {
     }
 
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.state = snapshot::read(&self.model, bytes).map_err(|e| format!("restore: {e}"))?;
-        Ok(())
+        snapshot::read_into(&self.model, bytes, &mut self.state).map_err(|e| format!("restore: {e}"))
     }
 
     pub fn state_hash(&mut self) -> u64 {

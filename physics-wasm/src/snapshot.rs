@@ -10,17 +10,36 @@
 //!   .. checksum u64 = hash64 of everything before it
 
 use crate::hash::hash64;
-use crate::model::Model;
+use crate::model::{Model, MAX_CONTACTS, MAX_COORDS};
 use crate::state::State;
 
 pub const MAGIC: [u8; 4] = *b"GLMS";
 pub const VERSION: u16 = 1;
 const HEADER: usize = 24;
+/// larger than any character's snapshot: the boundary refuses bigger inputs before copying them
+pub const MAX_BYTES: usize = 4096;
 /// positions, momenta, angles larger than this are not physical here; the step refuses them too
 pub const BOUND: f64 = 1.0e6;
 /// the range of the performer's PD gain scale
 pub const GAIN_SCALE_MIN: f64 = 0.1;
 pub const GAIN_SCALE_MAX: f64 = 4.0;
+
+/// the largest payload of any character the model limits allow, in f64 words
+const MAX_PAYLOAD: usize = 1 + 2 + 2 + 2 + 2 * MAX_COORDS + MAX_COORDS + 2 * MAX_CONTACTS + 2 + 3;
+
+/// the name of f64 payload word w (after the step count), for error messages
+fn field_name(model: &Model, w: usize) -> String {
+    let (nc, dof, nct) = (model.coords(), model.dof(), model.contacts.len());
+    let spans = [("gravity", 2), ("com", 2), ("com momentum", 2), ("q", nc), ("p", nc), ("target", dof), ("contact flag", nct), ("anchor", nct), ("input", 2), ("mapping", 1), ("mirror", 1), ("gain scale", 1)];
+    let mut start = 0;
+    for (name, len) in spans {
+        if w < start + len {
+            return if len == 1 { name.to_string() } else { format!("{name}[{}]", w - start) };
+        }
+        start += len;
+    }
+    format!("#{w}")
+}
 
 pub fn payload_words(model: &Model) -> usize {
     1 + 2 + 2 + 2 + 2 * model.coords() + model.dof() + 2 * model.contacts.len() + 2 + 1 + 1 + 1
@@ -55,6 +74,13 @@ pub fn write(model: &Model, s: &State, out: &mut Vec<u8>) {
 
 /// Decodes a snapshot of `model`, checking everything before anything is kept.
 pub fn read(model: &Model, bytes: &[u8]) -> Result<State, String> {
+    let mut s = State::zeroed(model);
+    read_into(model, bytes, &mut s)?;
+    Ok(s)
+}
+
+/// Like `read`, into an existing state, which is written only once every check has passed.
+pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), String> {
     let expected = size(model);
     if bytes.len() < HEADER + 8 {
         return Err(format!("snapshot is {} bytes, too short for a header (character '{}' needs {expected})", bytes.len(), model.name));
@@ -84,54 +110,57 @@ pub fn read(model: &Model, bytes: &[u8]) -> Result<State, String> {
     {
         return Err("snapshot layout does not match the character".into());
     }
-    let mut s = State::zeroed(model);
-    s.step = word(HEADER);
-    let mut at = HEADER + 8;
-    let mut next = |what: &str| -> Result<f64, String> {
-        let x = f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap_or([0; 8]));
-        at += 8;
-        if !x.is_finite() || x.abs() > BOUND {
-            return Err(format!("snapshot field {what} is {x}, not a finite value in range"));
-        }
-        Ok(x)
-    };
-    for a in 0..2 { s.gravity[a] = next("gravity")?; }
-    for a in 0..2 { s.com[a] = next("com")?; }
-    for a in 0..2 { s.com_momentum[a] = next("com momentum")?; }
-    for k in 0..nc { s.q[k] = next("q")?; }
-    for k in 0..nc { s.p[k] = next("p")?; }
-    for j in 0..dof { s.targets[j] = next("target")?; }
-    for c in 0..nct { s.contact_active[c] = next("contact flag")?; }
-    for c in 0..nct { s.anchors[c] = next("anchor")?; }
-    for a in 0..2 { s.input[a] = next("input")?; }
-    let mapping = next("mapping")?;
-    let mirror = next("mirror")?;
-    s.gain_scale = next("gain scale")?;
-    if !(GAIN_SCALE_MIN..=GAIN_SCALE_MAX).contains(&s.gain_scale) {
-        return Err(format!("snapshot gain scale {} lies outside [{GAIN_SCALE_MIN}, {GAIN_SCALE_MAX}]", s.gain_scale));
+    let step = word(HEADER);
+    if step > (1u64 << 40) {
+        return Err(format!("snapshot step count {step} is out of range"));
     }
+    // every f64 field in one pass; fields are named only when one is bad
+    let count = payload_words(model) - 1;
+    let mut v = [0.0f64; MAX_PAYLOAD];
+    for (w, chunk) in bytes[HEADER + 8..HEADER + 8 + 8 * count].chunks_exact(8).enumerate() {
+        let x = f64::from_le_bytes([chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7]]);
+        if !(x.abs() <= BOUND) {
+            return Err(format!("snapshot field {} is {x}, not a finite value in range", field_name(model, w)));
+        }
+        v[w] = x;
+    }
+    let (q, p, t) = (6, 6 + nc, 6 + 2 * nc);
+    let (flags, anchors) = (t + dof, t + dof + nct);
+    let input = anchors + nct;
+    let (mapping, mirror, gain) = (v[input + 2], v[input + 3], v[input + 4]);
     for c in 0..nct {
-        let flag = s.contact_active[c];
+        let flag = v[flags + c];
         if flag != 0.0 && flag != 1.0 {
             return Err(format!("snapshot contact flag {c} is {flag}, not 0 or 1"));
         }
-        if flag == 0.0 && s.anchors[c] != 0.0 {
+        if flag == 0.0 && v[anchors + c] != 0.0 {
             return Err(format!("snapshot anchor {c} is set on a point off the ground"));
         }
     }
-    if !(0.0..=1.0).contains(&s.input[0]) || !(0.0..=1.0).contains(&s.input[1]) {
+    if !(0.0..=1.0).contains(&v[input]) || !(0.0..=1.0).contains(&v[input + 1]) {
         return Err("snapshot input lies outside [0, 1]²".into());
     }
     if mapping.fract() != 0.0 || mapping < 0.0 || mapping as usize >= model.mappings.len() {
         return Err(format!("snapshot mapping {mapping} is not one of the character's {}", model.mappings.len()));
     }
-    s.mapping = mapping as u32;
     if mirror != 0.0 && mirror != 1.0 {
         return Err(format!("snapshot mirror flag is {mirror}, not 0 or 1"));
     }
-    s.mirror = mirror == 1.0;
-    if s.step > (1u64 << 40) {
-        return Err(format!("snapshot step count {} is out of range", s.step));
+    if !(GAIN_SCALE_MIN..=GAIN_SCALE_MAX).contains(&gain) {
+        return Err(format!("snapshot gain scale {gain} lies outside [{GAIN_SCALE_MIN}, {GAIN_SCALE_MAX}]"));
     }
-    Ok(s)
+    out.step = step;
+    out.gravity.copy_from_slice(&v[0..2]);
+    out.com.copy_from_slice(&v[2..4]);
+    out.com_momentum.copy_from_slice(&v[4..6]);
+    out.q[..nc].copy_from_slice(&v[q..q + nc]);
+    out.p[..nc].copy_from_slice(&v[p..p + nc]);
+    out.targets[..dof].copy_from_slice(&v[t..t + dof]);
+    out.contact_active[..nct].copy_from_slice(&v[flags..flags + nct]);
+    out.anchors[..nct].copy_from_slice(&v[anchors..anchors + nct]);
+    out.input.copy_from_slice(&v[input..input + 2]);
+    out.mapping = mapping as u32;
+    out.mirror = mirror == 1.0;
+    out.gain_scale = gain;
+    Ok(())
 }

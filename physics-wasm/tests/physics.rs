@@ -170,8 +170,8 @@ fn luxo_hops_and_backflips_with_the_right_timing() {
     // a crouch, then a quick extension: off the ground and back on its base
     let (lift, turned, failed, good) = perform_luxo(&[(0.5, 0.0, 0.6), (0.5, 1.0, 0.15), (0.5, 0.0, 0.5), (0.5, 0.5, 1.0)]);
     assert!(lift > 0.05 && !failed && good && turned.abs() < 0.3, "hop: lift {lift:.3} m, turned {turned:.2} rad, failed {failed}, good {good}");
-    // crouch leaning forward, extend leaning back for 0.1 s, tuck: one turn backwards, landed on the base
-    let (lift, turned, failed, good) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.1), (0.75, 0.0, 0.9), (0.5, 0.5, 0.8)]);
+    // crouch leaning forward, extend leaning back for 0.14 s, tuck: one turn backwards, landed on the base
+    let (lift, turned, failed, good) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.14), (0.5, 0.0, 0.9), (0.5, 0.5, 0.8)]);
     assert!(!failed && good, "backflip: failed {failed}, landed on its base {good}");
     assert!((turned - std::f64::consts::TAU).abs() < 0.5, "backflip turned {:.0}°, not one turn", turned.to_degrees());
     assert!(lift > 0.2, "backflip rose only {lift:.3} m");

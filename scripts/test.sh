@@ -20,7 +20,7 @@ step "vitest"
 npx vitest run
 
 if [ -d tests/e2e ] && ls tests/e2e/*.e2e.ts >/dev/null 2>&1; then
+  # its global setup builds dist/ and serves it with `vite preview` under the production CSP
   step "browser tests (headless Chromium against the production build)"
-  npx vite build --logLevel warn
-  node tests/e2e/run.mjs
+  npx vitest run -c tests/e2e/vitest.e2e.config.ts
 fi

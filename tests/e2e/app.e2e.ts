@@ -1,0 +1,256 @@
+// The main screen in headless Chromium, against the production build: what a performer sees and
+// what every control does, read back through window.glimpse and the canvas pixels.
+import { afterAll, afterEach, beforeAll, describe, expect, test } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { inputReaches, launch, moveToInput, open, screenshotPath, sleep, type App, type OpenOptions } from './browser';
+
+let browser: Browser;
+let app: App | null = null;
+
+beforeAll(async () => {
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+afterEach(async () => {
+  const a = app;
+  app = null;
+  if (a) {
+    await a.close();
+    // every test also insists the page logged no error and loaded every resource
+    expect(a.problems).toEqual([]);
+  }
+});
+
+async function start(opts?: OpenOptions): Promise<App> {
+  app = await open(browser, opts);
+  return app;
+}
+
+/** Canvas facts read from its pixels. */
+function inspectCanvas(a: App) {
+  return a.page.evaluate(() => {
+    const c = document.getElementById('stage') as HTMLCanvasElement;
+    const px = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const w = c.width, h = c.height;
+    // the backdrop only varies vertically, so a row's left-edge pixel is that row's background:
+    // count pixels in the middle third that differ from it (the character, its wireframe)
+    let drawn = 0;
+    let light = 0;
+    for (let y = 0; y < h; y++) {
+      const r0 = px[y * w * 4], g0 = px[y * w * 4 + 1], b0 = px[y * w * 4 + 2];
+      for (let x = Math.floor(w / 3); x < Math.floor((2 * w) / 3); x++) {
+        const i = (y * w + x) * 4;
+        if (Math.abs(px[i] - r0) + Math.abs(px[i + 1] - g0) + Math.abs(px[i + 2] - b0) > 60) drawn++;
+        if (px[i] > 200 && px[i + 1] > 200 && px[i + 2] > 190) light++;
+      }
+    }
+    return { width: w, height: h, cssWidth: c.clientWidth, cssHeight: c.clientHeight, drawn, light };
+  });
+}
+
+const maxDiff = (a: number[], b: number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i])));
+
+describe('the main screen', () => {
+  test('loads without console errors and starts running Luxo at tempo 1/3', async () => {
+    const a = await start();
+    const s = await a.state();
+    expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', mirror: false, paused: false, error: null });
+    expect(s.tempo).toBeCloseTo(1 / 3, 9);
+    expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
+    // served without COOP/COEP headers: no SharedArrayBuffer, and none needed
+    expect(await a.page.evaluate(() => crossOriginIsolated)).toBe(false);
+    const t0 = s.time;
+    await sleep(600);
+    // about 0.6 s × 1/3 of simulated time; generous bounds for a busy machine
+    const dt = (await a.state()).time - t0;
+    expect(dt).toBeGreaterThan(0.05);
+    expect(dt).toBeLessThan(0.25);
+    expect(await a.page.textContent('#hud')).toContain('tempo 1/3×');
+  });
+
+  test('the canvas fills the window at device resolution and shows the lamp', async () => {
+    const a = await start({ width: 1000, height: 640, deviceScaleFactor: 2 });
+    await sleep(200);
+    const c = await inspectCanvas(a);
+    expect([c.cssWidth, c.cssHeight]).toEqual([1000, 640]);
+    expect([c.width, c.height]).toEqual([2000, 1280]);
+    // the lamp covers well over 20,000 device pixels at this size; an empty backdrop covers none
+    expect(c.drawn).toBeGreaterThan(20_000);
+    expect(c.light).toBeGreaterThan(10_000);
+    await a.page.setViewportSize({ width: 700, height: 500 });
+    await sleep(200);
+    const d = await inspectCanvas(a);
+    expect([d.width, d.height]).toEqual([1400, 1000]);
+  });
+
+  test('the pointer over the play area sets (u, v), and the joints follow over time', async () => {
+    const a = await start();
+    const before = await a.state();
+    await moveToInput(a, 0.1, 0.9, 5);
+    await inputReaches(a, 0.1, 0.9);
+    await sleep(800);
+    const later = await a.state();
+    expect(maxDiff(later.jointAngles, before.jointAngles)).toBeGreaterThan(0.2);
+
+    await moveToInput(a, 0.85, 0.15, 5);
+    await inputReaches(a, 0.85, 0.15);
+    await sleep(800);
+    expect(maxDiff((await a.state()).jointAngles, later.jointAngles)).toBeGreaterThan(0.2);
+
+    // outside the square the input holds at its edge
+    await a.page.mouse.move(3, 3);
+    await inputReaches(a, 0, 1);
+    expect((await a.state()).input).toEqual({ u: 0, v: 1 });
+  });
+
+  test('touch works like the mouse (Pointer Events)', async () => {
+    const context = await browser.newContext({ viewport: { width: 900, height: 700 }, hasTouch: true, isMobile: true });
+    const a = await start({ context });
+    try {
+      const sq = (await a.state()).inputSquare;
+      await a.page.touchscreen.tap(sq.x + 0.25 * sq.size, sq.y + 0.7 * sq.size);
+      await inputReaches(a, 0.25, 0.3);
+    } finally {
+      app = null;
+      await a.close();
+      await context.close();
+      expect(a.problems).toEqual([]);
+    }
+  });
+
+  test('Space pauses (time stops), . steps one frame, Space resumes', async () => {
+    const a = await start();
+    await sleep(200);
+    await a.page.keyboard.press('Space');
+    const paused = await a.state();
+    expect(paused.paused).toBe(true);
+    expect(await a.page.isVisible('#banner')).toBe(true);
+    expect(await a.page.textContent('#banner')).toContain('Paused');
+    await sleep(400);
+    expect((await a.state()).time).toBe(paused.time);
+
+    await a.page.keyboard.press('.');
+    const stepped = await a.state();
+    expect(stepped.paused).toBe(true);
+    expect(stepped.time - paused.time).toBeCloseTo(1 / 60, 3);
+
+    await a.page.keyboard.press('Space');
+    await sleep(400);
+    const resumed = await a.state();
+    expect(resumed.paused).toBe(false);
+    expect(resumed.time).toBeGreaterThan(stepped.time + 0.03);
+    expect(await a.page.isVisible('#banner')).toBe(false);
+  });
+
+  test('Tab mirrors the legs and never moves focus', async () => {
+    const a = await start();
+    await a.page.keyboard.press('c');
+    const focus = () => a.page.evaluate(() => document.activeElement?.tagName);
+    expect(await focus()).toBe('BODY');
+    await a.page.keyboard.press('Tab');
+    expect((await a.state()).mirror).toBe(true);
+    expect(await focus()).toBe('BODY');
+    expect(await a.page.textContent('#hud')).toContain('mirrored');
+    await a.page.keyboard.press('Tab');
+    expect((await a.state()).mirror).toBe(false);
+    expect(await focus()).toBe('BODY');
+    // the panel's checkbox does the same, and leaves Tab the mirror switch
+    await a.page.getByLabel('mirror legs (Tab)').click({ timeout: 5000 });
+    expect((await a.state()).mirror).toBe(true);
+    await a.page.keyboard.press('Tab');
+    expect((await a.state()).mirror).toBe(false);
+    expect(await focus()).toBe('BODY');
+  });
+
+  test('C switches character, 1–9 switch mapping', async () => {
+    const a = await start();
+    await a.page.keyboard.press('c');
+    let s = await a.state();
+    expect(s.character).toBe('biped');
+    expect(s.mapping).toBe('squat');
+    expect(s.jointAngles).toHaveLength(6);
+    expect(await a.page.textContent('#hud')).toContain('biped · squat');
+    await a.page.keyboard.press('2');
+    expect((await a.state()).mapping).toBe('cossack');
+    await a.page.keyboard.press('9'); // no ninth mapping: nothing happens
+    expect((await a.state()).mapping).toBe('cossack');
+    await a.page.keyboard.press('1');
+    expect((await a.state()).mapping).toBe('squat');
+    await a.page.keyboard.press('c');
+    s = await a.state();
+    expect(s.character).toBe('luxo');
+  });
+
+  test('? shows the help, ? or Esc hides it', async () => {
+    const a = await start();
+    expect(await a.page.isVisible('#help')).toBe(false);
+    await a.page.keyboard.press('?');
+    expect(await a.page.isVisible('#help')).toBe(true);
+    expect((await a.state()).help).toBe(true);
+    const text = await a.page.textContent('#help');
+    for (const k of ['Space', 'Tab', 'mirror', 'tempo', 'reset']) expect(text).toContain(k);
+    await a.page.screenshot({ path: screenshotPath('glimpse-help.png') });
+    await a.page.keyboard.press('Escape');
+    expect(await a.page.isVisible('#help')).toBe(false);
+    await a.page.keyboard.press('?');
+    await a.page.keyboard.press('?');
+    expect(await a.page.isVisible('#help')).toBe(false);
+  });
+
+  test('[ and ] change the tempo within 1/8 … 1, shown in the HUD; R resets', async () => {
+    const a = await start();
+    await a.page.keyboard.press(']');
+    expect((await a.state()).tempo).toBeCloseTo(1 / 2, 9);
+    await sleep(50);
+    expect(await a.page.textContent('#hud')).toContain('tempo 1/2×');
+    for (let k = 0; k < 10; k++) await a.page.keyboard.press('[');
+    expect((await a.state()).tempo).toBeCloseTo(1 / 8, 9);
+    for (let k = 0; k < 10; k++) await a.page.keyboard.press(']');
+    expect((await a.state()).tempo).toBe(1);
+
+    await sleep(500);
+    const before = await a.state();
+    expect(before.time).toBeGreaterThan(0.3);
+    await a.page.keyboard.press('r');
+    const after = await a.state();
+    expect(after.time).toBeLessThan(0.1);
+    expect(after.tempo).toBe(1); // reset keeps settings
+  });
+
+  test('settings persist across a reload', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 700 } });
+    const first = await open(browser, { context });
+    await first.page.keyboard.press('c');
+    await first.page.keyboard.press('2');
+    await first.page.keyboard.press('[');
+    await first.close();
+    const second = await open(browser, { context });
+    const s = await second.state();
+    await second.close();
+    await context.close();
+    expect(first.problems).toEqual([]);
+    expect(second.problems).toEqual([]);
+    expect(s.character).toBe('biped');
+    expect(s.mapping).toBe('cossack');
+    expect(s.tempo).toBeCloseTo(1 / 4, 9);
+  });
+
+  test('screenshots: the lamp and the figure with their desired-pose wireframes', async () => {
+    const a = await start();
+    // settle, then ask for another pose: caught on its way there, wireframe and body differ
+    await moveToInput(a, 0.55, 0.65, 8);
+    await sleep(1200);
+    await moveToInput(a, 0.3, 0.3, 4);
+    await sleep(200);
+    await a.page.screenshot({ path: screenshotPath('glimpse-luxo.png') });
+    await a.page.keyboard.press('c');
+    await sleep(300);
+    await moveToInput(a, 0.6, 0.35, 4);
+    await sleep(450);
+    await a.page.screenshot({ path: screenshotPath('glimpse-biped.png') });
+    const c = await inspectCanvas(a);
+    expect(c.drawn).toBeGreaterThan(5_000);
+  });
+});

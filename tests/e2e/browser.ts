@@ -1,0 +1,93 @@
+// Opening the app in Debian's Chromium, with every console error, page error and failed request
+// collected so each test can insist there were none.
+import { mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import { inject } from 'vitest';
+import type { GlimpseState } from '../../web/ui/automation';
+
+export const RESULTS_DIR = fileURLToPath(new URL('../../test-results/', import.meta.url));
+
+export function launch(): Promise<Browser> {
+  return chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+  });
+}
+
+export interface App {
+  context: BrowserContext;
+  page: Page;
+  /** console errors, uncaught exceptions, failed or 4xx/5xx requests, in order */
+  problems: string[];
+  state(): Promise<GlimpseState>;
+  close(): Promise<void>;
+}
+
+export interface OpenOptions {
+  width?: number;
+  height?: number;
+  deviceScaleFactor?: number;
+  /** reuse a context (e.g. to test persistence across a reload) */
+  context?: BrowserContext;
+}
+
+export async function open(browser: Browser, opts: OpenOptions = {}): Promise<App> {
+  const context =
+    opts.context ??
+    (await browser.newContext({
+      viewport: { width: opts.width ?? 1280, height: opts.height ?? 720 },
+      deviceScaleFactor: opts.deviceScaleFactor ?? 1,
+    }));
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  await page.goto(inject('baseURL'));
+  // ready = the handle exists and the loop has produced a frame
+  await page.waitForFunction(() => window.glimpse !== undefined && window.glimpse.state().time > 0, undefined, { timeout: 20_000 });
+  const app: App = {
+    context,
+    page,
+    problems,
+    state: () => page.evaluate(() => window.glimpse!.state()),
+    close: () => (opts.context ? page.close() : context.close()),
+  };
+  // park the mouse on the input the character already holds: a later gesture then starts from
+  // there, not from the page corner (dragging through the square's corner would fling Luxo)
+  const { input } = await app.state();
+  await moveToInput(app, input.u, input.v);
+  return app;
+}
+
+/** Waits for the input (u, v) to reach the simulation (pointer moves apply at the next frame). */
+export async function inputReaches(app: App, u: number, v: number): Promise<void> {
+  await app.page.waitForFunction(
+    ([u, v]) => {
+      const i = window.glimpse!.state().input;
+      return Math.abs(i.u - u) < 0.005 && Math.abs(i.v - v) < 0.005;
+    },
+    [u, v] as const,
+    { timeout: 5000 },
+  );
+}
+
+/** Moves the mouse to input (u, v) of the app's input square. */
+export async function moveToInput(app: App, u: number, v: number, steps = 1): Promise<void> {
+  const { inputSquare: sq } = await app.state();
+  await app.page.mouse.move(sq.x + u * sq.size, sq.y + (1 - v) * sq.size, { steps });
+}
+
+/** Real-time wait (the tests watch motion that takes real time to happen). */
+export const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
+
+export function screenshotPath(name: string): string {
+  mkdirSync(RESULTS_DIR, { recursive: true });
+  return `${RESULTS_DIR}${name}`;
+}

@@ -1,0 +1,54 @@
+import { describe, expect, test } from 'vitest';
+import { actionFor, SHORTCUTS, type KeyLike } from '../web/ui/keys';
+
+const key = (k: string, code: string, extra: Partial<KeyLike> = {}): KeyLike => ({
+  key: k,
+  code,
+  ctrlKey: false,
+  metaKey: false,
+  altKey: false,
+  repeat: false,
+  ...extra,
+});
+
+describe('keyboard shortcuts', () => {
+  test('each documented key does its job', () => {
+    expect(actionFor(key(' ', 'Space'))).toEqual({ type: 'pause' });
+    expect(actionFor(key('r', 'KeyR'))).toEqual({ type: 'reset' });
+    expect(actionFor(key('R', 'KeyR'))).toEqual({ type: 'reset' });
+    expect(actionFor(key('[', 'BracketLeft'))).toEqual({ type: 'tempoDown' });
+    expect(actionFor(key(']', 'BracketRight'))).toEqual({ type: 'tempoUp' });
+    expect(actionFor(key('c', 'KeyC'))).toEqual({ type: 'character' });
+    expect(actionFor(key('1', 'Digit1'))).toEqual({ type: 'mapping', index: 0 });
+    expect(actionFor(key('9', 'Digit9'))).toEqual({ type: 'mapping', index: 8 });
+    expect(actionFor(key('Tab', 'Tab'))).toEqual({ type: 'mirror' });
+    expect(actionFor(key('.', 'Period'))).toEqual({ type: 'step' });
+    expect(actionFor(key('?', 'Slash'))).toEqual({ type: 'help' });
+    expect(actionFor(key('Escape', 'Escape'))).toEqual({ type: 'escape' });
+  });
+
+  test('brackets and period go by position, so other keyboard layouts work', () => {
+    // a German layout sends ü for the key where [ is on a US one
+    expect(actionFor(key('ü', 'BracketLeft'))).toEqual({ type: 'tempoDown' });
+    expect(actionFor(key(',', 'NumpadDecimal'))).toEqual({ type: 'step' });
+  });
+
+  test('held toggles do not flip back and forth; held steps and tempo repeat', () => {
+    expect(actionFor(key(' ', 'Space', { repeat: true }))).toBeNull();
+    expect(actionFor(key('Tab', 'Tab', { repeat: true }))).toBeNull();
+    expect(actionFor(key('.', 'Period', { repeat: true }))).toEqual({ type: 'step' });
+    expect(actionFor(key(']', 'BracketRight', { repeat: true }))).toEqual({ type: 'tempoUp' });
+  });
+
+  test("the browser's own shortcuts are left alone", () => {
+    expect(actionFor(key('r', 'KeyR', { ctrlKey: true }))).toBeNull();
+    expect(actionFor(key('r', 'KeyR', { metaKey: true }))).toBeNull();
+    expect(actionFor(key('0', 'Digit0'))).toBeNull();
+    expect(actionFor(key('x', 'KeyX'))).toBeNull();
+  });
+
+  test('the help lists every shortcut', () => {
+    const text = SHORTCUTS.map((s) => s.keys).join(' ');
+    for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?']) expect(text).toContain(k);
+  });
+});

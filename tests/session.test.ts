@@ -1,0 +1,237 @@
+import { afterEach, beforeAll, describe, expect, test } from 'vitest';
+import { Session, SINGLE_STEP_SECONDS, type Physics, type PhysicsSim } from '../web/core/session';
+import { defaultSettings } from '../web/core/settings';
+import { Sim } from '../web/physics';
+import { loadWasm } from './wasm';
+
+const FRAME_MS = 1000 / 60;
+
+/** The real physics, counting live Sims so leaks show. */
+function countingPhysics() {
+  const live = new Set<Sim>();
+  const physics: Physics = {
+    characters: () => Sim.characters(),
+    characterSpec: (n) => Sim.characterSpec(n),
+    create: (n) => {
+      const sim = new Sim(n);
+      live.add(sim);
+      const free = sim.free.bind(sim);
+      sim.free = () => {
+        live.delete(sim);
+        free();
+      };
+      return sim;
+    },
+  };
+  return { physics, live };
+}
+
+/** Drives a session with a fake 60 Hz clock. */
+function frames(s: Session, n: number, clock: { ms: number }) {
+  for (let k = 0; k < n; k++) {
+    s.frame(clock.ms);
+    clock.ms += FRAME_MS;
+  }
+}
+
+let session: Session | null = null;
+afterEach(() => {
+  session?.dispose();
+  session = null;
+});
+
+beforeAll(loadWasm);
+
+describe('Session with the real physics', () => {
+  test('tempo sets how much simulated time a real second buys', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    const clock = { ms: 0 };
+    frames(session, 61, clock); // 1 s of frames after the first
+    expect(session.time()).toBeCloseTo(1 / 3, 2);
+    session.setTempo(1);
+    const t0 = session.time();
+    frames(session, 60, clock);
+    expect(session.time() - t0).toBeCloseTo(1, 2);
+  });
+
+  test('pause stops time; single step advances one 1/60 s frame; resume goes on', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    const clock = { ms: 0 };
+    frames(session, 30, clock);
+    session.togglePause();
+    const t = session.time();
+    frames(session, 60, clock);
+    expect(session.time()).toBe(t);
+    session.stepOnce();
+    const oneFrame = Math.round(SINGLE_STEP_SECONDS / session.dt) * session.dt;
+    expect(session.time()).toBeCloseTo(t + oneFrame, 9);
+    expect(session.paused).toBe(true);
+    session.togglePause();
+    frames(session, 30, clock);
+    expect(session.time()).toBeGreaterThan(t + SINGLE_STEP_SECONDS);
+  });
+
+  test('the pointer input reaches the simulation at the next frame', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    session.setInput(0.2, 0.9);
+    expect(session.input()).toEqual({ u: 0.5, v: 0.5 }); // luxo's neutral input, untouched yet
+    session.frame(0);
+    expect(session.input().u).toBeCloseTo(0.2, 12);
+    expect(session.input().v).toBeCloseTo(0.9, 12);
+  });
+
+  test('C cycles the characters and frees the old simulation', () => {
+    const { physics, live } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    const names = Sim.characters();
+    const seen = [session.character];
+    for (let k = 0; k < names.length; k++) {
+      session.nextCharacter();
+      seen.push(session.character);
+      expect(live.size).toBe(1);
+    }
+    expect(new Set(seen)).toEqual(new Set(names));
+    expect(seen.at(-1)).toBe(seen[0]);
+  });
+
+  test('mapping keys select by index and ignore numbers past the end', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    session.setCharacter('biped');
+    expect(session.mappings).toEqual(['squat', 'cossack']);
+    expect(session.selectMapping(1)).toBe(true);
+    expect(session.mapping).toBe('cossack');
+    expect(session.selectMapping(8)).toBe(false);
+    expect(session.mapping).toBe('cossack');
+    expect(session.settings.mappings.biped).toBe('cossack');
+  });
+
+  test('mirror swaps the legs of the desired pose', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    session.setCharacter('biped');
+    session.selectMapping('cossack');
+    session.setInput(0.5, 0);
+    session.frame(0);
+    const before = session.poses().target;
+    session.toggleMirror();
+    expect(session.mirror).toBe(true);
+    const after = session.poses().target;
+    // link order: torso, thighL, shinL, footL, thighR, shinR, footR — thighL's angle moves to thighR
+    expect(after[3 * 4 + 2]).toBeCloseTo(before[3 * 1 + 2], 9);
+    expect(after[3 * 1 + 2]).toBeCloseTo(before[3 * 4 + 2], 9);
+    expect(after[3 * 1 + 2]).not.toBeCloseTo(before[3 * 1 + 2], 3);
+  });
+
+  test('reset returns to the starting state but keeps mapping and gains', () => {
+    const { physics, live } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    session.setCharacter('biped');
+    const fresh = session.hash();
+    session.selectMapping('cossack');
+    session.setGainScale(2);
+    session.setMirror(true);
+    session.setInput(0.3, 0.2);
+    frames(session, 40, { ms: 0 });
+    expect(session.hash()).not.toBe(fresh);
+    session.reset();
+    expect(live.size).toBe(1);
+    expect(session.time()).toBe(0);
+    expect(session.mapping).toBe('cossack');
+    expect(session.settings.gainScale).toBe(2);
+    expect(session.mirror).toBe(false);
+    // same as a fresh sim with the same choices
+    const ref = new Sim('biped');
+    ref.setMapping('cossack');
+    ref.setGainScale(2);
+    expect(session.hash()).toBe(ref.stateHash());
+    ref.free();
+  });
+
+  test('state() is plain data with everything the automation handle promises', () => {
+    const { physics } = countingPhysics();
+    session = new Session(physics, defaultSettings());
+    const s = session.state();
+    expect(JSON.parse(JSON.stringify(s))).toEqual(s);
+    expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', mirror: false, paused: false, time: 0, input: { u: 0.5, v: 0.5 } });
+    expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
+    expect(s.jointAngles).toHaveLength(3);
+    expect(s.tempo).toBeCloseTo(1 / 3, 12);
+  });
+});
+
+describe('Session when the simulation throws', () => {
+  /** A stand-in whose step() blows up after `okSteps`, keeping its last state like the real one. */
+  function brittle(okSteps: number): Physics {
+    const make = (): PhysicsSim => {
+      let steps = 0;
+      const poses = new Float64Array([0, 0.015, 0, 0, 0.1, 0, 0, 0.3, 0, 0, 0.35, 0]);
+      return {
+        dt: 1 / 240,
+        time: () => steps / 240,
+        stepCount: () => steps,
+        step(n: number) {
+          if (steps + n > okSteps) throw new Error(`blow-up at step ${okSteps + 1}`);
+          steps += n;
+        },
+        mappings: () => ['hop'],
+        mapping: () => 'hop',
+        setMapping() {},
+        mirror: () => false,
+        setMirror() {},
+        input: () => new Float64Array([0.5, 0.5]),
+        setInput() {},
+        setGainScale() {},
+        linkPoses: () => poses.slice(),
+        targetPoses: () => poses.slice(),
+        jointAngles: () => new Float64Array(3),
+        com: () => new Float64Array([0, 0.1]),
+        failed: () => false,
+        stateHash: () => steps.toString(16).padStart(16, '0'),
+        free() {},
+      };
+    };
+    return { characters: () => ['luxo'], characterSpec: (n) => Sim.characterSpec(n), create: make };
+  }
+
+  test('shows the error, pauses, keeps the last good state, refuses to resume; reset recovers', () => {
+    session = new Session(brittle(40), { ...defaultSettings(), tempo: 1 });
+    let changes = 0;
+    session.onChange(() => changes++);
+    const clock = { ms: 0 };
+    expect(() => frames(session!, 30, clock)).not.toThrow();
+    expect(session.error).toMatch(/blow-up/);
+    expect(session.paused).toBe(true);
+    expect(session.state().steps).toBe(40);
+    expect(changes).toBeGreaterThan(0);
+    const heard = changes;
+    session.setPaused(false);
+    expect(session.paused).toBe(true);
+    expect(changes).toBe(heard + 1); // so a panel checkbox that asked to resume shows paused again
+    session.reset();
+    expect(session.error).toBeNull();
+    expect(session.paused).toBe(false);
+    expect(session.state().steps).toBe(0);
+  });
+
+  test('a character that fails to load leaves the current one running and says why', () => {
+    const { physics } = countingPhysics();
+    const picky: Physics = {
+      ...physics,
+      create: (n) => {
+        if (n === 'biped') throw new Error('biped: no such character data');
+        return physics.create(n);
+      },
+    };
+    session = new Session(picky, defaultSettings());
+    expect(() => session!.setCharacter('biped')).not.toThrow();
+    expect(session.character).toBe('luxo');
+    expect(session.error).toMatch(/no such character/);
+    expect(session.time()).toBe(0);
+    session.reset();
+    expect(session.error).toBeNull();
+  });
+});

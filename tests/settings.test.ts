@@ -1,0 +1,117 @@
+import { beforeAll, describe, expect, test } from 'vitest';
+import { Session, type Physics } from '../web/core/session';
+import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore } from '../web/core/settings';
+import { Sim } from '../web/physics';
+import { loadWasm } from './wasm';
+
+/** In-memory Web Storage. */
+class FakeStorage implements KeyValueStore {
+  readonly data = new Map<string, string>();
+  writes = 0;
+  getItem(key: string): string | null {
+    return this.data.get(key) ?? null;
+  }
+  setItem(key: string, value: string): void {
+    this.writes++;
+    this.data.set(key, String(value));
+  }
+}
+
+/** Storage that refuses everything, like a sandboxed iframe or a full quota. */
+const hostile: KeyValueStore = {
+  getItem() {
+    throw new Error('SecurityError');
+  },
+  setItem() {
+    throw new Error('QuotaExceededError');
+  },
+};
+
+describe('settings persistence', () => {
+  test('empty storage gives the defaults (luxo, tempo 1/3, gains ×1, wireframe on)', () => {
+    const s = loadSettings(new FakeStorage());
+    expect(s).toEqual(defaultSettings());
+    expect(s.character).toBe('luxo');
+    expect(s.tempo).toBeCloseTo(1 / 3, 12);
+    expect(s.display.wireframe).toBe(true);
+  });
+
+  test('what is saved is loaded', () => {
+    const store = new FakeStorage();
+    const s = defaultSettings();
+    s.character = 'biped';
+    s.mappings = { biped: 'cossack' };
+    s.tempo = 0.5;
+    s.gainScale = 2.5;
+    s.display.hash = true;
+    s.display.inputSquare = false;
+    expect(saveSettings(store, s)).toBe(true);
+    expect([...store.data.keys()]).toEqual([SETTINGS_KEY]);
+    expect(loadSettings(store)).toEqual(s);
+  });
+
+  test('corrupt JSON falls back to the defaults', () => {
+    const store = new FakeStorage();
+    store.setItem(SETTINGS_KEY, '{"tempo": 0.5,');
+    expect(loadSettings(store)).toEqual(defaultSettings());
+  });
+
+  test('bad fields fall back one by one; good ones survive', () => {
+    const store = new FakeStorage();
+    store.setItem(
+      SETTINGS_KEY,
+      JSON.stringify({ character: 42, tempo: 99, gainScale: 0.01, mappings: { luxo: 'hop', biped: 7 }, display: { hud: false, hash: 'yes' }, extra: 1 }),
+    );
+    const s = loadSettings(store);
+    expect(s.character).toBe('luxo');
+    expect(s.tempo).toBe(1); // clamped to the top
+    expect(s.gainScale).toBe(0.1); // clamped to the bottom
+    expect(s.mappings).toEqual({ luxo: 'hop' });
+    expect(s.display).toEqual({ ...defaultSettings().display, hud: false });
+  });
+
+  test('storage that throws counts as empty and refuses writes without throwing', () => {
+    expect(loadSettings(hostile)).toEqual(defaultSettings());
+    expect(saveSettings(hostile, defaultSettings())).toBe(false);
+    expect(loadSettings(null)).toEqual(defaultSettings());
+  });
+});
+
+describe('a session keeps its settings across page loads', () => {
+  const physics: Physics = {
+    characters: () => Sim.characters(),
+    characterSpec: (n) => Sim.characterSpec(n),
+    create: (n) => new Sim(n),
+  };
+  beforeAll(loadWasm);
+
+  test('character, mapping, tempo, gains and display options come back', () => {
+    const store = new FakeStorage();
+    const first = new Session(physics, loadSettings(store));
+    first.onChange(() => saveSettings(store, first.settings));
+    first.setCharacter('biped');
+    expect(first.selectMapping('cossack')).toBe(true);
+    first.tempoUp();
+    first.setGainScale(1.5);
+    first.setDisplay('hash', true);
+    expect(store.writes).toBeGreaterThan(0);
+    first.dispose();
+
+    const second = new Session(physics, loadSettings(store));
+    expect(second.character).toBe('biped');
+    expect(second.mapping).toBe('cossack');
+    expect(second.tempo).toBeCloseTo(1 / 2, 12);
+    expect(second.settings.gainScale).toBe(1.5);
+    expect(second.settings.display.hash).toBe(true);
+    second.dispose();
+  });
+
+  test('a stored character that no longer exists falls back to luxo', () => {
+    const store = new FakeStorage();
+    store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'dragon', mappings: { luxo: 'nope' } }));
+    const s = new Session(physics, loadSettings(store));
+    expect(s.character).toBe('luxo');
+    expect(s.mapping).toBe('hop');
+    s.dispose();
+  });
+});

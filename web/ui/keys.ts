@@ -1,0 +1,91 @@
+// Keyboard shortcuts: one table (also rendered by the help overlay) and one window listener.
+// Keys are matched by `code` where the physical position matters ([ ] . Space Tab) so they work
+// on non-US layouts, and by `key` otherwise.
+
+export type Action =
+  | { type: 'pause' }
+  | { type: 'reset' }
+  | { type: 'tempoDown' }
+  | { type: 'tempoUp' }
+  | { type: 'character' }
+  | { type: 'mapping'; index: number }
+  | { type: 'mirror' }
+  | { type: 'step' }
+  | { type: 'help' }
+  | { type: 'escape' };
+
+/** For the help overlay: what to press, what it does. */
+export const SHORTCUTS: readonly { keys: string; does: string }[] = [
+  { keys: 'move the pointer', does: 'the input (u, v): left/right is u, down/up is v' },
+  { keys: 'Space', does: 'pause / resume' },
+  { keys: '.', does: 'single step (1/60 s) while paused' },
+  { keys: 'R', does: 'reset the character' },
+  { keys: '[  ]', does: 'slower / faster tempo (1/8 … 1)' },
+  { keys: 'C', does: 'next character' },
+  { keys: '1 – 9', does: 'choose mapping' },
+  { keys: 'Tab', does: 'mirror the legs (the Cossack switch)' },
+  { keys: '?', does: 'this help' },
+  { keys: 'Esc', does: 'close help' },
+];
+
+export interface KeyLike {
+  key: string;
+  code: string;
+  ctrlKey: boolean;
+  metaKey: boolean;
+  altKey: boolean;
+  repeat: boolean;
+}
+
+/** The action for a key press, or null (the browser keeps the key). */
+export function actionFor(e: KeyLike): Action | null {
+  // leave the browser's own shortcuts (reload, tabs, devtools) alone
+  if (e.ctrlKey || e.metaKey || e.altKey) return null;
+  if (e.key === '?') return { type: 'help' };
+  if (e.key === 'Escape') return { type: 'escape' };
+  // holding these down should not toggle them back and forth
+  const once = <A extends Action>(a: A): A | null => (e.repeat ? null : a);
+  switch (e.code) {
+    case 'Space':
+      return once({ type: 'pause' });
+    case 'Tab':
+      return once({ type: 'mirror' });
+    case 'BracketLeft':
+      return { type: 'tempoDown' };
+    case 'BracketRight':
+      return { type: 'tempoUp' };
+    case 'Period':
+    case 'NumpadDecimal':
+      return { type: 'step' };
+  }
+  const key = e.key.toLowerCase();
+  if (key === 'r') return once({ type: 'reset' });
+  if (key === 'c') return once({ type: 'character' });
+  if (key === '[') return { type: 'tempoDown' };
+  if (key === ']') return { type: 'tempoUp' };
+  if (key === '.') return { type: 'step' };
+  if (/^[1-9]$/.test(e.key)) return once({ type: 'mapping', index: Number(e.key) - 1 });
+  return null;
+}
+
+function isTextEntry(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
+  return target instanceof HTMLInputElement && !['checkbox', 'button', 'range', 'radio'].includes(target.type);
+}
+
+/** Listens on `target`; returns the function that stops listening. */
+export function bindKeys(target: Window, run: (a: Action) => void): () => void {
+  const onKey = (e: KeyboardEvent) => {
+    const action = actionFor(e);
+    // Tab is the performer's mirror switch everywhere: it never moves focus
+    if (e.code === 'Tab' || e.key === 'Tab') e.preventDefault();
+    if (!action) return;
+    // typing a number into the panel keeps its keys, except the two that must always work
+    if (isTextEntry(e.target) && action.type !== 'mirror' && action.type !== 'escape') return;
+    e.preventDefault();
+    run(action);
+  };
+  target.addEventListener('keydown', onKey);
+  return () => target.removeEventListener('keydown', onKey);
+}

@@ -1,0 +1,101 @@
+// The settings panel (lil-gui). It edits the session through its commands and re-reads the
+// session after every change, so keys and panel never disagree. Styles come from lil-gui's own
+// stylesheet, imported as a file (no <style> injection: the site's CSP forbids inline styles).
+import GUI, { type Controller } from 'lil-gui';
+import 'lil-gui/dist/lil-gui.css';
+import type { Session } from '../core/session';
+import type { DisplaySettings } from '../core/settings';
+import { GAIN_SCALE_MAX, GAIN_SCALE_MIN } from '../core/settings';
+import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
+
+export interface PanelActions {
+  help(): void;
+}
+
+// "1 · squat" labels teach the number keys
+const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
+
+// a panel control keeps focus after a click; give it back to the page so Space, Tab… perform
+const release = () => {
+  const el = document.activeElement;
+  if (el instanceof HTMLElement && !(el instanceof HTMLInputElement && el.type === 'text')) el.blur();
+};
+
+export class Panel {
+  readonly gui: GUI;
+  private readonly session: Session;
+  private readonly model;
+  private readonly characterFolder: GUI;
+  private mappingCtl: Controller;
+  private mappingFor = '';
+
+  constructor(session: Session, actions: PanelActions, container?: HTMLElement) {
+    this.session = session;
+    const s = session.settings;
+    this.model = {
+      character: s.character,
+      mapping: session.mapping,
+      mirror: session.mirror,
+      paused: session.paused,
+      tempo: s.tempo,
+      gainScale: s.gainScale,
+      ...s.display,
+      step: () => session.stepOnce(),
+      reset: () => session.reset(),
+      help: () => actions.help(),
+    };
+    const m = this.model;
+    this.gui = new GUI({ title: 'Settings', injectStyles: false, container, width: 250 });
+
+    this.characterFolder = this.gui.addFolder('Character');
+    this.characterFolder.add(m, 'character', session.characters).onChange((v: string) => session.setCharacter(v)).onFinishChange(release);
+    this.characterFolder.add(m, 'mirror').name('mirror legs (Tab)').onChange((v: boolean) => session.setMirror(v)).onFinishChange(release);
+    // last in its folder: options() rebuilds the controller at the end of its parent
+    this.mappingCtl = this.addMapping();
+
+    const perf = this.gui.addFolder('Performance');
+    perf.add(m, 'paused').name('paused (Space)').onChange((v: boolean) => session.setPaused(v)).onFinishChange(release);
+    perf.add(m, 'step').name('single step (.)').onFinishChange(release);
+    perf.add(m, 'reset').name('reset (R)').onFinishChange(release);
+    perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.setTempo(v)).onFinishChange(release);
+    perf.add(m, 'gainScale', GAIN_SCALE_MIN, GAIN_SCALE_MAX, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
+
+    const display = this.gui.addFolder('Display');
+    const toggle = (key: keyof DisplaySettings, name: string) =>
+      display.add(m, key).name(name).onChange((v: boolean) => session.setDisplay(key, v)).onFinishChange(release);
+    toggle('wireframe', 'desired pose');
+    toggle('inputSquare', 'input square');
+    toggle('hud', 'HUD');
+    toggle('hash', 'state hash');
+
+    this.gui.add(m, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
+    session.onChange(() => this.sync());
+  }
+
+  private addMapping(): Controller {
+    this.mappingFor = this.session.character;
+    return this.characterFolder
+      .add(this.model, 'mapping', mappingOptions(this.session.mappings))
+      .onChange((v: string) => this.session.selectMapping(v))
+      .onFinishChange(release);
+  }
+
+  /** Re-reads the session into the controls. */
+  sync(): void {
+    const s = this.session;
+    Object.assign(this.model, {
+      character: s.character,
+      mapping: s.mapping,
+      mirror: s.mirror,
+      paused: s.paused,
+      tempo: s.tempo,
+      gainScale: s.settings.gainScale,
+      ...s.settings.display,
+    });
+    if (this.mappingFor !== s.character) {
+      this.mappingCtl.destroy();
+      this.mappingCtl = this.addMapping();
+    }
+    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+  }
+}

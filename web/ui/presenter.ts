@@ -1,0 +1,135 @@
+// Draws one frame of the play area from plain frame data: sky, ground, the character and its
+// shadow, the desired pose as a wireframe, and the input square with the current input.
+// Pure with respect to the simulation: everything it shows is in `SceneFrame`.
+import { worldToScreen, type Camera } from '../core/camera';
+import { characterExtent, type CharacterDrawing } from '../core/character';
+import { inputToPoint, type Input, type Square } from '../core/input';
+import { drawCharacter, drawWireframe, styleFor, WIRE_STYLE, type ScreenMap } from './character-painter';
+
+export interface SceneFrame {
+  /** CSS px */
+  width: number;
+  height: number;
+  camera: Camera;
+  drawing: CharacterDrawing;
+  /** [x, y, angle] per link, world metres */
+  poses: ArrayLike<number>;
+  /** the desired pose, same layout; null hides the wireframe */
+  target: ArrayLike<number> | null;
+  /** null hides the input square */
+  inputSquare: Square | null;
+  /** the input the targets came from, marked in the square */
+  input: Input | null;
+}
+
+const SKY_TOP = '#1b2230';
+const SKY_BOTTOM = '#2f3a4d';
+const GROUND = '#262a31';
+const GROUND_LINE = '#8b93a1';
+
+/** The camera's world → screen as a ScreenMap for the character painter. */
+export function cameraMap(cam: Camera): ScreenMap {
+  const [ox, oy] = worldToScreen(cam, 0, 0);
+  return { ox, oy, scale: cam.ppm };
+}
+
+// ground marks at a round spacing that lands 60–150 px apart, so following the character shows motion
+function tickSpacing(ppm: number): number {
+  for (const s of [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5]) if (s * ppm >= 60) return s;
+  return 10;
+}
+
+function drawBackdrop(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
+  const { width: w, height: h, camera: cam } = f;
+  const sky = ctx.createLinearGradient(0, 0, 0, cam.groundY);
+  sky.addColorStop(0, SKY_TOP);
+  sky.addColorStop(1, SKY_BOTTOM);
+  ctx.fillStyle = sky;
+  ctx.fillRect(0, 0, w, h);
+  ctx.fillStyle = GROUND;
+  ctx.fillRect(0, cam.groundY, w, h - cam.groundY);
+
+  const step = tickSpacing(cam.ppm);
+  const left = cam.x - w / 2 / cam.ppm;
+  ctx.strokeStyle = 'rgba(139, 147, 161, 0.45)';
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let k = Math.floor(left / step); k * step <= left + w / cam.ppm; k++) {
+    const [x] = worldToScreen(cam, k * step, 0);
+    const major = Math.abs(Math.round(k * step) - k * step) < 1e-9;
+    const px = Math.round(x) + 0.5;
+    ctx.moveTo(px, cam.groundY);
+    ctx.lineTo(px, cam.groundY + (major ? 12 : 6));
+  }
+  ctx.stroke();
+
+  ctx.strokeStyle = GROUND_LINE;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(0, cam.groundY);
+  ctx.lineTo(w, cam.groundY);
+  ctx.stroke();
+}
+
+// a soft shadow that shrinks and fades as the character leaves the ground: hops read at a glance
+function drawShadow(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
+  const e = characterExtent(f.drawing, f.poses);
+  if (!Number.isFinite(e.minX)) return;
+  const lift = Math.max(0, e.minY);
+  const fade = Math.max(0, 1 - lift / Math.max(0.05, e.maxY - e.minY));
+  const [cx, gy] = worldToScreen(f.camera, (e.minX + e.maxX) / 2, 0);
+  const rx = ((e.maxX - e.minX) / 2) * f.camera.ppm * (0.6 + 0.4 * fade);
+  if (rx < 1) return;
+  ctx.save();
+  ctx.globalAlpha = 0.45 * fade + 0.1;
+  ctx.fillStyle = '#0b0d11';
+  ctx.beginPath();
+  ctx.ellipse(cx, gy + 1, rx, Math.max(2, rx * 0.12), 0, 0, Math.PI * 2);
+  ctx.fill();
+  ctx.restore();
+}
+
+function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input | null): void {
+  ctx.save();
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.025)';
+  ctx.fillRect(sq.x, sq.y, sq.size, sq.size);
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.16)';
+  ctx.lineWidth = 1;
+  ctx.setLineDash([6, 6]);
+  ctx.strokeRect(Math.round(sq.x) + 0.5, Math.round(sq.y) + 0.5, Math.round(sq.size), Math.round(sq.size));
+  ctx.setLineDash([]);
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.35)';
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.textBaseline = 'top';
+  ctx.textAlign = 'right';
+  ctx.fillText('u →', sq.x + sq.size - 4, sq.y + sq.size + 4);
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'top';
+  ctx.fillText('v ↑', sq.x - 6, sq.y + 2);
+  if (input) {
+    const p = inputToPoint(input, sq);
+    ctx.strokeStyle = 'rgba(100, 224, 255, 0.8)';
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.arc(p.x, p.y, 7, 0, Math.PI * 2);
+    ctx.moveTo(p.x - 11, p.y);
+    ctx.lineTo(p.x - 4, p.y);
+    ctx.moveTo(p.x + 4, p.y);
+    ctx.lineTo(p.x + 11, p.y);
+    ctx.moveTo(p.x, p.y - 11);
+    ctx.lineTo(p.x, p.y - 4);
+    ctx.moveTo(p.x, p.y + 4);
+    ctx.lineTo(p.x, p.y + 11);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
+export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
+  drawBackdrop(ctx, f);
+  if (f.inputSquare) drawInputSquare(ctx, f.inputSquare, f.input);
+  drawShadow(ctx, f);
+  const map = cameraMap(f.camera);
+  drawCharacter(ctx, f.drawing, f.poses, map, styleFor(f.drawing.name));
+  if (f.target) drawWireframe(ctx, f.drawing, f.target, map, WIRE_STYLE);
+}

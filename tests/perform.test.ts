@@ -2,17 +2,13 @@
 // default tempo (1/3) and pointer inputs the way a performer would move the mouse.
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { toWorld } from '../web/core/character';
-import { Session, type Physics } from '../web/core/session';
+import { Session } from '../web/core/session';
 import { defaultSettings } from '../web/core/settings';
+import { simPhysics as physics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
 
 const FRAME_MS = 1000 / 60;
-const physics: Physics = {
-  characters: () => Sim.characters(),
-  characterSpec: (n) => Sim.characterSpec(n),
-  create: (n) => new Sim(n),
-};
 
 /** Plays `seconds` of real time, moving the input from `from` to `to` evenly; calls `watch` each frame. */
 function gesture(

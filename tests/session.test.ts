@@ -1,6 +1,7 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Session, SINGLE_STEP_SECONDS, type Physics, type PhysicsSim } from '../web/core/session';
 import { defaultSettings } from '../web/core/settings';
+import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
 
@@ -10,10 +11,9 @@ const FRAME_MS = 1000 / 60;
 function countingPhysics() {
   const live = new Set<Sim>();
   const physics: Physics = {
-    characters: () => Sim.characters(),
-    characterSpec: (n) => Sim.characterSpec(n),
+    ...simPhysics,
     create: (n) => {
-      const sim = new Sim(n);
+      const sim = simPhysics.create(n) as Sim;
       live.add(sim);
       const free = sim.free.bind(sim);
       sim.free = () => {

@@ -1,7 +1,7 @@
 import { beforeAll, describe, expect, test } from 'vitest';
-import { Session, type Physics } from '../web/core/session';
+import { Session } from '../web/core/session';
 import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore } from '../web/core/settings';
-import { Sim } from '../web/physics';
+import { simPhysics as physics } from '../web/core/sim-physics';
 import { loadWasm } from './wasm';
 
 /** In-memory Web Storage. */
@@ -78,11 +78,6 @@ describe('settings persistence', () => {
 });
 
 describe('a session keeps its settings across page loads', () => {
-  const physics: Physics = {
-    characters: () => Sim.characters(),
-    characterSpec: (n) => Sim.characterSpec(n),
-    create: (n) => new Sim(n),
-  };
   beforeAll(loadWasm);
 
   test('character, mapping, tempo, gains and display options come back', () => {

@@ -2,9 +2,10 @@
 import { CameraRig, framePpm, GROUND_AT } from './core/camera';
 import { inputSquare, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
-import { Session, type Physics } from './core/session';
+import { Session } from './core/session';
+import { simPhysics } from './core/sim-physics';
 import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
-import { compilePhysics, initPhysics, Sim } from './physics';
+import { compilePhysics, initPhysics } from './physics';
 import { installHandle } from './ui/automation';
 import { fit, surface } from './ui/canvas';
 import { Help } from './ui/help';
@@ -48,13 +49,8 @@ function showFatal(e: unknown): void {
 async function start(): Promise<void> {
   compiled = await compilePhysics();
   await initPhysics(compiled);
-  const physics: Physics = {
-    characters: () => Sim.characters(),
-    characterSpec: (name) => Sim.characterSpec(name),
-    create: (name) => new Sim(name),
-  };
   const store = storage();
-  const session = new Session(physics, loadSettings(store));
+  const session = new Session(simPhysics, loadSettings(store));
   session.onChange(() => saveSettings(store, session.settings));
 
   const canvas = byId<HTMLCanvasElement>('stage');

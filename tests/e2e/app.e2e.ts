@@ -1,32 +1,11 @@
 // The main screen in headless Chromium, against the production build: what a performer sees and
 // what every control does, read back through window.glimpse and the canvas pixels.
-import { afterAll, afterEach, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser } from 'playwright-core';
-import { inputReaches, launch, moveToInput, open, screenshotPath, sleep, type App, type OpenOptions } from './browser';
+import { describe, expect, test } from 'vitest';
+import { browserSuite, inputReaches, moveToInput, open, screenshotPath, sleep, type App } from './browser';
 
-let browser: Browser;
-let app: App | null = null;
-
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
-afterEach(async () => {
-  const a = app;
-  app = null;
-  if (a) {
-    await a.close();
-    // every test also insists the page logged no error and loaded every resource
-    expect(a.problems).toEqual([]);
-  }
-});
-
-async function start(opts?: OpenOptions): Promise<App> {
-  app = await open(browser, opts);
-  return app;
-}
+// every test also insists the page logged no error and loaded every resource (see browserSuite)
+const suite = browserSuite();
+const start = suite.open;
 
 /** Canvas facts read from its pixels. */
 function inspectCanvas(a: App) {
@@ -106,18 +85,10 @@ describe('the main screen', () => {
   });
 
   test('touch works like the mouse (Pointer Events)', async () => {
-    const context = await browser.newContext({ viewport: { width: 900, height: 700 }, hasTouch: true, isMobile: true });
-    const a = await start({ context });
-    try {
-      const sq = (await a.state()).inputSquare;
-      await a.page.touchscreen.tap(sq.x + 0.25 * sq.size, sq.y + 0.7 * sq.size);
-      await inputReaches(a, 0.25, 0.3);
-    } finally {
-      app = null;
-      await a.close();
-      await context.close();
-      expect(a.problems).toEqual([]);
-    }
+    const a = await start({ width: 900, height: 700, touch: true });
+    const sq = (await a.state()).inputSquare;
+    await a.page.touchscreen.tap(sq.x + 0.25 * sq.size, sq.y + 0.7 * sq.size);
+    await inputReaches(a, 0.25, 0.3);
   });
 
   test('Space pauses (time stops), . steps one frame, Space resumes', async () => {
@@ -220,6 +191,7 @@ describe('the main screen', () => {
   });
 
   test('settings persist across a reload', async () => {
+    const browser = suite.browser();
     const context = await browser.newContext({ viewport: { width: 1100, height: 700 } });
     const first = await open(browser, { context });
     await first.page.keyboard.press('c');

@@ -3,7 +3,7 @@
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
-import { inject } from 'vitest';
+import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
 
 export const RESULTS_DIR = fileURLToPath(new URL('../../test-results/', import.meta.url));
@@ -28,6 +28,8 @@ export interface OpenOptions {
   width?: number;
   height?: number;
   deviceScaleFactor?: number;
+  /** a touch screen instead of a mouse */
+  touch?: boolean;
   /** reuse a context (e.g. to test persistence across a reload) */
   context?: BrowserContext;
 }
@@ -38,6 +40,8 @@ export async function open(browser: Browser, opts: OpenOptions = {}): Promise<Ap
     (await browser.newContext({
       viewport: { width: opts.width ?? 1280, height: opts.height ?? 720 },
       deviceScaleFactor: opts.deviceScaleFactor ?? 1,
+      hasTouch: opts.touch ?? false,
+      isMobile: opts.touch ?? false,
     }));
   const page = await context.newPage();
   const problems: string[] = [];
@@ -82,6 +86,33 @@ export async function inputReaches(app: App, u: number, v: number): Promise<void
 export async function moveToInput(app: App, u: number, v: number, steps = 1): Promise<void> {
   const { inputSquare: sq } = await app.state();
   await app.page.mouse.move(sq.x + u * sq.size, sq.y + (1 - v) * sq.size, { steps });
+}
+
+/**
+ * The hooks every browser test file needs: one Chromium for the file, and after each test the app
+ * it opened is closed and must have logged no console error, page error or failed request.
+ */
+export function browserSuite(): { browser(): Browser; open(opts?: OpenOptions): Promise<App> } {
+  let browser: Browser | undefined;
+  let current: App | null = null;
+  beforeAll(async () => {
+    browser = await launch();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+  afterEach(async () => {
+    const a = current;
+    current = null;
+    if (a) {
+      await a.close();
+      expect(a.problems).toEqual([]);
+    }
+  });
+  return {
+    browser: () => browser!,
+    open: async (opts) => (current = await open(browser!, opts)),
+  };
 }
 
 /** Real-time wait (the tests watch motion that takes real time to happen). */

@@ -1,27 +1,10 @@
 // Performing with the real mouse in the real page: Luxo hops from a crouch-then-extend flick,
 // the biped squats and stands up again. A sampler in the page records every frame, so nothing
 // between two test polls is missed.
-import { afterAll, afterEach, beforeAll, describe, expect, test } from 'vitest';
-import type { Browser } from 'playwright-core';
-import { launch, moveToInput, open, sleep, type App } from './browser';
+import { describe, expect, test } from 'vitest';
+import { browserSuite, moveToInput, sleep, type App } from './browser';
 
-let browser: Browser;
-let app: App | null = null;
-
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
-afterEach(async () => {
-  const a = app;
-  app = null;
-  if (a) {
-    await a.close();
-    expect(a.problems).toEqual([]);
-  }
-});
+const suite = browserSuite();
 
 /** Starts recording the lowest point and the root height on every animation frame. */
 async function sample(a: App): Promise<() => Promise<{ maxLowest: number; minRootY: number; maxRootY: number; frames: number }>> {
@@ -48,7 +31,7 @@ async function sample(a: App): Promise<() => Promise<{ maxLowest: number; minRoo
 
 describe('performing with the mouse', () => {
   test('Luxo hops: crouch at the bottom of the square, flick to the top', async () => {
-    const a = (app = await open(browser));
+    const a = await suite.open();
     await moveToInput(a, 0.5, 0, 4);
     await sleep(1500); // 0.5 s simulated at tempo 1/3: settled in the crouch
     const crouched = await a.state();
@@ -64,7 +47,7 @@ describe('performing with the mouse', () => {
   });
 
   test('the biped squats (v = 0) and rises (v = 1) in its squat mapping', async () => {
-    const a = (app = await open(browser));
+    const a = await suite.open();
     await a.page.keyboard.press('c');
     for (let k = 0; k < 4; k++) await a.page.keyboard.press(']'); // real time: a shorter test
     const s0 = await a.state();

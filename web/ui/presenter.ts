@@ -4,7 +4,7 @@
 import { worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing } from '../core/character';
 import { inputToPoint, type Input, type Square } from '../core/input';
-import { drawCharacter, drawWireframe, styleFor, WIRE_STYLE, type ScreenMap } from './character-painter';
+import { drawCharacter, drawWireframe, mapAround, styleFor, WIRE_STYLE, type ScreenMap } from './character-painter';
 
 export interface SceneFrame {
   /** CSS px */
@@ -29,8 +29,7 @@ const GROUND_LINE = '#8b93a1';
 
 /** The camera's world → screen as a ScreenMap for the character painter. */
 export function cameraMap(cam: Camera): ScreenMap {
-  const [ox, oy] = worldToScreen(cam, 0, 0);
-  return { ox, oy, scale: cam.ppm };
+  return mapAround([cam.x, 0], { x: cam.width / 2, y: cam.groundY }, cam.ppm);
 }
 
 // ground marks at a round spacing that lands 60–150 px apart, so following the character shows motion

@@ -128,7 +128,8 @@ pub struct Model {
     pub moving: Vec<Vec<usize>>,
     /// the links each rotational coordinate moves (itself and its descendants), ascending
     pub moved_by: Vec<Vec<usize>>,
-    /// 64-bit identity of the spec; snapshots of another character are refused by it
+    /// 64-bit identity of everything that shapes the motion (not the drawing, descriptions or
+    /// control objectives); snapshots of another character are refused by it
     pub identity: u64,
 }
 
@@ -183,10 +184,14 @@ struct SpecFile {
     #[serde(default = "centre")]
     neutral_input: [f64; 2],
     mappings: Vec<SpecMapping>,
-    /// presentation-only data (drawing, highlight criteria) read by the front end, not the simulator
+    /// drawing data, read by the front end only
     #[serde(default)]
     #[allow(dead_code)]
     display: serde_json::Value,
+    /// automatic-control objectives (paper §4), read by the front end only
+    #[serde(default)]
+    #[allow(dead_code)]
+    control: serde_json::Value,
 }
 
 #[derive(Deserialize)]
@@ -311,7 +316,7 @@ fn vec2(what: &str, v: [f64; 2]) -> Result<DVec2, String> {
     Ok(DVec2::new(finite(what, v[0])?, finite(what, v[1])?))
 }
 
-/// 64-bit FNV-1a of the spec text: a stable identity that changes whenever the character does.
+/// 64-bit FNV-1a of a text: the character's identity, from the text of its physics.
 fn identity_of(text: &str) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in text.bytes() {
@@ -447,6 +452,18 @@ impl Model {
         }
         let mass = links.iter().map(|l| l.mass).sum();
         let floating = s.root.floating;
+        let gravity = vec2("gravity", s.gravity).map_err(err)?;
+        let root_position = vec2("root.position", s.root.position).map_err(err)?;
+        let root_angle = finite("root.angleDeg", s.root.angle_deg).map_err(err)?.to_radians();
+        let limit_ks = finite("jointLimits.ks", s.joint_limits.ks).map_err(err)?.max(0.0);
+        let limit_kd = finite("jointLimits.kd", s.joint_limits.kd).map_err(err)?.max(0.0);
+        let [nu_, nv_] = s.neutral_input;
+        if !(0.0..=1.0).contains(&nu_) || !(0.0..=1.0).contains(&nv_) {
+            return Err(err(format!("neutralInput ({nu_}, {nv_}) must lie in [0, 1]²")));
+        }
+        let neutral_input = [nu_, nv_];
+        // Debug formatting of f64 is exact and platform-independent, so this text pins the physics
+        let physics = format!("{}|{dt:?}|{gravity:?}|{floating}|{root_position:?}|{root_angle:?}|{links:?}|{joints:?}|{contacts:?}|{ground:?}|{limit_ks:?}|{limit_kd:?}|{initial:?}|{neutral_input:?}|{mappings:?}", s.name);
         let coord_of_link = |i: usize| if floating { Some(i) } else { i.checked_sub(1) };
         let mut moving: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
         for i in 0..links.len() {
@@ -463,31 +480,25 @@ impl Model {
             name: s.name.clone(),
             spec: text.to_string(),
             dt,
-            gravity: vec2("gravity", s.gravity).map_err(err)?,
-            floating: s.root.floating,
-            root_position: vec2("root.position", s.root.position).map_err(err)?,
-            root_angle: finite("root.angleDeg", s.root.angle_deg).map_err(err)?.to_radians(),
+            gravity,
+            floating,
+            root_position,
+            root_angle,
             links,
             joints,
             contacts,
             ground,
-            limit_ks: finite("jointLimits.ks", s.joint_limits.ks).map_err(err)?.max(0.0),
-            limit_kd: finite("jointLimits.kd", s.joint_limits.kd).map_err(err)?.max(0.0),
+            limit_ks,
+            limit_kd,
             failure,
             highlight,
             initial,
-            neutral_input: {
-                let [u, v] = s.neutral_input;
-                if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
-                    return Err(err(format!("neutralInput ({u}, {v}) must lie in [0, 1]²")));
-                }
-                [u, v]
-            },
+            neutral_input,
             mappings,
             mass,
             moving,
             moved_by,
-            identity: identity_of(text),
+            identity: identity_of(&physics),
         })
     }
 }

@@ -47,10 +47,10 @@ interface Run {
 }
 
 /**
- * Performs for `seconds` of simulated time: the performer's cursor holds u = 0.5 and moves v as
+ * Performs for `seconds` of simulated time: the performer's cursor holds u and moves v as
  * `v(t)`; with an objective on, each frame's u comes from the previous frame's predictions.
  */
-async function perform(character: string, objective: Objective | null, body: ControlBody, v: (t: number) => number, seconds: number): Promise<Run> {
+async function perform(character: string, objective: Objective | null, body: ControlBody, v: (t: number) => number, seconds: number, u = 0.5): Promise<Run> {
   const sim = new Sim(character);
   // a pool per performance, as the app makes one per session: generations start again at 1
   const pool = new RolloutPool({ size: 2, createWorker: () => new LocalWorker(), module: wasm });
@@ -63,7 +63,7 @@ async function perform(character: string, objective: Objective | null, body: Con
   let auto: AutoInput | null = null;
   try {
     while (sim.time() < seconds) {
-      const cursor = { u: 0.5, v: v(sim.time()) };
+      const cursor = { u, v: v(sim.time()) };
       if (objective) {
         // the previous frame's generation has answered by now (the pool answers within a task)
         if (pending) await pending;
@@ -126,24 +126,27 @@ describe('automatic balance, biped (COM over the feet on the ankle axis)', () =>
 });
 
 describe('automatic balance, Luxo (COM over the base while the performer pumps hops)', () => {
-  // The task: hop in place. The performer pumps the vertical axis, crouching for 60 % of each
-  // 1.25 s cycle and extending for the rest; each extension is a hop. Left alone, the lamp drifts
-  // off balance and falls on its shade within a few hops; with the lean axis driven to keep the
-  // COM over the base at the look-ahead, it keeps hopping.
-  const pump = (t: number) => ((t * 0.8) % 1 < 0.6 ? 0 : 1);
+  // The task: hop in place. The performer pumps the vertical axis at 0.6 Hz, crouching for 60 %
+  // of each cycle and extending for the rest (each extension is a hop), and holds the cursor a
+  // little off centre, as a hand does. Left alone, the lean makes every hop land off balance and
+  // the lamp falls on its shade within a few hops; with the lean axis driven to keep the COM over
+  // the base at the look-ahead, it keeps hopping in place.
+  const pump = (t: number) => ((t * 0.6) % 1 < 0.6 ? 0 : 1);
 
-  it('without it, the hops fall within 30 s', async () => {
-    const { body } = control('luxo');
-    const run = await perform('luxo', null, body, pump, 30);
-    expect(run.failedAt).not.toBeNull();
-  });
+  for (const u of [0.6, 0.4]) {
+    it(`cursor at u = ${u}: without it, the hops fall within 30 s`, async () => {
+      const { body } = control('luxo');
+      const run = await perform('luxo', null, body, pump, 30, u);
+      expect(run.failedAt).not.toBeNull();
+    });
 
-  it('with it, the lamp hops for 30 s without falling', async () => {
-    const { body, balance } = control('luxo');
-    const run = await perform('luxo', balance, body, pump, 30);
-    expect(run.failedAt).toBeNull();
-    expect(Math.max(...run.autoU) - Math.min(...run.autoU)).toBeGreaterThan(0.05);
-  }, 120_000);
+    it(`cursor at u = ${u}: with it, the lamp hops for 30 s without falling`, async () => {
+      const { body, balance } = control('luxo');
+      const run = await perform('luxo', balance, body, pump, 30, u);
+      expect(run.failedAt).toBeNull();
+      expect(Math.max(...run.autoU) - Math.min(...run.autoU)).toBeGreaterThan(0.05);
+    }, 120_000);
+  }
 });
 
 describe('solve', () => {

@@ -144,16 +144,17 @@ describe('perfect oracle through handleRequest', () => {
       s.setInput(0.6, 0.4);
       s.step(60);
     });
-    const steps = Math.round(1.0 / main.dt);
+    // a long look-ahead, so that a falling candidate fails well before its end
+    const steps = Math.round(2.0 / main.dt);
     const candidates: [number, number][] = [
       [0, 0.5],
       [1, 0.2],
       [0, 0.3],
       [1, 0.5],
     ];
-    const results = await predict('biped', snapshot, candidates, 1.0, 0);
-    const i = results.findIndex((r) => !('error' in r) && decodeRollout(r.raw).failed);
-    expect(i, 'one of the candidates falls within 1 s').toBeGreaterThanOrEqual(0);
+    const results = await predict('biped', snapshot, candidates, 2.0, 0);
+    const i = results.findIndex((r) => !('error' in r) && decodeRollout(r.raw).failed && decodeRollout(r.raw).stepsTaken < steps);
+    expect(i, 'one of the candidates falls within 2 s').toBeGreaterThanOrEqual(0);
     const r = ok(results[i]);
     const poses = decodeRollout(r.raw);
     expect(poses.stepsTaken).toBeLessThan(steps);

@@ -4,15 +4,16 @@ fn run(uc: f64, ue: f64, te: f64, ut: f64, vt: f64) -> (f64, f64, bool) {
     let mut sim = Sim::new("luxo").unwrap();
     let gs: f64 = std::env::var("GS").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
     sim.set_gain_scale(gs).unwrap();
+    sim.step((0.5 / sim.dt()).round() as u32).unwrap();
     sim.set_input(uc, 0.0).unwrap();
-    sim.step((0.6 / sim.dt()) as u32).unwrap();
+    sim.step((0.6 / sim.dt()).round() as u32).unwrap();
     let mut last = sim.link_poses()[2];
     let mut rot = 0.0;
     let mut maxlift: f64 = 0.0;
     let phases = [(ue, 1.0, te), (ut, vt, 0.9), (0.5, 0.5, 0.8)];
     for (u, v, t) in phases {
         sim.set_input(u, v).unwrap();
-        for _ in 0..((t / sim.dt()) as u32) {
+        for _ in 0..((t / sim.dt()).round() as u32) {
             if sim.step(1).is_err() { return (rot, maxlift, false); }
             let p = sim.link_poses();
             let mut d = p[2] - last;

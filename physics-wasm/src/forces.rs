@@ -21,9 +21,11 @@ pub struct Forces {
     /// implicit joint limits (one-sided springs)
     pub implicit_r: [f64; MAX_COORDS],
     pub implicit_d: [f64; MAX_COORDS],
-    /// implicit PD actuators and their torque limits (0: no actuator on that coordinate)
+    /// implicit PD actuators: the drive ks·(θd − θ) − dt·ks·θ̇' (bounded by the torque limit) and
+    /// the damping −kd·θ̇' (always on); limit 0 means no actuator on that coordinate
     pub pd_r: [f64; MAX_COORDS],
-    pub pd_d: [f64; MAX_COORDS],
+    pub pd_stiff: [f64; MAX_COORDS],
+    pub pd_kd: [f64; MAX_COORDS],
     pub pd_limit: [f64; MAX_COORDS],
     /// implicit contact rows in use (their data lives in `ContactRows`)
     pub rows: usize,
@@ -43,7 +45,7 @@ pub struct Row {
 
 impl Forces {
     pub fn zero() -> Forces {
-        Forces { com: DVec2::ZERO, q: [0.0; MAX_COORDS], implicit_r: [0.0; MAX_COORDS], implicit_d: [0.0; MAX_COORDS], pd_r: [0.0; MAX_COORDS], pd_d: [0.0; MAX_COORDS], pd_limit: [0.0; MAX_COORDS], rows: 0 }
+        Forces { com: DVec2::ZERO, q: [0.0; MAX_COORDS], implicit_r: [0.0; MAX_COORDS], implicit_d: [0.0; MAX_COORDS], pd_r: [0.0; MAX_COORDS], pd_stiff: [0.0; MAX_COORDS], pd_kd: [0.0; MAX_COORDS], pd_limit: [0.0; MAX_COORDS], rows: 0 }
     }
 }
 

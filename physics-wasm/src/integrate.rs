@@ -20,6 +20,9 @@ use crate::state::State;
 
 pub type Big = [[f64; MAX_RATES]; MAX_RATES];
 
+/// velocity solves per step at most while sorting out which actuators saturate
+const MAX_ROUNDS: usize = 4;
+
 pub fn kick_drift(model: &Model, s: &mut State, ws: &Workspace, mass: &Matrix, dtdq: &[f64; MAX_COORDS], f: &Forces, rows: &ContactRows) -> Result<(), String> {
     let dt = model.dt;
     let nc = model.coords();
@@ -69,16 +72,20 @@ pub fn kick_drift(model: &Model, s: &mut State, ws: &Workspace, mass: &Matrix, d
             a[j][i] = a[i][j];
         }
     }
-    // PD actuators: implicit unless their torque comes out past the limit, then a constant
-    // limit torque and a second solve (saturation is rare and decided in coordinate order)
+    // PD actuators: implicit, except that a drive which at the solved rates would pass its limit
+    // becomes the limit as a constant (its damper stays implicit). The split is an active set:
+    // re-solve until every saturated drive still asks for more than its limit in the same
+    // direction and no free drive asks for more than its limit (a few rounds at most; the rounds are capped so that a
+    // step's cost stays bounded, and the order is fixed, so the result is deterministic).
     let mut saturated = [0.0f64; MAX_COORDS];
     let mut rates = [0.0; MAX_RATES];
-    for attempt in 0..2 {
+    for round in 0..MAX_ROUNDS {
         let mut l = a;
         let mut x = rhs;
         for k in 0..nc {
+            l[off + k][off + k] += dt * f.pd_kd[k];
             if saturated[k] == 0.0 {
-                l[off + k][off + k] += dt * f.pd_d[k];
+                l[off + k][off + k] += dt * f.pd_stiff[k];
                 x[off + k] += dt * f.pd_r[k];
             } else {
                 x[off + k] += dt * saturated[k];
@@ -87,18 +94,23 @@ pub fn kick_drift(model: &Model, s: &mut State, ws: &Workspace, mass: &Matrix, d
         cholesky(&mut l, n).map_err(|e| format!("velocity solve: {e}"))?;
         solve_n(&l, n, &mut x);
         rates = x;
-        if attempt == 1 {
+        if round + 1 == MAX_ROUNDS {
             break;
         }
-        let mut again = false;
+        let mut changed = false;
         for k in 0..nc {
-            let tau = f.pd_r[k] - f.pd_d[k] * rates[off + k];
-            if f.pd_limit[k] > 0.0 && tau.abs() > f.pd_limit[k] {
-                saturated[k] = f.pd_limit[k].copysign(tau);
-                again = true;
+            let limit = f.pd_limit[k];
+            if limit <= 0.0 {
+                continue;
+            }
+            let wanted = f.pd_r[k] - f.pd_stiff[k] * rates[off + k];
+            let now = if wanted.abs() > limit { limit.copysign(wanted) } else { 0.0 };
+            if now != saturated[k] {
+                saturated[k] = now;
+                changed = true;
             }
         }
-        if !again {
+        if !changed {
             break;
         }
     }
@@ -109,7 +121,8 @@ pub fn kick_drift(model: &Model, s: &mut State, ws: &Workspace, mass: &Matrix, d
     let mut total = explicit;
     for k in 0..nc {
         total[off + k] -= f.implicit_d[k] * rates[off + k];
-        total[off + k] += if saturated[k] != 0.0 { saturated[k] } else { f.pd_r[k] - f.pd_d[k] * rates[off + k] };
+        let drive = if saturated[k] != 0.0 { saturated[k] } else { f.pd_r[k] - f.pd_stiff[k] * rates[off + k] };
+        total[off + k] += drive - f.pd_kd[k] * rates[off + k];
     }
     for (i, r) in rows.0[..f.rows].iter().enumerate() {
         for k in 0..n {

@@ -170,12 +170,45 @@ fn luxo_hops_and_backflips_with_the_right_timing() {
     // a crouch, then a quick extension: off the ground and back on its base
     let (lift, turned, failed, good) = perform_luxo(&[(0.5, 0.0, 0.6), (0.5, 1.0, 0.15), (0.5, 0.0, 0.5), (0.5, 0.5, 1.0)]);
     assert!(lift > 0.05 && !failed && good && turned.abs() < 0.3, "hop: lift {lift:.3} m, turned {turned:.2} rad, failed {failed}, good {good}");
-    // crouch leaning forward, extend leaning back for 0.14 s, tuck: one turn backwards, landed on the base
-    let (lift, turned, failed, good) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.14), (0.5, 0.0, 0.9), (0.5, 0.5, 0.8)]);
+    // crouch leaning forward, extend leaning back for 0.18 s, tuck: one turn backwards, landed on the base
+    let (lift, turned, failed, good) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.18), (0.75, 0.0, 0.9), (0.5, 0.5, 0.8)]);
     assert!(!failed && good, "backflip: failed {failed}, landed on its base {good}");
     assert!((turned - std::f64::consts::TAU).abs() < 0.5, "backflip turned {:.0}°, not one turn", turned.to_degrees());
     assert!(lift > 0.2, "backflip rose only {lift:.3} m");
     // the timing matters: extending for too long in the same pattern does not land
     let (_, turned_late, failed_late, good_late) = perform_luxo(&[(1.0, 0.0, 0.6), (0.0, 1.0, 0.3), (0.75, 0.0, 0.7), (0.5, 0.5, 0.8)]);
     assert!(failed_late || !good_late || (turned_late - std::f64::consts::TAU).abs() > 0.5, "a late tuck should not land the same flip");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn high_gains_and_wild_inputs_never_blow_up() {
+    // random jumps of the input at the top of the gain range, where saturated light links
+    // (a foot in the air) once chattered at the step rate and blew up
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 1_000_000) as f64 / 1e6
+    };
+    for name in ["biped", "luxo"] {
+        for gs in [2.0, 3.0, 4.0] {
+            for _ in 0..6 {
+                let mut sim = Sim::new(name).unwrap();
+                sim.set_gain_scale(gs).unwrap();
+                let (mut u, mut v) = (0.5, 0.5);
+                for i in 0..3000 {
+                    if i % 30 == 0 {
+                        u = rnd();
+                        v = rnd();
+                    }
+                    sim.set_input(u, v).unwrap();
+                    if let Err(e) = sim.step(1) {
+                        panic!("{name} at gain scale {gs}: {e}");
+                    }
+                }
+            }
+        }
+    }
 }

@@ -86,6 +86,12 @@ impl Sim {
         self.0.mappings()
     }
 
+    /// Adds (or replaces) a mapping: JSON like a character's `mappings[]` entry. Returns its name.
+    #[wasm_bindgen(js_name = addMapping)]
+    pub fn add_mapping(&mut self, json: &str) -> Result<String, JsError> {
+        self.0.add_mapping(json).map_err(js)
+    }
+
     #[wasm_bindgen(js_name = setMapping)]
     pub fn set_mapping(&mut self, name: &str) -> Result<(), JsError> {
         self.0.set_mapping(name).map_err(js)

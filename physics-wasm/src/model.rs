@@ -129,8 +129,11 @@ pub struct Model {
     /// the links each rotational coordinate moves (itself and its descendants), ascending
     pub moved_by: Vec<Vec<usize>>,
     /// 64-bit identity of everything that shapes the motion (not the drawing, descriptions or
-    /// control objectives); snapshots of another character are refused by it
+    /// control objectives); snapshots of another character are refused by it. It covers the
+    /// mappings, so a snapshot from a Sim with a custom mapping needs that mapping to restore.
     pub identity: u64,
+    /// the text of the physics the identity hashes, less the mappings
+    physics: String,
 }
 
 impl Model {
@@ -156,6 +159,40 @@ impl Model {
 
     pub fn mapping_index(&self, name: &str) -> Option<usize> {
         self.mappings.iter().position(|m| m.name == name)
+    }
+
+    fn refresh_identity(&mut self) {
+        self.identity = identity_of(&format!("{}|{:?}", self.physics, self.mappings));
+    }
+
+    /// Adds a mapping given as JSON in the same form as a character's `mappings[]` entry
+    /// (`name`, `nu`, `nv`, `posesDeg`, optional `mirror`); a mapping of the same name is replaced.
+    pub fn add_mapping(&mut self, json: &str) -> Result<usize, String> {
+        let m: SpecMapping = serde_json::from_str(json).map_err(|e| format!("addMapping: {e}"))?;
+        if m.name.is_empty() || m.name.len() > 40 {
+            return Err("addMapping: the name must have 1 to 40 characters".into());
+        }
+        let mirror = m.mirror.iter().map(|[a, b]| {
+            let ia = self.joints.iter().position(|j| &j.name == a).ok_or_else(|| format!("addMapping: mirror: no joint '{a}'"))?;
+            let ib = self.joints.iter().position(|j| &j.name == b).ok_or_else(|| format!("addMapping: mirror: no joint '{b}'"))?;
+            Ok((ia, ib))
+        }).collect::<Result<Vec<_>, String>>()?;
+        let mapping = Mapping::from_grid(&m.name, m.nu, m.nv, &m.poses_deg, self.dof(), &mirror).map_err(|e| format!("addMapping: {e}"))?;
+        let at = match self.mapping_index(&m.name) {
+            Some(i) => {
+                self.mappings[i] = mapping;
+                i
+            }
+            None => {
+                if self.mappings.len() >= MAX_MAPPINGS {
+                    return Err(format!("addMapping: '{}' has {MAX_MAPPINGS} mappings already", self.name));
+                }
+                self.mappings.push(mapping);
+                self.mappings.len() - 1
+            }
+        };
+        self.refresh_identity();
+        Ok(at)
     }
 }
 
@@ -279,7 +316,7 @@ struct SpecHighlight {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecMapping {
+pub(crate) struct SpecMapping {
     name: String,
     #[serde(default)]
     #[allow(dead_code)]
@@ -463,7 +500,7 @@ impl Model {
         }
         let neutral_input = [nu_, nv_];
         // Debug formatting of f64 is exact and platform-independent, so this text pins the physics
-        let physics = format!("{}|{dt:?}|{gravity:?}|{floating}|{root_position:?}|{root_angle:?}|{links:?}|{joints:?}|{contacts:?}|{ground:?}|{limit_ks:?}|{limit_kd:?}|{initial:?}|{neutral_input:?}|{mappings:?}", s.name);
+        let physics = format!("{}|{dt:?}|{gravity:?}|{floating}|{root_position:?}|{root_angle:?}|{links:?}|{joints:?}|{contacts:?}|{ground:?}|{limit_ks:?}|{limit_kd:?}|{initial:?}|{neutral_input:?}", s.name);
         let coord_of_link = |i: usize| if floating { Some(i) } else { i.checked_sub(1) };
         let mut moving: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
         for i in 0..links.len() {
@@ -476,7 +513,7 @@ impl Model {
         }
         let coords = joints.len() + usize::from(floating);
         let moved_by: Vec<Vec<usize>> = (0..coords).map(|k| (0..links.len()).filter(|&i| moving[i].contains(&k)).collect()).collect();
-        Ok(Model {
+        let mut model = Model {
             name: s.name.clone(),
             spec: text.to_string(),
             dt,
@@ -498,8 +535,11 @@ impl Model {
             mass,
             moving,
             moved_by,
-            identity: identity_of(&physics),
-        })
+            identity: 0,
+            physics,
+        };
+        model.refresh_identity();
+        Ok(model)
     }
 }
 

@@ -84,6 +84,17 @@ impl Sim {
         Ok(())
     }
 
+    /// Adds (or replaces) a mapping from JSON; see `Model::add_mapping`. Changes the identity, so
+    /// snapshots taken before no longer restore, and ones taken after need the same mapping.
+    pub fn add_mapping(&mut self, json: &str) -> Result<String, String> {
+        let before = self.model.mappings.get(self.state.mapping as usize).map(|m| m.name.clone());
+        let at = self.model.add_mapping(json)?;
+        if before.as_deref() == Some(self.model.mappings[at].name.as_str()) {
+            self.reapply_input();
+        }
+        Ok(self.model.mappings[at].name.clone())
+    }
+
     pub fn mapping(&self) -> &str {
         &self.model.mappings[self.state.mapping as usize].name
     }

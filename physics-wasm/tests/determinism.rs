@@ -188,3 +188,31 @@ fn rollout_matches_stepping_the_main_simulation() {
         assert_eq!(&out[out.len() - 3 * links..], main.link_poses().as_slice());
     }
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn custom_mappings_drive_the_character_and_guard_snapshots() {
+    let mut sim = Sim::new("luxo").unwrap();
+    let plain = sim.snapshot();
+    let name = sim.add_mapping(r#"{"name": "nod", "nu": 2, "nv": 1, "posesDeg": [[[30, -70, -60], [30, -70, 60]]]}"#).unwrap();
+    assert_eq!(name, "nod");
+    assert!(sim.mappings().contains(&"nod".to_string()));
+    sim.set_mapping("nod").unwrap();
+    sim.set_input(1.0, 0.0).unwrap();
+    assert!((sim.targets()[2] - 60f64.to_radians()).abs() < 1e-12);
+    sim.step(180).unwrap();
+    assert!((sim.joint_angles()[2] - 60f64.to_radians()).abs() < 0.05, "the neck follows the custom mapping");
+    // a snapshot with the custom mapping restores only into a Sim that has it
+    let with_custom = sim.snapshot();
+    let mut other = Sim::new("luxo").unwrap();
+    assert!(other.restore(&with_custom).is_err());
+    other.add_mapping(r#"{"name": "nod", "nu": 2, "nv": 1, "posesDeg": [[[30, -70, -60], [30, -70, 60]]]}"#).unwrap();
+    other.restore(&with_custom).unwrap();
+    assert_eq!(other.state_hash(), sim.state_hash());
+    assert!(other.restore(&plain).is_err(), "a snapshot from before the mapping belongs to another model");
+    // bad mappings are refused with the model unchanged
+    for bad in [r#"{"name": "x", "nu": 1, "nv": 1, "posesDeg": [[[1, 2]]]}"#, r#"{"name": "", "nu": 1, "nv": 1, "posesDeg": [[[1, 2, 3]]]}"#, "nonsense", r#"{"name": "y", "nu": 1, "nv": 1, "posesDeg": [[[1, 2, null]]]}"#] {
+        assert!(sim.add_mapping(bad).is_err(), "{bad} was accepted");
+    }
+    assert_eq!(sim.mappings().len(), 2);
+}

@@ -255,7 +255,8 @@ describe('replaying what cannot be replayed', () => {
     s.step(1);
     expect(() => replay(live('luxo', 3, 1), s)).toThrow(/fresh simulation; this one is at step 1/);
   });
-  test('a custom mapping, while the physics cannot load one', () => {
+  test('a custom mapping the physics refuses is a RecordingError naming it', () => {
+    // the JSON lacks posesDeg: the real Sim.addMapping refuses it
     const rec: Recording = { ...live('luxo', 3, 1), mappings: [{ name: 'hop' }, { name: 'floppy', custom: '{"name":"floppy","nu":1,"nv":1}' }] };
     let error: unknown;
     try {
@@ -264,8 +265,30 @@ describe('replaying what cannot be replayed', () => {
       error = e;
     }
     expect(error).toBeInstanceOf(RecordingError);
-    expect((error as RecordingError).code).toBe('mapping');
-    expect((error as RecordingError).message).toMatch(/custom mapping "floppy", and this version of Glimpse cannot load custom mappings/);
+    expect((error as RecordingError).message).toMatch(/custom mapping "floppy" could not be loaded/);
+  });
+  test('a real custom mapping loads through Sim.addMapping and replays exactly', () => {
+    const custom = '{"name":"nod","nu":2,"nv":1,"posesDeg":[[[30,-70,-60],[30,-70,60]]]}';
+    const a = sim('luxo');
+    a.addMapping(custom);
+    a.setMapping('nod');
+    a.setInput(quantise(0.9), quantise(0.2));
+    a.step(200);
+    const expected = a.stateHash();
+    const rec: Recording = {
+      ...live('luxo', 3, 1),
+      mappings: [{ name: 'hop' }, { name: 'nod', custom }],
+      startMapping: 1,
+      startMirror: false,
+      startInput: { u: quantise(0.9), v: quantise(0.2) },
+      gainScale: 1,
+      events: [],
+      endStep: 200,
+      finalHash: expected,
+    };
+    const out = replay(rec, sim('luxo'));
+    expect(out.hash).toBe(expected);
+    expect(out.matched).toBe(true);
   });
   test('a custom mapping, when the physics has addMapping, is added before the start', () => {
     // a stand-in for a future Sim: addMapping is feature-detected, and here the new mapping

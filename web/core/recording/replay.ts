@@ -26,7 +26,7 @@ export interface SimLike {
   stateHash(): string;
   snapshot(): Uint8Array;
   restore(bytes: Uint8Array): void;
-  /** not in the physics yet: feature-detected */
+  /** feature-detected, so that stand-ins without it still replay built-in mappings */
   addMapping?(json: string): void;
 }
 

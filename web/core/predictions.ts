@@ -21,6 +21,10 @@ export interface RolloutJob {
   seconds: number;
   /** a strobe pose every this many steps (0: none) */
   strobeEvery: number;
+  /** custom mappings the main Sim holds, in the order it was given them */
+  customMappings?: readonly string[];
+  /** predict what switching mode now would give (paper §5.2): applied after the restore */
+  mode?: { mirror?: boolean; mapping?: string };
 }
 
 /** A rollout as `Sim.rollout` lays it out, decoded into views (no copies). */
@@ -174,7 +178,7 @@ export class PredictionScheduler {
   }
 
   /** A new generation from the main simulation's current snapshot. Throws while one is in flight. */
-  issue(from: { character: string; snapshot: Uint8Array; samples: readonly Sample[]; lookahead: number }): RolloutJob {
+  issue(from: { character: string; snapshot: Uint8Array; samples: readonly Sample[]; lookahead: number; customMappings?: readonly string[]; mode?: RolloutJob['mode'] }): RolloutJob {
     if (!this.canIssue) throw new Error(`issue: generation ${this.inFlight?.generation} is still in flight; check canIssue first`);
     const issued: Issued = { generation: this.nextGeneration++, frame: this.frameNo, samples: from.samples.slice(), lookahead: from.lookahead };
     this.inFlight = issued;
@@ -186,6 +190,8 @@ export class PredictionScheduler {
       samples: issued.samples.map(({ u, v }) => ({ u, v })),
       seconds: from.lookahead,
       strobeEvery: this.strobeEvery,
+      ...(from.customMappings?.length ? { customMappings: from.customMappings } : {}),
+      ...(from.mode ? { mode: from.mode } : {}),
     };
   }
 

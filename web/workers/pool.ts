@@ -222,6 +222,8 @@ export class RolloutPool {
         seconds: job.seconds,
         strobeEvery: job.strobeEvery,
         samples: batch.indices.map((index) => ({ index, u: job.samples[index]!.u, v: job.samples[index]!.v })),
+        ...(job.customMappings?.length ? { customMappings: [...job.customMappings] } : {}),
+        ...(job.mode ? { mode: { ...job.mode } } : {}),
       };
       this.send(slot, msg, this.deadline(batch));
     }

@@ -37,6 +37,16 @@ export interface RolloutRequest {
   seconds: number;
   strobeEvery: number;
   samples: WireSample[];
+  /** custom mappings the main Sim was given, in order (its snapshots need the same model) */
+  customMappings?: string[];
+  /** a mode switch applied after restoring, before the rollouts: what switching now would give */
+  mode?: Mode;
+}
+
+/** A mode switch (paper §5.2): the mirror (Tab) and/or another mapping. */
+export interface Mode {
+  mirror?: boolean;
+  mapping?: string;
 }
 
 export type Request = InitRequest | RolloutRequest;
@@ -121,6 +131,14 @@ export function parseRequest(msg: unknown): Request | string {
       const samples = msg.samples;
       if (!Array.isArray(samples) || !samples.every((s) => isObj(s) && isId(s.index) && isNum(s.u) && isNum(s.v))) {
         return 'rollout: samples must be an array of {index, u, v} with finite numbers';
+      }
+      const custom = msg.customMappings;
+      if (custom !== undefined && !(Array.isArray(custom) && custom.every((c) => typeof c === 'string'))) {
+        return `rollout: customMappings must be an array of JSON strings, got ${describe(custom)}`;
+      }
+      const mode = msg.mode;
+      if (mode !== undefined && !(isObj(mode) && (mode.mirror === undefined || typeof mode.mirror === 'boolean') && (mode.mapping === undefined || typeof mode.mapping === 'string'))) {
+        return `rollout: mode must be {mirror?: boolean, mapping?: string}, got ${describe(mode)}`;
       }
       return msg as unknown as RolloutRequest;
     }

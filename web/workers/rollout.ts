@@ -8,6 +8,10 @@ export interface RolloutSim {
   restore(bytes: Uint8Array): void;
   rollout(u: number, v: number, seconds: number, strobeEvery: number): Float64Array;
   stateHash(): string;
+  setMapping(name: string): void;
+  setMirror(on: boolean): void;
+  /** the real Sim has it; stand-ins in tests may not */
+  addMapping?(json: string): string;
   readonly dt: number;
   free(): void;
 }
@@ -71,16 +75,25 @@ export async function handleRequest(msg: unknown, ctx: RolloutContext): Promise<
 }
 
 function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
-  let sim = ctx.sims.get(req.character);
+  // a Sim per character and set of custom mappings: the snapshot's identity covers the mappings
+  const custom = req.customMappings ?? [];
+  const key = [req.character, ...custom].join('\u0000');
+  let sim = ctx.sims.get(key);
   if (!sim) {
     sim = ctx.physics.createSim(req.character);
-    ctx.sims.set(req.character, sim);
+    for (const json of custom) {
+      if (!sim.addMapping) throw new Error('rollout: this physics cannot load custom mappings');
+      sim.addMapping(json);
+    }
+    ctx.sims.set(key, sim);
   }
   const results: WireResult[] = [];
   for (const s of req.samples) {
     const t0 = performance.now();
     // a rejected snapshot is the request's fault, not one sample's: it throws out of the batch
     sim.restore(req.snapshot);
+    if (req.mode?.mapping !== undefined) sim.setMapping(req.mode.mapping);
+    if (req.mode?.mirror !== undefined) sim.setMirror(req.mode.mirror);
     try {
       const raw = sim.rollout(s.u, s.v, req.seconds, req.strobeEvery);
       results.push({ index: s.index, raw, hash: sim.stateHash(), dt: sim.dt, ms: performance.now() - t0 });

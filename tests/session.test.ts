@@ -191,6 +191,7 @@ describe('Session when the simulation throws', () => {
         com: () => new Float64Array([0, 0.1]),
         failed: () => false,
         stateHash: () => steps.toString(16).padStart(16, '0'),
+        snapshot: () => new Uint8Array(8),
         free() {},
       };
     };

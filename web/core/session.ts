@@ -4,6 +4,7 @@
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
 import { FixedStepLoop } from './loop';
+import { cyclePattern, normalisePrediction, stepLookahead, stepSpacing, type PredictionSettings } from './prediction-settings';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
 
@@ -27,6 +28,8 @@ export interface PhysicsSim {
   com(): Float64Array;
   failed(): boolean;
   stateHash(): string;
+  /** everything that affects the future, as bytes a rollout worker restores */
+  snapshot(): Uint8Array;
   free(): void;
 }
 
@@ -138,6 +141,13 @@ export class Session {
   hash(): string {
     return this.sim.stateHash();
   }
+  stepCount(): number {
+    return this.sim.stepCount();
+  }
+  /** The main simulation's state as bytes, for the prediction workers. */
+  snapshot(): Uint8Array {
+    return this.sim.snapshot();
+  }
   input(): Input {
     const i = this.sim.input();
     return { u: i[0], v: i[1] };
@@ -220,6 +230,20 @@ export class Session {
     this.changed();
   }
 
+  /**
+   * Holds (u, v) for exactly `steps` fixed steps now, whether paused or not: what the main loop does
+   * when the performer keeps the pointer on a sample. The oracle check compares a prediction with it.
+   */
+  stepHolding(u: number, v: number, steps: number): void {
+    if (this.error || !(Number.isInteger(steps) && steps >= 0)) return;
+    this.pending = null;
+    this.guard(() => {
+      this.sim.setInput(u, v);
+      this.sim.step(steps);
+    });
+    this.changed();
+  }
+
   /** Back to the character's starting state; keeps mapping, tempo and gains, clears mirror and errors. */
   reset(): void {
     const hadError = this.error !== null;
@@ -291,6 +315,30 @@ export class Session {
     if (this.settings.display[key] === value) return;
     this.settings.display[key] = value;
     this.changed();
+  }
+
+  /** One prediction option, normalised (spacing and look-ahead clamp, unknown patterns are ignored). */
+  setPrediction<K extends keyof PredictionSettings>(key: K, value: PredictionSettings[K]): void {
+    const p = this.settings.predictions;
+    const next = normalisePrediction(key, value, p[key]);
+    if (next === p[key]) return;
+    p[key] = next;
+    this.changed();
+  }
+
+  /** `P` (+1) and `Shift+P` (−1). */
+  cyclePattern(step: number): void {
+    this.setPrediction('pattern', cyclePattern(this.settings.predictions.pattern, step));
+  }
+
+  /** `=` (+1) and `-` (−1). */
+  stepSpacing(step: number): void {
+    this.setPrediction('spacing', stepSpacing(this.settings.predictions.spacing, step));
+  }
+
+  /** The mouse wheel: positive notches look further ahead. */
+  stepLookahead(notches: number): void {
+    this.setPrediction('lookahead', stepLookahead(this.settings.predictions.lookahead, notches));
   }
 
   /** Frees the simulation; the session is unusable afterwards. */

@@ -1,6 +1,7 @@
 // Settings the performer expects to find again next time, persisted as one versioned JSON value.
 // Whatever is stored is read defensively: a missing, corrupt or out-of-range value falls back to
 // its default, field by field, so an old or hand-edited entry never breaks the page.
+import { defaultPredictionSettings, sanitisePredictions, type PredictionSettings } from './prediction-settings';
 import { clampTempo, TEMPO_DEFAULT } from './tempo';
 
 export interface DisplaySettings {
@@ -23,6 +24,8 @@ export interface Settings {
   /** multiplies every PD gain */
   gainScale: number;
   display: DisplaySettings;
+  /** pattern, spacing, look-ahead and how predictions are drawn */
+  predictions: PredictionSettings;
 }
 
 /** The two methods of the Web Storage API that persistence needs (localStorage, or a fake). */
@@ -42,6 +45,7 @@ export function defaultSettings(): Settings {
     tempo: TEMPO_DEFAULT,
     gainScale: 1,
     display: { wireframe: true, inputSquare: true, hud: true, hash: false },
+    predictions: defaultPredictionSettings(),
   };
 }
 
@@ -68,6 +72,7 @@ export function sanitiseSettings(raw: unknown): Settings {
       if (typeof v === 'boolean') out.display[key] = v;
     }
   }
+  if ('predictions' in raw) out.predictions = sanitisePredictions(raw.predictions);
   return out;
 }
 

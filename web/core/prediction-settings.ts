@@ -1,0 +1,83 @@
+// What the performer chooses about the predictions (paper §3.1–3.3): on/off, the sample pattern,
+// its spacing, the look-ahead, and two display options. Pure; persisted inside Settings.
+import { clampLookahead, DEFAULT_FIXED_SIZE, DEFAULT_PATTERN, DEFAULT_SPACING_PX, isPatternName, LOOKAHEAD_DEFAULT_S, PATTERNS, stepLookahead, type PatternName } from './sampling';
+
+export interface PredictionSettings {
+  /** predictions computed and drawn at all */
+  on: boolean;
+  pattern: PatternName;
+  /** px between neighbouring samples of a relative pattern */
+  spacing: number;
+  /** simulated s each rollout looks ahead */
+  lookahead: number;
+  /** points per side of the 'fixed' baseline grid (5 → 25 samples, the paper's objection: many samples) */
+  fixedSize: number;
+  /** failed predictions drawn faint instead of culled */
+  showFailed: boolean;
+  /** each rollout's strobe drawn behind its miniature, older poses fainter */
+  trails: boolean;
+}
+
+/** Below 30 px a miniature (≲ 0.8 × spacing tall) is too small to read; above 200 px the pattern leaves the square. */
+export const SPACING_MIN_PX = 30;
+export const SPACING_MAX_PX = 200;
+/** px per `-` / `=` press */
+export const SPACING_STEP_PX = 5;
+/** the fixed grid: 3 × 3 … 9 × 9 points */
+export const FIXED_SIZE_MIN = 3;
+export const FIXED_SIZE_MAX = 9;
+
+export function defaultPredictionSettings(): PredictionSettings {
+  return { on: true, pattern: DEFAULT_PATTERN, spacing: DEFAULT_SPACING_PX, lookahead: LOOKAHEAD_DEFAULT_S, fixedSize: DEFAULT_FIXED_SIZE, showFailed: false, trails: false };
+}
+
+export function clampFixedSize(n: number): number {
+  if (!Number.isFinite(n)) return DEFAULT_FIXED_SIZE;
+  return Math.min(FIXED_SIZE_MAX, Math.max(FIXED_SIZE_MIN, Math.round(n)));
+}
+
+export function clampSpacing(px: number): number {
+  if (!Number.isFinite(px)) return DEFAULT_SPACING_PX;
+  return Math.min(SPACING_MAX_PX, Math.max(SPACING_MIN_PX, Math.round(px)));
+}
+
+/** One `-` (−1) or `=` (+1) press. */
+export function stepSpacing(px: number, step: number): number {
+  return clampSpacing(clampSpacing(px) + Math.sign(step) * SPACING_STEP_PX);
+}
+
+/** The pattern after (step = +1) or before (−1) `pattern` in PATTERNS, wrapping around. */
+export function cyclePattern(pattern: PatternName, step: number): PatternName {
+  const i = PATTERNS.indexOf(pattern);
+  const n = PATTERNS.length;
+  return PATTERNS[(((i < 0 ? 0 : i) + Math.sign(step)) % n + n) % n]!;
+}
+
+export { stepLookahead };
+
+/** One field, normalised: out-of-range numbers clamp, anything of the wrong kind keeps `current`. */
+export function normalisePrediction<K extends keyof PredictionSettings>(key: K, value: unknown, current: PredictionSettings[K]): PredictionSettings[K] {
+  switch (key) {
+    case 'pattern':
+      return (typeof value === 'string' && isPatternName(value) ? value : current) as PredictionSettings[K];
+    case 'spacing':
+      return (typeof value === 'number' ? clampSpacing(value) : current) as PredictionSettings[K];
+    case 'lookahead':
+      return (typeof value === 'number' ? clampLookahead(value) : current) as PredictionSettings[K];
+    case 'fixedSize':
+      return (typeof value === 'number' ? clampFixedSize(value) : current) as PredictionSettings[K];
+    default:
+      return (typeof value === 'boolean' ? value : current) as PredictionSettings[K];
+  }
+}
+
+/** Keeps the valid fields of a stored value over the defaults. */
+export function sanitisePredictions(raw: unknown): PredictionSettings {
+  const out = defaultPredictionSettings();
+  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return out;
+  const r = raw as Record<string, unknown>;
+  for (const key of Object.keys(out) as (keyof PredictionSettings)[]) {
+    if (key in r) (out as unknown as Record<string, unknown>)[key] = normalisePrediction(key, r[key], out[key]);
+  }
+  return out;
+}

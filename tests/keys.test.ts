@@ -47,8 +47,23 @@ describe('keyboard shortcuts', () => {
     expect(actionFor(key('x', 'KeyX'))).toBeNull();
   });
 
+  test('P / Shift+P cycle the sample pattern; - and = change its spacing, held keys repeating', () => {
+    expect(actionFor(key('p', 'KeyP'))).toEqual({ type: 'pattern', step: 1 });
+    expect(actionFor(key('P', 'KeyP', { shiftKey: true }))).toEqual({ type: 'pattern', step: -1 });
+    // Caps Lock sends 'P' without Shift: still forwards
+    expect(actionFor(key('P', 'KeyP', { shiftKey: false }))).toEqual({ type: 'pattern', step: 1 });
+    expect(actionFor(key('-', 'Minus'))).toEqual({ type: 'spacing', step: -1 });
+    expect(actionFor(key('=', 'Equal'))).toEqual({ type: 'spacing', step: 1 });
+    expect(actionFor(key('+', 'Equal', { shiftKey: true }))).toEqual({ type: 'spacing', step: 1 });
+    expect(actionFor(key('-', 'NumpadSubtract'))).toEqual({ type: 'spacing', step: -1 });
+    expect(actionFor(key('+', 'NumpadAdd'))).toEqual({ type: 'spacing', step: 1 });
+    expect(actionFor(key('=', 'Equal', { repeat: true }))).toEqual({ type: 'spacing', step: 1 });
+    // the digits stay the mappings'
+    expect(actionFor(key('1', 'Digit1'))).toEqual({ type: 'mapping', index: 0 });
+  });
+
   test('the help lists every shortcut', () => {
     const text = SHORTCUTS.map((s) => s.keys).join(' ');
-    for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?']) expect(text).toContain(k);
+    for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?', 'P', 'Shift+P', '-', '=', 'wheel']) expect(text).toContain(k);
   });
 });

@@ -1,19 +1,29 @@
-// Composition root: load the physics once, then wire pointer and keys → session → presenter.
+// Composition root: load the physics once, then wire pointer, wheel and keys → session →
+// predictions → presenter.
+import { calloutOffset } from './core/callout';
 import { CameraRig, framePpm, GROUND_AT } from './core/camera';
-import { inputSquare, pointToInput, type Square } from './core/input';
+import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
+import { layoutMiniatures, type MiniatureItem } from './core/miniature-layout';
+import { PredictionDriver, type DisplayedSet } from './core/prediction-driver';
+import type { Prediction } from './core/predictions';
+import type { Point } from './core/sampling';
 import { Session } from './core/session';
 import { simPhysics } from './core/sim-physics';
 import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
 import { compilePhysics, initPhysics } from './physics';
-import { installHandle } from './ui/automation';
+import { installHandle, type DrawnRecord, type GlimpseState, type PredictionState } from './ui/automation';
 import { fit, surface } from './ui/canvas';
+import { CursorLabel } from './ui/cursor-label';
 import { Help } from './ui/help';
-import { Hud } from './ui/hud';
+import { Hud, type PredictionHud } from './ui/hud';
 import { bindKeys, type Action } from './ui/keys';
+import { drawMiniatures, type DrawnMiniature } from './ui/miniatures';
 import { Panel } from './ui/panel';
-import { trackPointer } from './ui/pointer';
-import { drawScene } from './ui/presenter';
+import { trackPointer, trackWheel } from './ui/pointer';
+import { drawOverlays, drawScene, type OverlayLayer } from './ui/presenter';
+import { poolSize, RolloutPool } from './workers/pool';
+import { TrackedWorkers } from './workers/tracked-workers';
 import './ui/style.css';
 
 let compiled: WebAssembly.Module | null = null;
@@ -22,6 +32,7 @@ let compiled: WebAssembly.Module | null = null;
 export function physicsModule(): WebAssembly.Module | null {
   return compiled;
 }
+
 
 const byId = <T extends HTMLElement>(id: string) => {
   const el = document.getElementById(id);
@@ -46,6 +57,9 @@ function showFatal(e: unknown): void {
   }
 }
 
+/** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
+const DRAWN_LOG = 600;
+
 async function start(): Promise<void> {
   compiled = await compilePhysics();
   await initPhysics(compiled);
@@ -53,10 +67,19 @@ async function start(): Promise<void> {
   const session = new Session(simPhysics, loadSettings(store));
   session.onChange(() => saveSettings(store, session.settings));
 
+  // the workers get the module compiled above, so none of them fetches or compiles the wasm again
+  const workers = new TrackedWorkers();
+  const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
+  const predictions = new PredictionDriver(pool);
+  // layers drawn over the scene and the miniatures, in order. Empty for now: automatic control
+  // (issue 5) adds its dot here, and sets predictions.patternOverride to force line3h while on
+  const overlays: OverlayLayer[] = [];
+
   const canvas = byId<HTMLCanvasElement>('stage');
   const surf = surface(canvas);
   const hud = new Hud(byId('hud'), byId('banner'));
   const help = new Help(byId('help'));
+  const label = new CursorLabel(byId('cursor-label'));
   byId('help-button').addEventListener('click', (e) => {
     help.toggle();
     (e.currentTarget as HTMLElement).blur();
@@ -64,9 +87,19 @@ async function start(): Promise<void> {
   new Panel(session, { help: () => help.toggle() });
 
   let square: Square = inputSquare(window.innerWidth, window.innerHeight);
-  trackPointer(canvas, (x, y) => {
+  let pointer: { x: number; y: number; type: string } | null = null;
+  trackPointer(canvas, (x, y, type) => {
+    pointer = { x, y, type };
     const i = pointToInput(x, y, square);
     session.setInput(i.u, i.v);
+    label.follow(x, y);
+  });
+  // before the pointer has moved, the samples centre on the input the character holds
+  const cursor = (): Point => (pointer ? { x: pointer.x, y: pointer.y } : inputToPoint(session.input(), square));
+  trackWheel(canvas, (notches) => {
+    session.stepLookahead(notches);
+    const at = cursor();
+    label.show(`look-ahead ${session.settings.predictions.lookahead.toFixed(2)} s`, at.x, at.y);
   });
 
   const run = (a: Action) => {
@@ -79,22 +112,126 @@ async function start(): Promise<void> {
       case 'mapping': return void session.selectMapping(a.index);
       case 'mirror': return session.toggleMirror();
       case 'step': return session.stepOnce();
+      case 'pattern': return session.cyclePattern(a.step);
+      case 'spacing': return session.stepSpacing(a.step);
       case 'help': return help.toggle();
       case 'escape': return help.close();
     }
   };
   bindKeys(window, run);
 
-  installHandle(() => ({ ...session.state(), inputSquare: { ...square }, help: help.open }));
-
   const rig = new CameraRig();
   const meter = new FrameMeter();
+  // what is on screen: the set drawn in the last frame and each miniature the painter drew of it.
+  // state() reports this, not the scheduler's newest set, which may have arrived since
+  let onScreen: { shown: DisplayedSet | null; drawn: Map<Prediction, DrawnMiniature> } = { shown: null, drawn: new Map() };
+  const drawnLog: DrawnRecord[] = [];
+
+  const frameSeconds = () => (meter.fps > 0 ? 1 / meter.fps : 1 / 60);
+  const predictionHud = (): PredictionHud => {
+    const p = session.settings.predictions;
+    const { shown } = onScreen;
+    const R = session.paused ? 0 : session.tempo;
+    const b = predictions.budget(frameSeconds(), R);
+    return {
+      on: p.on,
+      pattern: predictions.pattern ?? p.pattern,
+      n: predictions.samples.length,
+      l: p.lookahead,
+      workers: pool.size,
+      A: predictions.scheduler.cost.A,
+      K: frameSeconds(),
+      R,
+      generationMs: b ? b.generationWall * 1000 : null,
+      age: shown?.age ?? null,
+      refreshFrames: predictions.refreshFrames,
+      current: shown?.current ?? false,
+    };
+  };
+
+  const state = (): GlimpseState => {
+    const p = session.settings.predictions;
+    const { shown, drawn } = onScreen;
+    const entries: PredictionState[] = (shown?.predictions ?? [])
+      .filter((q) => q.verdict !== 'missing')
+      .map((q) => {
+        const d = drawn.get(q);
+        return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null };
+      });
+    const hudInfo = predictionHud();
+    const b = predictions.budget(hudInfo.K, hudInfo.R);
+    return {
+      ...session.state(),
+      inputSquare: { ...square },
+      help: help.open,
+      predictionsOn: p.on,
+      pattern: predictions.patternOverride ?? p.pattern,
+      spacing: p.spacing,
+      lookahead: p.lookahead,
+      predictions: entries,
+      generation: shown?.generation ?? null,
+      issuedGeneration: predictions.issuedGeneration,
+      predictionAge: shown?.age ?? null,
+      predictionsCurrent: shown?.current ?? false,
+      refreshFrames: predictions.refreshFrames,
+      budget: b ? { ...b, A: hudInfo.A!, n: hudInfo.n, l: hudInfo.l, K: hudInfo.K, R: hudInfo.R, workers: hudInfo.workers } : null,
+      lookaheadLabel: label.text,
+      pointerType: pointer?.type ?? null,
+      frame: { fps: meter.fps, workMs: meter.workMs },
+    };
+  };
+
+  installHandle(state, {
+    killWorker: (index = 0, mode = 'crash') => workers.kill(index, mode),
+    workers: () => ({ live: workers.count, poolSize: pool.size, ...pool.stats }),
+    prediction: (index) => {
+      const { shown } = onScreen;
+      const q = shown?.predictions[index];
+      if (!shown || !q?.result) return null;
+      return {
+        u: q.u,
+        v: q.v,
+        generation: q.generation,
+        verdict: q.verdict,
+        stepsTaken: q.result.stepsTaken,
+        hash: q.result.hash,
+        final: Array.from(q.result.final),
+        sourceHash: shown.source.stateHash,
+        sourceSteps: shown.source.steps,
+      };
+    },
+    mainPoses: () => Array.from(session.poses().poses),
+    holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
+    drawn: () => drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
+    answers: () => predictions.answers().map((a) => ({ ...a })),
+  });
+
   const frame = (now: number) => {
     try {
       const began = performance.now();
       const tick = session.frame(now);
       fit(canvas, surf);
       square = inputSquare(surf.width, surf.height);
+      const p = session.settings.predictions;
+      // after the main simulation stepped: this frame's state is what the next generation predicts from
+      predictions.frame(
+        {
+          on: p.on,
+          // a reset, another character, mapping or mirror makes every earlier prediction wrong
+          epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
+          character: session.character,
+          stateHash: session.hash(),
+          steps: session.stepCount(),
+          snapshot: () => session.snapshot(),
+          cursor: cursor(),
+          square,
+          pattern: p.pattern,
+          spacing: p.spacing,
+          lookahead: p.lookahead,
+          fixedSize: p.fixedSize,
+        },
+        began,
+      );
       const { poses, target, com } = session.poses();
       const display = session.settings.display;
       const camera = {
@@ -113,6 +250,27 @@ async function start(): Promise<void> {
         inputSquare: display.inputSquare ? square : null,
         input: session.input(),
       });
+
+      const shown = predictions.displayed();
+      const drawnNow = new Map<Prediction, DrawnMiniature>();
+      if (shown) {
+        const e = session.standingExtent;
+        const layout = layoutMiniatures(shown.predictions, {
+          square,
+          spacing: shown.source.spacing,
+          standingHeight: e.maxY - Math.min(0, e.minY),
+          mainRootX: poses[0]!,
+          offset: calloutOffset(pointer?.type ?? 'mouse'),
+          showFailed: p.showFailed,
+        });
+        const drawn = drawMiniatures(surf.ctx, session.drawing, layout, { trails: p.trails });
+        layout.items.forEach((item: MiniatureItem, k) => drawnNow.set(item.prediction, drawn[k]!));
+      }
+      onScreen = { shown, drawn: drawnNow };
+      drawnLog.push({ at: began, generation: shown?.generation ?? null, generations: [...drawnNow.values()].map((d) => d.generation) });
+      if (drawnLog.length > DRAWN_LOG) drawnLog.shift();
+      drawOverlays(surf.ctx, overlays, { camera, square, cursor: cursor(), predictions: shown });
+
       meter.add(tick.realSeconds, performance.now() - began);
       hud.update(
         {
@@ -128,6 +286,7 @@ async function start(): Promise<void> {
           paused: session.paused,
           failed: session.failed(),
           error: session.error,
+          predictions: predictionHud(),
         },
         now,
       );

@@ -5,6 +5,7 @@ import { createServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
 import { build, preview } from 'vite';
 import type { TestProject } from 'vitest/node';
+import { CSP } from '../../scripts/csp.mjs';
 
 declare module 'vitest' {
   export interface ProvidedContext {
@@ -12,18 +13,7 @@ declare module 'vitest' {
   }
 }
 
-export const CSP = [
-  "default-src 'self'",
-  "script-src 'self' 'wasm-unsafe-eval'",
-  "style-src 'self'",
-  // lil-gui's stylesheet embeds its icon font as a data: URL
-  "font-src 'self' data:",
-  "img-src 'self' data:",
-  "connect-src 'self'",
-  "worker-src 'self'",
-  "object-src 'none'",
-  "base-uri 'self'",
-].join('; ');
+export { CSP };
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 

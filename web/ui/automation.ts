@@ -1,14 +1,104 @@
 // window.glimpse: a small, read-only handle for end-to-end tests and for performers poking at
-// the console. It only reads; everything that changes the performance goes through the same
-// pointer and keys a person uses, so a test exercises what a person would.
+// the console. state() only reads; everything that changes the performance goes through the same
+// pointer and keys a person uses, so a test exercises what a person would. The one exception is
+// `debug`: hooks for the browser tests only (killing a worker, the oracle check), never used by
+// the app itself.
+import type { Budget } from '../core/budget';
 import type { Square } from '../core/input';
+import type { AnswerRecord } from '../core/prediction-driver';
+import type { PatternName } from '../core/sampling';
 import type { SessionState } from '../core/session';
+import type { KillMode } from '../workers/tracked-workers';
+
+/** One answered sample of the displayed set, as state() reports it. */
+export interface PredictionState {
+  u: number;
+  v: number;
+  generation: number;
+  failed: boolean;
+  highlighted: boolean;
+  /** the miniature was drawn this frame (failed ones only with "show failed faint") */
+  drawn: boolean;
+  /** where the miniature stands, CSS px; null when not drawn */
+  at: { x: number; y: number } | null;
+}
 
 export interface GlimpseState extends SessionState {
   /** the input square on screen, CSS px relative to the page */
   inputSquare: Square;
   /** the help overlay is showing */
   help: boolean;
+  predictionsOn: boolean;
+  /** the pattern being sampled (a pattern override, e.g. automatic control, wins over the setting) */
+  pattern: PatternName;
+  /** px */
+  spacing: number;
+  /** simulated s */
+  lookahead: number;
+  /** the displayed set, one entry per answered sample (timed-out ones are left out) */
+  predictions: PredictionState[];
+  /** generation of the displayed set, null before one completes */
+  generation: number | null;
+  /** the latest generation issued */
+  issuedGeneration: number;
+  /** frames the displayed set lags the current question; 1 is as fresh as it gets */
+  predictionAge: number | null;
+  /** the displayed set answers exactly the current question (state, samples, look-ahead): paused and still */
+  predictionsCurrent: boolean;
+  /** frames between refreshes, measured */
+  refreshFrames: number | null;
+  /** the paper's budget for this frame's question, measured; null before the first rollout */
+  budget: (Budget & { A: number; n: number; l: number; K: number; R: number; workers: number }) | null;
+  /** the look-ahead label beside the pointer, while it shows */
+  lookaheadLabel: string | null;
+  /** what the last pointer event was: 'mouse', 'touch', 'pen' (null before one) */
+  pointerType: string | null;
+  /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
+  frame: { fps: number; workMs: number };
+}
+
+/** A prediction of the displayed set in full, for the oracle check. */
+export interface PredictionDetail {
+  u: number;
+  v: number;
+  generation: number;
+  verdict: string;
+  stepsTaken: number;
+  /** stateHash() the rollout ended in */
+  hash: string;
+  /** final link poses, [x, y, angle] per link */
+  final: number[];
+  /** the main simulation's state the generation was issued from */
+  sourceHash: string;
+  sourceSteps: number;
+}
+
+/** What the presenter drew in one frame. */
+export interface DrawnRecord {
+  /** performance.now() of the frame */
+  at: number;
+  /** the displayed set's generation, null when none */
+  generation: number | null;
+  /** the generation of every miniature drawn */
+  generations: number[];
+}
+
+/** Test-only hooks. Not part of the performance; the app never calls them. */
+export interface GlimpseDebug {
+  /** Kills live rollout worker `index`; the pool must replace it. */
+  killWorker(index?: number, mode?: KillMode): boolean;
+  /** rollout workers alive now, and the pool's respawn/timeout/crash counts */
+  workers(): { live: number; poolSize: number; respawns: number; timeouts: number; crashes: number; stale: number };
+  /** prediction `index` of the displayed set in full, or null */
+  prediction(index: number): PredictionDetail | null;
+  /** the main simulation's link poses now, [x, y, angle] per link */
+  mainPoses(): number[];
+  /** Holds (u, v) on the main simulation for exactly `steps` fixed steps, now (the oracle check). */
+  holdInput(u: number, v: number, steps: number): void;
+  /** the last frames' drawn sets, oldest first */
+  drawn(): DrawnRecord[];
+  /** every answer the pool gave (the last 2000), oldest first */
+  answers(): AnswerRecord[];
 }
 
 export interface GlimpseHandle {
@@ -16,6 +106,8 @@ export interface GlimpseHandle {
   readonly version: 1;
   /** A fresh plain-data snapshot of the performance. */
   state(): GlimpseState;
+  /** test-only hooks (see GlimpseDebug) */
+  readonly debug: GlimpseDebug;
 }
 
 declare global {
@@ -24,8 +116,8 @@ declare global {
   }
 }
 
-export function installHandle(state: () => GlimpseState): GlimpseHandle {
-  const handle: GlimpseHandle = Object.freeze({ version: 1 as const, state });
+export function installHandle(state: () => GlimpseState, debug: GlimpseDebug): GlimpseHandle {
+  const handle: GlimpseHandle = Object.freeze({ version: 1 as const, state, debug: Object.freeze(debug) });
   Object.defineProperty(window, 'glimpse', { value: handle, configurable: true, enumerable: true, writable: false });
   return handle;
 }

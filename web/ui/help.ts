@@ -18,7 +18,9 @@ export class Help {
     }
     const hint = document.createElement('p');
     hint.textContent = 'Luxo: a quick crouch (bottom of the square) then extend (top) hops; left/right leans. Biped: the squat mapping stands at the top and crouches at the bottom; left/right leans on the ankles.';
-    root.append(title, table, hint);
+    const predictions = document.createElement('p');
+    predictions.textContent = 'The small figures around the pointer are predictions: each stands where you would move the pointer to, showing the pose the character will reach if you hold it there for the look-ahead. Bright green ones do well (upright, balanced); ones that would fall are hidden. Pause to explore them from a frozen moment.';
+    root.append(title, table, hint, predictions);
     root.addEventListener('click', () => this.close());
   }
 

@@ -1,7 +1,32 @@
-// The heads-up display (fps, frame time, simulated time, tempo, optional state hash) and the
-// status banner (paused, fallen, simulation error). Plain DOM text, updated a few times a second
-// so the numbers are readable; state changes show at once.
+// The heads-up display (fps, frame time, simulated time, tempo, optional state hash, the
+// predictions' budget) and the status banner (paused, fallen, simulation error). Plain DOM text,
+// updated a few times a second so the numbers are readable; state changes show at once.
 import { formatTempo } from '../core/tempo';
+
+/** The paper's budget (§3.4), measured live, and how fresh the drawn predictions are. */
+export interface PredictionHud {
+  on: boolean;
+  pattern: string;
+  /** samples per generation */
+  n: number;
+  /** look-ahead, simulated s */
+  l: number;
+  workers: number;
+  /** wall s per simulated s, from the workers; null before the first rollout */
+  A: number | null;
+  /** measured frame period, wall s */
+  K: number;
+  /** tempo, simulated s per wall s */
+  R: number;
+  /** predicted wall ms per generation on the busiest worker, budget().generationWall */
+  generationMs: number | null;
+  /** frames the drawn set lags the current question */
+  age: number | null;
+  /** frames between refreshes, measured */
+  refreshFrames: number | null;
+  /** the drawn set answers exactly the current question (paused, pointer still): nothing to refresh */
+  current: boolean;
+}
 
 export interface HudInfo {
   visible: boolean;
@@ -17,14 +42,29 @@ export interface HudInfo {
   paused: boolean;
   failed: boolean;
   error: string | null;
+  predictions: PredictionHud;
 }
 
 const REFRESH_MS = 250;
 
+/** Predictions count as degraded when they refresh every 1.5 frames or less often. */
+export const DEGRADED_REFRESH_FRAMES = 1.5;
+
+/**
+ * Measured, not predicted: the refresh period and the age the performer actually gets. A set that
+ * answers the current question exactly (paused, pointer still) is never degraded, however long ago
+ * the last refresh was measured.
+ */
+export function predictionsDegraded(p: PredictionHud): boolean {
+  return p.on && !p.current && ((p.refreshFrames ?? 1) >= DEGRADED_REFRESH_FRAMES || (p.age ?? 0) > 2);
+}
+
+const plural = (n: number, one: string) => `${n} ${one}${n === 1 ? '' : 's'}`;
+
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
-  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash', HTMLElement>;
+  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh', HTMLElement>;
   private lastAt = -Infinity;
   private lastKey = '';
 
@@ -37,12 +77,21 @@ export class Hud {
       root.append(el);
       return el;
     };
-    this.lines = { title: line('title'), rate: line('rate'), time: line('time'), hash: line('hash') };
+    this.lines = {
+      title: line('title'),
+      rate: line('rate'),
+      time: line('time'),
+      hash: line('hash'),
+      predict: line('predict'),
+      budget: line('budget'),
+      fresh: line('fresh'),
+    };
   }
 
   update(info: HudInfo, nowMs: number): void {
+    const p = info.predictions;
     // what the performer just changed shows this frame; the running numbers only a few times a second
-    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error].join('|');
+    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
@@ -53,6 +102,7 @@ export class Hud {
     this.lines.time.textContent = `t ${info.time.toFixed(2)} s · tempo ${formatTempo(info.tempo)}`;
     this.lines.hash.hidden = info.hash === null;
     this.lines.hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
+    this.showPredictions(p);
 
     let text = '';
     let kind = '';
@@ -60,7 +110,7 @@ export class Hud {
       text = `Simulation error: ${info.error} — press R to reset`;
       kind = 'error';
     } else if (info.paused) {
-      text = 'Paused — Space resumes, . steps';
+      text = 'Paused — predictions keep updating; Space resumes, . steps';
       kind = 'paused';
     } else if (info.failed) {
       text = 'Fallen — press R to reset';
@@ -69,5 +119,25 @@ export class Hud {
     this.banner.textContent = text;
     this.banner.hidden = text === '';
     this.banner.dataset.kind = kind;
+  }
+
+  private showPredictions(p: PredictionHud): void {
+    const { predict, budget, fresh } = this.lines;
+    if (!p.on) {
+      predict.textContent = 'predictions off';
+      budget.hidden = fresh.hidden = true;
+      return;
+    }
+    budget.hidden = fresh.hidden = false;
+    predict.textContent = `predict ${p.pattern} ×${p.n} · l ${p.l.toFixed(2)} s · ${plural(p.workers, 'worker')}`;
+    const A = p.A === null ? 'A –' : `A ${p.A.toPrecision(2)}`;
+    const gen = p.generationMs === null ? '' : ` · gen ${p.generationMs.toFixed(1)} ms`;
+    budget.textContent = `${A} · K ${(p.K * 1000).toFixed(1)} ms · R ${formatTempo(p.R)}${gen}`;
+    const degraded = predictionsDegraded(p);
+    const age = p.age === null ? 'age –' : `age ${plural(p.age, 'frame')}`;
+    const every = Math.max(1, Math.round(p.refreshFrames ?? 1));
+    // the degradation policy made visible: predictions refresh less often, the animation does not wait
+    fresh.textContent = degraded ? `refresh every ${plural(every, 'frame')} · ${age}` : age;
+    fresh.classList.toggle('hud-warn', degraded);
   }
 }

@@ -11,6 +11,8 @@ export type Action =
   | { type: 'mapping'; index: number }
   | { type: 'mirror' }
   | { type: 'step' }
+  | { type: 'pattern'; step: 1 | -1 }
+  | { type: 'spacing'; step: 1 | -1 }
   | { type: 'help' }
   | { type: 'escape' };
 
@@ -24,6 +26,9 @@ export const SHORTCUTS: readonly { keys: string; does: string }[] = [
   { keys: 'C', does: 'next character' },
   { keys: '1 – 9', does: 'choose mapping' },
   { keys: 'Tab', does: 'mirror the legs (the Cossack switch)' },
+  { keys: 'mouse wheel', does: 'look-ahead of the predictions (0.1 … 1 s)' },
+  { keys: 'P  Shift+P', does: 'next / previous sample pattern (cross, 3×3, lines, diagonals, single, fixed grid)' },
+  { keys: '-  =', does: 'closer / wider sample spacing (30 … 200 px)' },
   { keys: '?', does: 'this help' },
   { keys: 'Esc', does: 'close help' },
 ];
@@ -34,6 +39,8 @@ export interface KeyLike {
   ctrlKey: boolean;
   metaKey: boolean;
   altKey: boolean;
+  /** absent counts as not held (then an upper-case key means Shift) */
+  shiftKey?: boolean;
   repeat: boolean;
 }
 
@@ -57,10 +64,19 @@ export function actionFor(e: KeyLike): Action | null {
     case 'Period':
     case 'NumpadDecimal':
       return { type: 'step' };
+    case 'Minus':
+    case 'NumpadSubtract':
+      return { type: 'spacing', step: -1 };
+    case 'Equal':
+    case 'NumpadAdd':
+      return { type: 'spacing', step: 1 };
   }
   const key = e.key.toLowerCase();
   if (key === 'r') return once({ type: 'reset' });
   if (key === 'c') return once({ type: 'character' });
+  if (key === 'p') return { type: 'pattern', step: (e.shiftKey ?? e.key === 'P') ? -1 : 1 };
+  if (key === '-') return { type: 'spacing', step: -1 };
+  if (key === '=' || key === '+') return { type: 'spacing', step: 1 };
   if (key === '[') return { type: 'tempoDown' };
   if (key === ']') return { type: 'tempoUp' };
   if (key === '.') return { type: 'step' };

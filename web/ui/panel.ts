@@ -6,6 +6,8 @@ import 'lil-gui/dist/lil-gui.css';
 import type { Session } from '../core/session';
 import type { DisplaySettings } from '../core/settings';
 import { GAIN_SCALE_MAX, GAIN_SCALE_MIN } from '../core/settings';
+import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/prediction-settings';
+import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, PATTERNS, type PatternName } from '../core/sampling';
 import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
 
 export interface PanelActions {
@@ -14,6 +16,29 @@ export interface PanelActions {
 
 // "1 · squat" labels teach the number keys
 const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
+
+// what each pattern of Figure 3 looks like, for the dropdown
+const PATTERN_LABELS: Record<PatternName, string> = {
+  cross5: 'five-point cross',
+  grid9: 'full 3×3',
+  line3h: 'three horizontal',
+  line3v: 'three vertical',
+  x5: 'diagonal cross',
+  single: 'single',
+  fixed: 'fixed grid (baseline)',
+};
+const patternOptions = Object.fromEntries(PATTERNS.map((p) => [PATTERN_LABELS[p], p]));
+
+// the prediction settings under panel-unique names (display already has its own keys)
+const predictionModel = (p: PredictionSettings) => ({
+  predictionsOn: p.on,
+  pattern: p.pattern,
+  spacing: p.spacing,
+  lookahead: p.lookahead,
+  fixedSize: p.fixedSize,
+  showFailed: p.showFailed,
+  trails: p.trails,
+});
 
 // a panel control keeps focus after a click; give it back to the page so Space, Tab… perform
 const release = () => {
@@ -40,6 +65,7 @@ export class Panel {
       tempo: s.tempo,
       gainScale: s.gainScale,
       ...s.display,
+      ...predictionModel(s.predictions),
       step: () => session.stepOnce(),
       reset: () => session.reset(),
       help: () => actions.help(),
@@ -68,6 +94,15 @@ export class Panel {
     toggle('hud', 'HUD');
     toggle('hash', 'state hash');
 
+    const pred = this.gui.addFolder('Predictions');
+    pred.add(m, 'predictionsOn').name('predictions').onChange((v: boolean) => session.setPrediction('on', v)).onFinishChange(release);
+    pred.add(m, 'pattern', patternOptions).name('pattern (P, ⇧P)').onChange((v: PatternName) => session.setPrediction('pattern', v)).onFinishChange(release);
+    pred.add(m, 'spacing', SPACING_MIN_PX, SPACING_MAX_PX, 1).name('spacing px (- =)').onChange((v: number) => session.setPrediction('spacing', v)).onFinishChange(release);
+    pred.add(m, 'lookahead', LOOKAHEAD_MIN_S, LOOKAHEAD_MAX_S, 0.01).name('look-ahead s (wheel)').decimals(2).onChange((v: number) => session.setPrediction('lookahead', v)).onFinishChange(release);
+    pred.add(m, 'fixedSize', FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1).name('fixed grid per side').onChange((v: number) => session.setPrediction('fixedSize', v)).onFinishChange(release);
+    pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.setPrediction('showFailed', v)).onFinishChange(release);
+    pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.setPrediction('trails', v)).onFinishChange(release);
+
     this.gui.add(m, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
     session.onChange(() => this.sync());
   }
@@ -91,6 +126,7 @@ export class Panel {
       tempo: s.tempo,
       gainScale: s.settings.gainScale,
       ...s.settings.display,
+      ...predictionModel(s.settings.predictions),
     });
     if (this.mappingFor !== s.character) {
       this.mappingCtl.destroy();

@@ -1,9 +1,12 @@
 // Draws one frame of the play area from plain frame data: sky, ground, the character and its
 // shadow, the desired pose as a wireframe, and the input square with the current input.
-// Pure with respect to the simulation: everything it shows is in `SceneFrame`.
+// Pure with respect to the simulation: everything it shows is in `SceneFrame`. Layers above it,
+// in order: the prediction miniatures (ui/miniatures.ts), then any overlay layers (drawOverlays).
 import { worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing } from '../core/character';
 import { inputToPoint, type Input, type Square } from '../core/input';
+import type { DisplayedSet } from '../core/prediction-driver';
+import type { Point } from '../core/sampling';
 import { drawCharacter, drawWireframe, mapAround, styleFor, WIRE_STYLE, type ScreenMap } from './character-painter';
 
 export interface SceneFrame {
@@ -131,4 +134,25 @@ export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   const map = cameraMap(f.camera);
   drawCharacter(ctx, f.drawing, f.poses, map, styleFor(f.drawing.name));
   if (f.target) drawWireframe(ctx, f.drawing, f.target, map, WIRE_STYLE);
+}
+
+/** What an overlay layer may read: the frame's geometry and the predictions on screen. */
+export interface OverlayFrame {
+  camera: Camera;
+  /** the input square (even when its outline is hidden) */
+  square: Square;
+  /** where the samples are centred, CSS px */
+  cursor: Point;
+  /** the displayed predictions, null when none */
+  predictions: DisplayedSet | null;
+}
+
+/**
+ * A layer drawn over everything else, e.g. automatic control's dot at the input it chose. Each
+ * gets the context in CSS px and must leave its state as it found it (save/restore).
+ */
+export type OverlayLayer = (ctx: CanvasRenderingContext2D, f: OverlayFrame) => void;
+
+export function drawOverlays(ctx: CanvasRenderingContext2D, layers: readonly OverlayLayer[], f: OverlayFrame): void {
+  for (const layer of layers) layer(ctx, f);
 }

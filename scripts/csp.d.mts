@@ -1,0 +1,2 @@
+/** The production Content-Security-Policy header value (see csp.mjs). */
+export declare const CSP: string;

@@ -1,0 +1,449 @@
+// Predictive feedback in the real page: real Workers running the real wasm, drawn by the real
+// presenter, driven by the mouse, wheel, keys and touch a performer uses, read back through
+// window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
+import { describe, expect, test } from 'vitest';
+import type { GlimpseState } from '../../web/ui/automation';
+import { browserSuite, inputReaches, moveToInput, open, screenshotPath, sleep, type App } from './browser';
+
+const suite = browserSuite();
+
+/** Until the drawn set answers exactly the current question (paused, pointer still): returns the state. */
+async function settled(a: App, extra: (s: GlimpseState) => boolean = () => true): Promise<GlimpseState> {
+  const deadline = Date.now() + 8000;
+  for (;;) {
+    // two frames on from whatever the test just did (a key, a wheel turn), so the frame's question includes it
+    const s = await a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
+    if (s.predictionsCurrent && s.generation === s.issuedGeneration && s.predictions.length > 0 && extra(s)) return s;
+    if (Date.now() > deadline) throw new Error(`predictions never settled: ${JSON.stringify({ gen: s.generation, issued: s.issuedGeneration, current: s.predictionsCurrent, n: s.predictions.length, pattern: s.pattern, l: s.lookahead })}`);
+  }
+}
+
+/** The drawn entries' grid offsets (screen order: dy +1 is below), from their inputs, in spacings. */
+function offsets(s: GlimpseState): [number, number][] {
+  const c = s.predictions[0]!; // the centre comes first
+  const k = s.inputSquare.size / s.spacing;
+  return s.predictions.map((p) => [(p.u - c.u) * k, -(p.v - c.v) * k]);
+}
+
+function expectOffsets(s: GlimpseState, want: [number, number][]): void {
+  const got = offsets(s);
+  expect(got).toHaveLength(want.length);
+  got.forEach(([dx, dy], i) => {
+    expect(Math.abs(dx - want[i]![0]), `sample ${i} dx`).toBeLessThan(1e-9);
+    expect(Math.abs(dy - want[i]![1]), `sample ${i} dy`).toBeLessThan(1e-9);
+  });
+  // nothing here fails at the default look-ahead, so every entry is drawn, each on its own input
+  for (const p of s.predictions) {
+    expect(p.drawn).toBe(true);
+    expect(p.at!.x).toBeCloseTo(s.inputSquare.x + p.u * s.inputSquare.size, 6);
+    expect(p.at!.y).toBeCloseTo(s.inputSquare.y + (1 - p.v) * s.inputSquare.size, 6);
+  }
+}
+
+const CROSS5: [number, number][] = [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1]];
+const LINE3H: [number, number][] = [[0, 0], [-1, 0], [1, 0]];
+const GRID9: [number, number][] = [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1], [-1, -1], [1, -1], [-1, 1], [1, 1]];
+
+/** Presses P until the pattern is `name`. */
+async function choosePattern(a: App, name: string): Promise<void> {
+  for (let k = 0; k < 8 && (await a.state()).pattern !== name; k++) await a.page.keyboard.press('p');
+  expect((await a.state()).pattern).toBe(name);
+}
+
+/** Turns the wheel until the look-ahead is `seconds` (0.05 s a notch). */
+async function chooseLookahead(a: App, seconds: number): Promise<void> {
+  for (let k = 0; k < 30; k++) {
+    const l = (await a.state()).lookahead;
+    if (Math.abs(l - seconds) < 1e-9) return;
+    await a.page.mouse.wheel(0, l < seconds ? -100 : 100);
+    await sleep(10);
+  }
+  expect((await a.state()).lookahead).toBeCloseTo(seconds, 9);
+}
+
+async function pause(a: App): Promise<void> {
+  if (!(await a.state()).paused) await a.page.keyboard.press('Space');
+  expect((await a.state()).paused).toBe(true);
+}
+
+/** Counts canvas pixels in a CSS-px box that differ from their row's left-edge background. */
+function drawnPixels(a: App, box: { x: number; y: number; w: number; h: number }): Promise<number> {
+  return a.page.evaluate((b) => {
+    const c = document.getElementById('stage') as HTMLCanvasElement;
+    const k = c.width / c.clientWidth;
+    const px = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let y = Math.round(b.y * k); y < Math.round((b.y + b.h) * k); y++) {
+      const r0 = px[y * c.width * 4]!, g0 = px[y * c.width * 4 + 1]!, b0 = px[y * c.width * 4 + 2]!;
+      for (let x = Math.round(b.x * k); x < Math.round((b.x + b.w) * k); x++) {
+        const i = (y * c.width + x) * 4;
+        if (Math.abs(px[i]! - r0) + Math.abs(px[i + 1]! - g0) + Math.abs(px[i + 2]! - b0) > 60) n++;
+      }
+    }
+    return n;
+  }, box);
+}
+
+describe('predictions', () => {
+  test('appear around the cursor in the chosen pattern at the chosen spacing, and the HUD shows the budget', async () => {
+    const a = await suite.open();
+    await moveToInput(a, 0.5, 0.5, 8);
+    await sleep(900); // Luxo settles into the middle pose
+    await pause(a);
+    let s = await settled(a);
+    expect(s).toMatchObject({ predictionsOn: true, pattern: 'cross5', spacing: 75, lookahead: 0.35, predictionAge: 1 });
+    expectOffsets(s, CROSS5);
+    expect(s.predictions.every((p) => p.generation === s.generation)).toBe(true);
+
+    const hud = (await a.page.textContent('#hud'))!;
+    expect(hud).toMatch(/predict cross5 ×5 · l 0\.35 s · 1 worker/);
+    expect(hud).toMatch(/A 0\.\d+ · K \d+\.\d ms · R 0\.00× · gen \d+\.\d ms/); // paused: the main simulation costs nothing
+    // the HUD's running numbers refresh a few times a second
+    await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('age 1 frame'), undefined, { timeout: 2000 });
+    expect(s.budget).toMatchObject({ n: 5, l: 0.35, workers: 1, exceeded: false, refreshEveryFrames: 1 });
+    expect(s.budget!.A).toBeGreaterThan(0);
+    expect(s.budget!.A).toBeLessThan(0.05);
+
+    await choosePattern(a, 'grid9');
+    s = await settled(a, (x) => x.pattern === 'grid9');
+    expectOffsets(s, GRID9);
+    await choosePattern(a, 'line3h');
+    s = await settled(a, (x) => x.predictions.length === 3);
+    expectOffsets(s, LINE3H);
+    // Shift+P goes back
+    await a.page.keyboard.press('Shift+P');
+    expect((await a.state()).pattern).toBe('grid9');
+    // wider: = twice is 85 px
+    await a.page.keyboard.press('=');
+    await a.page.keyboard.press('=');
+    s = await settled(a, (x) => x.spacing === 85 && x.predictions.length === 9);
+    expect(s.spacing).toBe(85);
+    expectOffsets(s, GRID9);
+    await a.page.keyboard.press('-');
+    s = await settled(a, (x) => x.spacing === 80 && x.predictions.length === 9);
+    expectOffsets(s, GRID9);
+    const help = (await a.page.textContent('#help'))!;
+    for (const k of ['P  Shift+P', '-  =', 'mouse wheel']) expect(help).toContain(k);
+  });
+
+  test('paused, they keep following the pointer from the paused state; a still pointer asks nothing new', async () => {
+    const a = await suite.open();
+    await pause(a);
+    const first = await settled(a);
+    await moveToInput(a, 0.3, 0.6, 3);
+    await inputReaches(a, 0.3, 0.6);
+    const moved = await settled(a, (x) => Math.abs(x.predictions[0]!.u - 0.3) < 0.005);
+    expect(moved.time).toBe(first.time);
+    expect(moved.generation!).toBeGreaterThan(first.generation!);
+    expect(Math.abs(moved.predictions[0]!.v - 0.6)).toBeLessThan(0.005);
+    // nothing changes for half a second: the same generation stays up, none is issued
+    await sleep(500);
+    const still = await a.state();
+    expect(still.issuedGeneration).toBe(moved.issuedGeneration);
+    expect(still.generation).toBe(moved.generation);
+    expect(still.predictionAge).toBe(1);
+  });
+
+  test('the wheel sets the look-ahead, shown beside the pointer for about a second', async () => {
+    const a = await suite.open();
+    await pause(a);
+    await settled(a);
+    await a.page.mouse.wheel(0, -100); // one notch up: further ahead
+    expect((await a.state()).lookahead).toBeCloseTo(0.4, 9);
+    expect(await a.page.isVisible('#cursor-label')).toBe(true);
+    expect(await a.page.textContent('#cursor-label')).toBe('look-ahead 0.40 s');
+    expect((await a.state()).lookaheadLabel).toBe('look-ahead 0.40 s');
+    // the label sits beside the pointer
+    const box = (await a.page.locator('#cursor-label').boundingBox())!;
+    const s0 = await a.state();
+    const px = s0.inputSquare.x + s0.input.u * s0.inputSquare.size, py = s0.inputSquare.y + (1 - s0.input.v) * s0.inputSquare.size;
+    expect(Math.hypot(box.x - px, box.y - py)).toBeLessThan(40);
+    // the predictions are re-asked at the new look-ahead: 0.4 s is 72 steps of 1/180 s
+    await settled(a, (x) => x.budget?.l === 0.4);
+    const d = await a.page.evaluate(() => window.glimpse!.debug.prediction(0));
+    expect(d!.verdict).not.toBe('failed');
+    expect(d!.stepsTaken).toBe(72);
+    await sleep(1300);
+    expect(await a.page.isVisible('#cursor-label')).toBe(false);
+    // clamped to 0.1 … 1.0 s
+    for (let k = 0; k < 25; k++) await a.page.mouse.wheel(0, -100);
+    expect((await a.state()).lookahead).toBe(1);
+    for (let k = 0; k < 25; k++) await a.page.mouse.wheel(0, 100);
+    expect((await a.state()).lookahead).toBe(0.1);
+    expect(await a.page.textContent('#cursor-label')).toBe('look-ahead 0.10 s');
+  });
+
+  test('the real Worker\'s prediction is what the main simulation then does (final hash and poses)', async () => {
+    const a = await suite.open();
+    // Luxo mid-motion: crouched, then flicked up, paused on the way
+    await moveToInput(a, 0.5, 0.1, 6);
+    await sleep(1200);
+    await moveToInput(a, 0.6, 0.9, 2);
+    await sleep(150);
+    await pause(a);
+    const check = async () => {
+      const s = await settled(a);
+      const n = s.predictions.length;
+      for (let i = 0; i < n; i++) {
+        const d = (await a.page.evaluate((k) => window.glimpse!.debug.prediction(k), i))!;
+        expect(d.sourceHash).toBe((await a.state()).hash);
+        // holding that input on the main simulation for the rollout's steps lands on its final state
+        await a.page.evaluate(([u, v, steps]) => window.glimpse!.debug.holdInput(u!, v!, steps!), [d.u, d.v, d.stepsTaken]);
+        const after = await a.state();
+        expect(after.hash, `${s.character} sample ${i}`).toBe(d.hash);
+        expect(after.steps).toBe(d.sourceSteps + d.stepsTaken);
+        const poses = await a.page.evaluate(() => window.glimpse!.debug.mainPoses());
+        expect(poses).toHaveLength(d.final.length);
+        poses.forEach((x, k) => expect(Math.abs(x - d.final[k]!)).toBeLessThanOrEqual(1e-12));
+        // the main state moved on: wait for the predictions from there before the next sample
+        if (i + 1 < n) await settled(a, (x) => x.generation! > s.generation! && x.predictions.length > i + 1);
+      }
+    };
+    await check();
+    // the biped with a long look-ahead, where some rollouts fail early: equal at the failing step too
+    await a.page.keyboard.press('c');
+    await pause(a);
+    await moveToInput(a, 0.25, 0.9, 3);
+    await chooseLookahead(a, 1.0);
+    const s = await settled(a, (x) => x.character === 'biped' && x.budget?.l === 1);
+    expect(s.predictions.some((p) => p.failed)).toBe(true);
+    const i = s.predictions.findIndex((p) => p.failed);
+    const d = (await a.page.evaluate((k) => window.glimpse!.debug.prediction(k), i))!;
+    expect(d.verdict).toBe('failed');
+    expect(d.stepsTaken).toBeLessThan(180);
+    await a.page.evaluate(([u, v, steps]) => window.glimpse!.debug.holdInput(u!, v!, steps!), [d.u, d.v, d.stepsTaken]);
+    const after = await a.state();
+    expect(after.hash).toBe(d.hash);
+    expect(after.failed).toBe(true);
+  });
+
+  test('a failing sample is culled; "show failed faint" draws it', async () => {
+    const a = await suite.open();
+    await a.page.keyboard.press('c');
+    // paused while still standing (held at u = 0.25 the biped itself would soon fall)
+    await pause(a);
+    // leaning far back with a long look-ahead: the left neighbour falls
+    await moveToInput(a, 0.25, 0.75, 3);
+    await chooseLookahead(a, 1.0);
+    let s = await settled(a, (x) => x.character === 'biped' && x.budget?.l === 1);
+    const failed = s.predictions.filter((p) => p.failed);
+    const standing = s.predictions.filter((p) => !p.failed);
+    expect(failed.length).toBeGreaterThan(0);
+    expect(standing.length).toBeGreaterThan(0);
+    expect(failed.every((p) => !p.drawn && p.at === null)).toBe(true);
+    expect(standing.every((p) => p.drawn)).toBe(true);
+    const f = failed[0]!;
+    const sq = s.inputSquare;
+    const fx = sq.x + f.u * sq.size, fy = sq.y + (1 - f.v) * sq.size;
+    // the box a miniature standing on the failed sample's point would cover
+    const box = { x: fx - 30, y: fy - 60, w: 60, h: 64 };
+    expect(await drawnPixels(a, box)).toBe(0);
+
+    await a.page.getByLabel('show failed faint').click({ timeout: 5000 });
+    await a.page.waitForFunction(() => window.glimpse!.state().predictions.some((p) => p.failed && p.drawn), undefined, { timeout: 5000 });
+    s = await a.state();
+    expect(s.predictions.filter((p) => p.failed).every((p) => p.drawn)).toBe(true);
+    expect(await drawnPixels(a, box)).toBeGreaterThan(30);
+    await a.page.screenshot({ path: screenshotPath('glimpse-predictions-failed.png') });
+  });
+
+  test('a worker killed mid-run is replaced and predictions resume within 250 ms', async () => {
+    const a = await suite.open();
+    await a.page.waitForFunction(() => window.glimpse!.state().generation !== null, undefined, { timeout: 5000 });
+    const r = await a.page.evaluate(
+      () =>
+        new Promise<{ ms: number; killedWhileOut: boolean; killedGen: number }>((resolve, reject) => {
+          const g = window.glimpse!;
+          // in a frame callback, right after the app's own: the generation it just issued is out
+          requestAnimationFrame(() => {
+            const before = g.state();
+            const t0 = performance.now();
+            if (!g.debug.killWorker(0, 'crash')) return reject(new Error('no worker to kill'));
+            const poll = () => {
+              const back = g.debug.answers().find((x) => x.issuedAt > t0 && x.accepted && x.errors === 0 && x.timeouts === 0);
+              if (back) return resolve({ ms: back.answeredAt - t0, killedWhileOut: before.issuedGeneration > (before.generation ?? 0), killedGen: before.issuedGeneration });
+              if (performance.now() - t0 > 5000) return reject(new Error('no complete generation within 5 s of the kill'));
+              requestAnimationFrame(poll);
+            };
+            requestAnimationFrame(poll);
+          });
+        }),
+    );
+    console.log(`[e2e] worker crashed mid-run: a complete generation was back ${r.ms.toFixed(1)} ms after the kill`);
+    expect(r.killedWhileOut).toBe(true);
+    expect(r.ms).toBeLessThan(250);
+    // the generation that was out came back with its samples errored, and was not drawn
+    const answers = await a.page.evaluate(() => window.glimpse!.debug.answers());
+    const killed = answers.find((x) => x.generation === r.killedGen)!;
+    expect(killed.errors).toBeGreaterThan(0);
+    expect(killed.accepted).toBe(false);
+    const w = await a.page.evaluate(() => window.glimpse!.debug.workers());
+    expect(w).toMatchObject({ live: 1, poolSize: 1, respawns: 1, crashes: 1 });
+  });
+
+  test('a worker that stops answering is timed out and replaced; the animation never waits', async () => {
+    const a = await suite.open();
+    await a.page.waitForFunction(() => window.glimpse!.state().generation !== null, undefined, { timeout: 5000 });
+    const r = await a.page.evaluate(
+      () =>
+        new Promise<{ ms: number; frames: number; timeAdvanced: number }>((resolve, reject) => {
+          const g = window.glimpse!;
+          requestAnimationFrame(() => {
+            const t0 = performance.now();
+            const sim0 = g.state().time;
+            let frames = 0;
+            g.debug.killWorker(0, 'hang');
+            const poll = () => {
+              frames++;
+              const back = g.debug.answers().find((x) => x.issuedAt > t0 && x.accepted && x.errors === 0 && x.timeouts === 0);
+              if (back) return resolve({ ms: back.answeredAt - t0, frames, timeAdvanced: g.state().time - sim0 });
+              if (performance.now() - t0 > 5000) return reject(new Error('no complete generation within 5 s of the hang'));
+              requestAnimationFrame(poll);
+            };
+            requestAnimationFrame(poll);
+          });
+        }),
+    );
+    console.log(`[e2e] worker hung: replaced, a complete generation back after ${r.ms.toFixed(1)} ms; ${r.frames} frames meanwhile`);
+    // the pool's deadline is at least 250 ms; then a fresh worker starts and answers
+    expect(r.ms).toBeGreaterThan(200);
+    expect(r.ms).toBeLessThan(1500);
+    // frames kept coming at about 60 Hz meanwhile, and the simulation kept its tempo (1/3)
+    expect(r.frames).toBeGreaterThan((r.ms / 1000) * 60 * 0.6);
+    expect(r.timeAdvanced).toBeGreaterThan((r.ms / 1000 / 3) * 0.6);
+    expect(await a.page.evaluate(() => window.glimpse!.debug.workers())).toMatchObject({ live: 1, timeouts: 1, respawns: 1 });
+  });
+
+  test('no stale generation is ever drawn: drawn sets are whole, complete and in order', async () => {
+    const a = await suite.open();
+    // a busy few seconds: moving, switching patterns, a look-ahead change, a crash, a character switch
+    const t0 = await a.page.evaluate(() => performance.now());
+    for (let k = 0; k < 24; k++) {
+      await moveToInput(a, 0.4 + 0.2 * Math.sin(k / 3), 0.45 + 0.15 * Math.cos(k / 4), 2);
+      if (k % 6 === 2) await a.page.keyboard.press('p');
+      if (k === 9) await a.page.mouse.wheel(0, -200);
+      if (k === 12) await a.page.evaluate(() => window.glimpse!.debug.killWorker(0));
+      if (k === 17) await a.page.keyboard.press('c');
+      await sleep(90);
+    }
+    const { drawn, answers } = await a.page.evaluate(() => ({ drawn: window.glimpse!.debug.drawn(), answers: window.glimpse!.debug.answers() }));
+    const frames = drawn.filter((d) => d.at >= t0);
+    expect(frames.length).toBeGreaterThan(60);
+    const complete = new Set(answers.filter((x) => x.accepted && !x.superseded).map((x) => x.generation));
+    let last = 0;
+    let shown = 0;
+    for (const f of frames) {
+      if (f.generation === null) {
+        expect(f.generations).toEqual([]);
+        continue;
+      }
+      shown++;
+      expect(f.generation).toBeGreaterThanOrEqual(last);
+      last = f.generation;
+      expect(complete.has(f.generation)).toBe(true);
+      expect(f.generations.every((g) => g === f.generation)).toBe(true);
+    }
+    expect(shown).toBeGreaterThan(frames.length / 2);
+    // many generations went by, and the character switch dropped what was out
+    expect(new Set(frames.map((f) => f.generation)).size).toBeGreaterThan(20);
+    expect((await a.state()).character).toBe('biped');
+  });
+
+  test('when the budget is exceeded predictions refresh less often, visibly, and the animation keeps its pace', async () => {
+    const a = await suite.open();
+    await a.page.keyboard.press('c'); // the biped: the dearer rollouts
+    await moveToInput(a, 0.5, 0.9, 3);
+    // the paper's rejected baseline, a fixed grid over the whole square, at its densest: 9 × 9 = 81
+    // rollouts of 1 s are several frames of work for one worker on any machine this runs on
+    await choosePattern(a, 'fixed');
+    await a.page.getByLabel('fixed grid per side').fill('9');
+    await a.page.getByLabel('fixed grid per side').press('Enter');
+    await moveToInput(a, 0.5, 0.9, 1); // straight back from the panel, not across the square's edge
+    await chooseLookahead(a, 1.0);
+    await sleep(1500);
+    const s0 = await a.state();
+    expect(s0.predictions.length).toBe(81);
+    expect(s0.refreshFrames!).toBeGreaterThanOrEqual(1.5);
+    await a.page.waitForSelector('#hud .hud-warn', { timeout: 3000 });
+    expect(await a.page.textContent('#hud .hud-warn')).toMatch(/refresh every \d+ frames · age \d+ frames?/);
+    // the main simulation is not held back: at tempo 1/3 it advances 1/3 s per real second
+    const clock = () => a.page.evaluate(() => ({ real: performance.now() / 1000, sim: window.glimpse!.state().time }));
+    const c0 = await clock();
+    await sleep(1000);
+    const c1 = await clock();
+    const rate = (c1.sim - c0.sim) / (c1.real - c0.real);
+    expect(rate).toBeGreaterThan(0.3);
+    expect(rate).toBeLessThan(0.36);
+    await a.page.screenshot({ path: screenshotPath('glimpse-predictions-degraded.png') });
+    // back to the default pattern and look-ahead: fresh every frame, no warning
+    await choosePattern(a, 'cross5');
+    await chooseLookahead(a, 0.35);
+    await sleep(1500);
+    expect(await a.page.$('#hud .hud-warn')).toBeNull();
+    expect((await a.state()).predictionAge).toBe(1);
+  });
+
+  test('predictions off hides them and persists; on again brings them back', async () => {
+    const browser = suite.browser();
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const first = await open(browser, { context });
+    await first.page.waitForFunction(() => window.glimpse!.state().predictions.length > 0, undefined, { timeout: 5000 });
+    await first.page.getByLabel('predictions', { exact: true }).click({ timeout: 5000 });
+    await first.page.waitForFunction(() => window.glimpse!.state().predictions.length === 0, undefined, { timeout: 5000 });
+    expect((await first.state()).predictionsOn).toBe(false);
+    expect((await first.state()).generation).toBeNull();
+    await sleep(300);
+    expect(await first.page.textContent('#hud')).toContain('predictions off');
+    await first.close();
+    const second = await open(browser, { context });
+    await sleep(300);
+    const s = await second.state();
+    expect(s.predictionsOn).toBe(false);
+    expect(s.predictions).toEqual([]);
+    await second.page.getByLabel('predictions', { exact: true }).click({ timeout: 5000 });
+    await second.page.waitForFunction(() => window.glimpse!.state().predictions.length > 0, undefined, { timeout: 5000 });
+    await second.close();
+    await context.close();
+    expect(first.problems).toEqual([]);
+    expect(second.problems).toEqual([]);
+  });
+
+  test('touch: the miniatures are lifted above the finger, with leader lines back to the inputs', async () => {
+    const a = await suite.open({ width: 900, height: 700, touch: true });
+    const sq = (await a.state()).inputSquare;
+    const fx = sq.x + 0.5 * sq.size, fy = sq.y + 0.3 * sq.size;
+    await a.page.touchscreen.tap(fx, fy);
+    await inputReaches(a, 0.5, 0.7);
+    await pause(a);
+    const s = await settled(a, (x) => x.pointerType === 'touch');
+    expect(s.predictions.length).toBe(5);
+    for (const p of s.predictions) {
+      const ix = sq.x + p.u * sq.size, iy = sq.y + (1 - p.v) * sq.size;
+      expect(p.drawn).toBe(true);
+      expect(p.at!.x).toBeCloseTo(ix, 6);
+      expect(p.at!.y).toBeCloseTo(iy - 90, 6); // lifted clear of a fingertip
+    }
+    // the centre miniature is drawn above the finger; the finger's own spot shows only a leader line
+    expect(await drawnPixels(a, { x: fx - 25, y: fy - 90 - 40, w: 50, h: 40 })).toBeGreaterThan(150);
+    await a.page.screenshot({ path: screenshotPath('glimpse-predictions-touch.png') });
+  });
+
+  test('screenshots: predictions around the pointer for the lamp and the figure', async () => {
+    const a = await suite.open();
+    await moveToInput(a, 0.5, 0.55, 8);
+    await sleep(1000);
+    await moveToInput(a, 0.72, 0.7, 6);
+    await sleep(500);
+    const luxo = await a.state();
+    expect(luxo.predictions.filter((p) => p.drawn).length).toBeGreaterThanOrEqual(4);
+    await a.page.screenshot({ path: screenshotPath('glimpse-predictions-luxo.png') });
+    await a.page.keyboard.press('c');
+    await sleep(300);
+    await moveToInput(a, 0.7, 0.88, 6);
+    await sleep(700);
+    const biped = await a.state();
+    expect(biped.character).toBe('biped');
+    expect(biped.predictions.filter((p) => p.drawn).length).toBeGreaterThanOrEqual(3);
+    await a.page.screenshot({ path: screenshotPath('glimpse-predictions-biped.png') });
+  });
+});

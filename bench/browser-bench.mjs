@@ -1,0 +1,165 @@
+// npm run bench:browser — the app in headless Chromium (Debian's /usr/bin/chromium, driven by
+// playwright-core) against the production build served by `vite preview` under the production CSP.
+// For each character and prediction load, at tempo 1, a requestAnimationFrame sampler in the page
+// records ~5 s of frames: frame time (rAF interval) p50/p95, prediction age, how often a fresh
+// generation was drawn, the generation round trip, and the §3.4 budget with its headroom.
+// One JSON line per measurement. Set up like a performer would: keys for tempo, character and
+// pattern, the mouse wheel for the look-ahead.
+import { createServer } from 'node:net';
+import os from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { build, preview } from 'vite';
+import { CSP } from '../scripts/csp.mjs';
+
+const SECONDS = Number(process.env.BENCH_SECONDS ?? 5);
+const WARMUP_MS = 1500;
+const root = fileURLToPath(new URL('..', import.meta.url));
+const configFile = `${root}/vite.config.ts`;
+
+const LOADS = [
+  { load: 'default', pattern: 'cross5', lookahead: 0.35 },
+  { load: 'grid9x1s', pattern: 'grid9', lookahead: 1.0 },
+];
+// inputs each character holds steadily (standing, balanced) so the run measures predictions, not a
+// fall — and far enough from the square's edges that no sample of a 3×3 pattern is dropped
+const HOLD = { luxo: [0.5, 0.5], biped: [0.5, 0.8] };
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const srv = createServer();
+    srv.once('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const { port } = srv.address();
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+const machine = `${os.cpus()[0]?.model ?? 'cpu'} ×${os.cpus().length}`;
+const q = (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1))];
+const round = (x, d = 3) => (x === null || x === undefined || !Number.isFinite(x) ? x : Math.round(x * 10 ** d) / 10 ** d);
+
+await build({ configFile, logLevel: 'warn' });
+const port = await freePort();
+const server = await preview({ configFile, logLevel: 'warn', preview: { host: '127.0.0.1', port, strictPort: true, open: false, headers: { 'Content-Security-Policy': CSP } } });
+const url = `http://127.0.0.1:${port}/`;
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+});
+const browserVersion = browser.version();
+
+async function measure(character, { load, pattern, lookahead }) {
+  // the machine's 1-minute load when the run starts: other work on a 2-core machine shows in the figures
+  const loadavg = round(os.loadavg()[0], 2);
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  await page.goto(url);
+  await page.waitForFunction(() => window.glimpse?.state().time > 0, undefined, { timeout: 20_000 });
+  const state = () => page.evaluate(() => window.glimpse.state());
+  const moveTo = async (u, v, steps = 1) => {
+    const { inputSquare: sq } = await state();
+    await page.mouse.move(sq.x + u * sq.size, sq.y + (1 - v) * sq.size, { steps });
+  };
+  const parked = (await state()).input;
+  await moveTo(parked.u, parked.v);
+  for (let k = 0; k < 8 && (await state()).tempo < 1; k++) await page.keyboard.press(']');
+  for (let k = 0; k < 4 && (await state()).character !== character; k++) await page.keyboard.press('c');
+  for (let k = 0; k < 8 && (await state()).pattern !== pattern; k++) await page.keyboard.press('p');
+  for (let k = 0; k < 30; k++) {
+    const l = (await state()).lookahead;
+    if (Math.abs(l - lookahead) < 1e-9) break;
+    await page.mouse.wheel(0, l < lookahead ? -100 : 100);
+  }
+  const [u, v] = HOLD[character];
+  await moveTo(u, v, 6);
+  await page.waitForTimeout(WARMUP_MS);
+
+  const s0 = await state();
+  if (s0.character !== character || s0.pattern !== pattern || Math.abs(s0.lookahead - lookahead) > 1e-9 || s0.tempo !== 1) {
+    throw new Error(`set-up failed: ${JSON.stringify({ character: s0.character, pattern: s0.pattern, lookahead: s0.lookahead, tempo: s0.tempo })}`);
+  }
+  const rec = await page.evaluate(
+    (seconds) =>
+      new Promise((resolve) => {
+        const g = window.glimpse;
+        const intervals = [], ages = [];
+        let last = null, fresh = 0, frames = 0, lastGen = null;
+        const t0 = performance.now();
+        const tick = (now) => {
+          if (last !== null) intervals.push(now - last);
+          last = now;
+          const s = g.state();
+          frames++;
+          if (s.predictionAge !== null) ages.push(s.predictionAge);
+          if (s.generation !== null && s.generation !== lastGen) fresh++;
+          lastGen = s.generation;
+          if (now - t0 < seconds * 1000) requestAnimationFrame(tick);
+          else {
+            const answers = g.debug.answers().filter((a) => a.issuedAt >= t0);
+            resolve({ intervals, ages, fresh, frames, answers, end: g.state(), workers: g.debug.workers() });
+          }
+        };
+        requestAnimationFrame(tick);
+      }),
+    SECONDS,
+  );
+  await context.close();
+
+  const iv = rec.intervals.slice().sort((a, b) => a - b);
+  const ages = rec.ages.slice().sort((a, b) => a - b);
+  const trips = rec.answers.filter((a) => a.accepted).map((a) => a.answeredAt - a.issuedAt).sort((a, b) => a - b);
+  const b = rec.end.budget;
+  const K = 1 / 60;
+  // the workers' own time per generation (⌈n/W⌉ rollouts of l at the measured A) against the frame
+  const workerMs = b ? b.perWorker * b.A * b.l * 1000 : null;
+  return {
+    bench: 'browser-frame',
+    character,
+    load,
+    pattern,
+    n: rec.end.predictions.length,
+    lookahead,
+    tempo: rec.end.tempo,
+    failed: rec.end.failed,
+    workers: rec.workers.poolSize,
+    seconds: SECONDS,
+    frames: rec.frames,
+    frame_ms_p50: round(q(iv, 0.5), 2),
+    frame_ms_p95: round(q(iv, 0.95), 2),
+    frame_ms_max: round(iv[iv.length - 1], 2),
+    frames_over_20ms: rec.intervals.filter((x) => x > 20).length,
+    main_work_ms: round(rec.end.frame.workMs, 2),
+    age_p50: q(ages, 0.5),
+    age_p95: q(ages, 0.95),
+    age_max: ages[ages.length - 1],
+    fresh_set_per_frame: round(rec.fresh / rec.frames, 3),
+    generations: rec.answers.length,
+    roundtrip_ms_p50: round(q(trips, 0.5), 2),
+    roundtrip_ms_p95: round(q(trips, 0.95), 2),
+    A: round(b?.A ?? null, 6),
+    worker_ms_per_generation: round(workerMs, 2),
+    headroom_worker: round(workerMs ? (K * 1000) / workerMs : null, 2),
+    headroom_roundtrip: round(trips.length ? (K * 1000) / q(trips, 0.5) : null, 2),
+    refresh_every_frames: round(rec.end.refreshFrames, 2),
+    respawns: rec.workers.respawns,
+    timeouts: rec.workers.timeouts,
+    problems,
+    loadavg,
+    machine,
+    browser: browserVersion,
+  };
+}
+
+try {
+  for (const character of ['luxo', 'biped']) {
+    for (const load of LOADS) console.log(JSON.stringify(await measure(character, load)));
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}

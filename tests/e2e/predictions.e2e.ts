@@ -254,9 +254,12 @@ describe('predictions', () => {
       () =>
         new Promise<{ ms: number; killedWhileOut: boolean; killedGen: number }>((resolve, reject) => {
           const g = window.glimpse!;
-          // in a frame callback, right after the app's own: the generation it just issued is out
-          requestAnimationFrame(() => {
+          // in a frame callback, right after the app's own, with a generation out (a frame without
+          // a simulation step asks nothing new, so look for one that did)
+          let tries = 0;
+          const kill = () => {
             const before = g.state();
+            if (before.issuedGeneration <= (before.generation ?? 0) && ++tries < 120) return requestAnimationFrame(kill);
             const t0 = performance.now();
             if (!g.debug.killWorker(0, 'crash')) return reject(new Error('no worker to kill'));
             const poll = () => {
@@ -266,7 +269,8 @@ describe('predictions', () => {
               requestAnimationFrame(poll);
             };
             requestAnimationFrame(poll);
-          });
+          };
+          requestAnimationFrame(kill);
         }),
     );
     console.log(`[e2e] worker crashed mid-run: a complete generation was back ${r.ms.toFixed(1)} ms after the kill`);

@@ -27,7 +27,7 @@ function counting(rollout?: (sim: RolloutSim, u: number, v: number, s: number, e
       calls.createSim.push(c);
       const sim = wasmPhysics.createSim(c);
       if (!rollout) return sim;
-      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
+      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), setMapping: (m) => sim.setMapping(m), setMirror: (on) => sim.setMirror(on), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
     },
   };
   return { physics, calls };

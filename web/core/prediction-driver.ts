@@ -47,6 +47,10 @@ export interface FrameQuestion {
   lookahead: number;
   /** points per side of the 'fixed' grid */
   fixedSize?: number;
+  /** custom mappings the main Sim holds, in order: the workers need them to restore its snapshots */
+  customMappings?: readonly string[];
+  /** predict with this mode switched (a mode-change preview, paper §5.2); part of the question */
+  mode?: RolloutJob['mode'];
 }
 
 /** What a generation was asked from. */
@@ -182,14 +186,14 @@ export class PredictionDriver {
     const pattern = this.patternOverride ?? q.pattern;
     const fixedSize = q.fixedSize ?? DEFAULT_FIXED_SIZE;
     const samples = samplesFor(pattern, q.cursor, q.spacing, { x: q.square.x, y: q.square.y, width: q.square.size, height: q.square.size }, { fixedSize });
-    const key = questionKey(q.character, q.stateHash, pattern, samples, q.lookahead);
+    const key = `${questionKey(q.character, q.stateHash, pattern, samples, q.lookahead)}|${JSON.stringify(q.mode ?? null)}|${q.customMappings?.length ?? 0}`;
     this.frameKey = key;
     this.frameSamples = samples;
     this.framePattern = pattern;
     if (samples.length === 0 || !this.scheduler.canIssue || this.frameNo < this.restUntil) return;
     if (key === this.issuedKey && this.issuedWhole) return;
 
-    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead });
+    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, customMappings: q.customMappings, mode: q.mode });
     const spacing = pattern === 'fixed' ? q.square.size / (fixedSize - 1) : q.spacing;
     const source: GenerationSource = { generation: job.generation, pattern, spacing, stateHash: q.stateHash, steps: q.steps, issuedAt: nowMs, key };
     this.sources.set(job.generation, source);

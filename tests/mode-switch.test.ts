@@ -1,0 +1,23 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { Sim } from '../web/physics';
+import { alternateMode, mirroredMappings } from '../web/core/mode-previews';
+import { loadWasm } from './wasm';
+
+beforeAll(loadWasm);
+
+describe('which mode switch to preview', () => {
+  it('the biped mirrors its legs in both mappings: Tab', () => {
+    const mirrored = mirroredMappings(Sim.characterSpec('biped'));
+    expect([...mirrored].sort()).toEqual(['cossack', 'squat']);
+    expect(alternateMode(['squat', 'cossack'], 'cossack', false, mirrored)).toEqual({ mode: { mirror: true }, key: 'Tab', label: 'Tab: swap legs' });
+    expect(alternateMode(['squat', 'cossack'], 'cossack', true, mirrored)?.mode).toEqual({ mirror: false });
+  });
+
+  it('Luxo has no mirror and one mapping: nothing to preview; with a custom mapping, the next one', () => {
+    const mirrored = mirroredMappings(Sim.characterSpec('luxo'));
+    expect(mirrored.size).toBe(0);
+    expect(alternateMode(['hop'], 'hop', false, mirrored)).toBeNull();
+    expect(alternateMode(['hop', 'nod'], 'hop', false, mirrored)).toEqual({ mode: { mapping: 'nod' }, key: '2', label: '2: nod' });
+    expect(alternateMode(['hop', 'nod'], 'nod', false, mirrored)?.mode).toEqual({ mapping: 'hop' });
+  });
+});

@@ -1,6 +1,7 @@
 // The per-frame prediction driver against a pool whose answers the test hands out by hand: when a
 // generation is issued, when one is not (nothing changed), what invalidates, age and refresh.
 import { describe, expect, it } from 'vitest';
+import { quantise } from '../web/core/recording';
 import { PredictionDriver, type FrameQuestion, type PoolLike } from '../web/core/prediction-driver';
 import type { GenerationAnswer, RolloutJob, RolloutResult, SampleAnswer } from '../web/core/predictions';
 
@@ -180,7 +181,8 @@ describe('PredictionDriver', () => {
     d.patternOverride = 'line3h';
     d.frame(question({ pattern: 'grid9' }), 0);
     expect(d.pattern).toBe('line3h');
-    expect(pool.jobs[0]!.samples.map((s) => s.v)).toEqual([0.5, 0.5, 0.5]);
+    // quantised like every input the main simulation receives
+    expect(pool.jobs[0]!.samples.map((s) => s.v)).toEqual([quantise(0.5), quantise(0.5), quantise(0.5)]);
   });
 
   it('measures the refresh period: a generation back after 3 frames refreshes every 3 frames', async () => {

@@ -1,5 +1,6 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Session, SINGLE_STEP_SECONDS, type Physics, type PhysicsSim } from '../web/core/session';
+import { quantise } from '../web/core/recording';
 import { defaultSettings } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
@@ -77,10 +78,12 @@ describe('Session with the real physics', () => {
     const { physics } = countingPhysics();
     session = new Session(physics, defaultSettings());
     session.setInput(0.2, 0.9);
-    expect(session.input()).toEqual({ u: 0.5, v: 0.5 }); // luxo's neutral input, untouched yet
+    // luxo's neutral input, untouched yet (quantised: the take starts from what a replay applies)
+    expect(session.input()).toEqual({ u: quantise(0.5), v: quantise(0.5) });
     session.frame(0);
-    expect(session.input().u).toBeCloseTo(0.2, 12);
-    expect(session.input().v).toBeCloseTo(0.9, 12);
+    // quantised on its way in, as the recording keeps it (k / 65535)
+    expect(session.input()).toEqual({ u: quantise(0.2), v: quantise(0.9) });
+    expect(session.input().v).not.toBe(0.9);
   });
 
   test('C cycles the characters and frees the old simulation', () => {
@@ -143,10 +146,12 @@ describe('Session with the real physics', () => {
     expect(session.mapping).toBe('cossack');
     expect(session.settings.gainScale).toBe(2);
     expect(session.mirror).toBe(false);
-    // same as a fresh sim with the same choices
+    // same as a fresh sim with the same choices, its start input quantised as a replay applies it
     const ref = new Sim('biped');
     ref.setMapping('cossack');
     ref.setGainScale(2);
+    const neutral = ref.input();
+    ref.setInput(quantise(neutral[0]), quantise(neutral[1]));
     expect(session.hash()).toBe(ref.stateHash());
     ref.free();
   });
@@ -156,7 +161,7 @@ describe('Session with the real physics', () => {
     session = new Session(physics, defaultSettings());
     const s = session.state();
     expect(JSON.parse(JSON.stringify(s))).toEqual(s);
-    expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', mirror: false, paused: false, time: 0, input: { u: 0.5, v: 0.5 } });
+    expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', mirror: false, paused: false, time: 0, input: { u: quantise(0.5), v: quantise(0.5) } });
     expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
     expect(s.jointAngles).toHaveLength(3);
     expect(s.tempo).toBeCloseTo(1 / 3, 12);
@@ -170,6 +175,7 @@ describe('Session when the simulation throws', () => {
       let steps = 0;
       const poses = new Float64Array([0, 0.015, 0, 0, 0.1, 0, 0, 0.3, 0, 0, 0.35, 0]);
       return {
+        character: 'luxo',
         dt: 1 / 240,
         time: () => steps / 240,
         stepCount: () => steps,
@@ -184,7 +190,9 @@ describe('Session when the simulation throws', () => {
         setMirror() {},
         input: () => new Float64Array([0.5, 0.5]),
         setInput() {},
+        gainScale: () => 1,
         setGainScale() {},
+        restore() {},
         linkPoses: () => poses.slice(),
         targetPoses: () => poses.slice(),
         jointAngles: () => new Float64Array(3),

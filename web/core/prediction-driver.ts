@@ -12,6 +12,7 @@
 import { budget, Ema, type Budget } from './budget';
 import type { Square } from './input';
 import { PredictionScheduler, type GenerationAnswer, type Prediction, type PredictionEntry, type RolloutJob } from './predictions';
+import { quantise } from './recording/model';
 import { DEFAULT_FIXED_SIZE, samplesFor, type PatternName, type Point, type Sample } from './sampling';
 
 /** What the driver needs of the worker pool (RolloutPool fits; tests pass a fake). */
@@ -185,7 +186,12 @@ export class PredictionDriver {
     }
     const pattern = this.patternOverride ?? q.pattern;
     const fixedSize = q.fixedSize ?? DEFAULT_FIXED_SIZE;
-    const samples = samplesFor(pattern, q.cursor, q.spacing, { x: q.square.x, y: q.square.y, width: q.square.size, height: q.square.size }, { fixedSize });
+    // quantised as the main simulation receives inputs (the Recorder's k / 65535): a performer who
+    // holds the pointer on a sample then gets exactly its prediction, and automatic control's
+    // inputs are on the same grid as what it interpolates between
+    const samples = samplesFor(pattern, q.cursor, q.spacing, { x: q.square.x, y: q.square.y, width: q.square.size, height: q.square.size }, { fixedSize }).map(
+      (s): Sample => ({ ...s, u: quantise(s.u), v: quantise(s.v) }),
+    );
     const key = `${questionKey(q.character, q.stateHash, pattern, samples, q.lookahead)}|${JSON.stringify(q.mode ?? null)}|${q.customMappings?.length ?? 0}`;
     this.frameKey = key;
     this.frameSamples = samples;

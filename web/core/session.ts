@@ -1,15 +1,25 @@
 // One performance: the main simulation, the controls a performer has over it (pause, tempo,
-// character, mapping, mirror, gains) and the fixed-step loop that advances it. No DOM: the browser
-// feeds it timestamps and pointer inputs, tests feed it a fake clock.
+// character, mapping, mirror, gains), the fixed-step loop that advances it, and its recording.
+// No DOM: the browser feeds it timestamps and pointer inputs, tests feed it a fake clock.
+//
+// Recording is always on from reset: every input, mapping switch, mirror switch and gain change
+// reaches the Sim through the take's Recorder, which quantises, applies and records it, so what
+// the Sim receives is by construction what a replay will apply. Keyframes along the take let the
+// performer scrub back; re-taking from a past moment keeps the replaced take as a branch.
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
+import { Keyframes } from './keyframes';
 import { FixedStepLoop } from './loop';
 import { cyclePattern, normalisePrediction, stepLookahead, stepSpacing, type PredictionSettings } from './prediction-settings';
+import { LIMITS, Recorder, RecordingError, trimToOut, type Recording } from './recording';
+import { redrive, showPast } from './rewind';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
+import { Takes, type Marks, type TakeInfo } from './takes';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
 
 /** The part of physics.ts's Sim a session uses (a fake can stand in for it in tests). */
 export interface PhysicsSim {
+  readonly character: string;
   readonly dt: number;
   time(): number;
   stepCount(): number;
@@ -21,6 +31,7 @@ export interface PhysicsSim {
   setMirror(on: boolean): void;
   input(): Float64Array;
   setInput(u: number, v: number): void;
+  gainScale(): number;
   setGainScale(scale: number): void;
   linkPoses(): Float64Array;
   targetPoses(): Float64Array;
@@ -30,6 +41,10 @@ export interface PhysicsSim {
   stateHash(): string;
   /** everything that affects the future, as bytes a rollout worker restores */
   snapshot(): Uint8Array;
+  /** puts back a snapshot of this character (throws on a malformed one, state unchanged) */
+  restore(bytes: Uint8Array): void;
+  /** custom mappings; feature-detected by the replay */
+  addMapping?(json: string): string;
   free(): void;
 }
 
@@ -71,6 +86,36 @@ export interface SessionState {
   failed: boolean;
   /** the message of a simulation error that paused the session, else null */
   error: string | null;
+  /** the live take: its recording, marks, keyframes, the scrub position and the other takes */
+  recording: RecordingState;
+}
+
+/** What state() reports about the recording. */
+export interface RecordingState {
+  /** id of the live take */
+  take: number;
+  name: string;
+  /** steps recorded in the live take (its head; while scrubbing, where it was left) */
+  steps: number;
+  /** events the Recorder holds (inputs, switches, gain changes) */
+  events: number;
+  marks: Marks;
+  /** while scrubbing, the step shown; else null */
+  scrub: number | null;
+  keyframes: number;
+  /** every take, oldest first, the live one included */
+  takes: TakeInfo[];
+}
+
+/** Time spent recording, for the overhead figure: Recorder calls and keyframe snapshots. */
+export interface RecordingCost {
+  frames: number;
+  /** ms in Recorder calls (input, mapping, mirror, gain) */
+  recorderMs: number;
+  recorderCalls: number;
+  /** ms taking keyframe snapshots */
+  keyframeMs: number;
+  keyframes: number;
 }
 
 /** What one frame of the session took. */
@@ -82,6 +127,18 @@ export interface SessionTick {
 /** `.` advances this much simulated time: one display frame at 60 Hz. */
 export const SINGLE_STEP_SECONDS = 1 / 60;
 
+/** Simulated seconds between keyframes on the live timeline. */
+export const KEYFRAME_SECONDS = 0.5;
+
+/** Where the live take was when the performer started scrubbing back. */
+interface Head {
+  /** the whole take up to then: what a re-take keeps as a branch, and the events scrubbing replays */
+  take: Recording;
+  snapshot: Uint8Array;
+  /** the step shown now */
+  at: number;
+}
+
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
 export class Session {
@@ -92,12 +149,25 @@ export class Session {
   drawing!: CharacterDrawing;
   /** the character's box in its starting pose, for framing the camera */
   standingExtent!: Extent;
-  /** bumped whenever the simulation is replaced (reset, character switch): consumers re-sync */
+  /**
+   * Bumped whenever the state jumps (reset, character switch, scrubbing, another take): consumers
+   * re-sync (the camera snaps, predictions from before are dropped).
+   */
   generation = 0;
+  readonly takes = new Takes();
 
   private sim!: PhysicsSim;
+  private recorder!: Recorder;
+  private keyframes!: Keyframes;
   private loop!: FixedStepLoop;
-  private pending: Input | null = null;
+  /** the performer's input (the pointer), and whether it changed since it was last applied */
+  private performer: Input = { u: 0.5, v: 0.5 };
+  private performerDirty = false;
+  /** automatic control's input for this frame, and whether the Sim holds an automatic input */
+  private auto: Input | null = null;
+  private autoApplied = false;
+  private head: Head | null = null;
+  private readonly cost: RecordingCost = { frames: 0, recorderMs: 0, recorderCalls: 0, keyframeMs: 0, keyframes: 0 };
   private readonly physics: Physics;
   private readonly listeners = new Set<() => void>();
   private readonly drawings = new Map<string, CharacterDrawing>();
@@ -148,9 +218,14 @@ export class Session {
   snapshot(): Uint8Array {
     return this.sim.snapshot();
   }
+  /** The input the Sim holds (automatic control's when it is on). */
   input(): Input {
     const i = this.sim.input();
     return { u: i[0], v: i[1] };
+  }
+  /** The performer's own input: where the pointer is (the samples centre on it). */
+  performerInput(): Input {
+    return { ...this.performer };
   }
   failed(): boolean {
     return this.sim.failed();
@@ -158,6 +233,9 @@ export class Session {
   /** Current link poses and the desired pose, [x, y, angle] per link (fresh arrays). */
   poses(): { poses: Float64Array; target: Float64Array; com: Float64Array } {
     return { poses: this.sim.linkPoses(), target: this.sim.targetPoses(), com: this.sim.com() };
+  }
+  jointAngles(): Float64Array {
+    return this.sim.jointAngles();
   }
 
   state(): SessionState {
@@ -182,7 +260,27 @@ export class Session {
       gainScale: this.settings.gainScale,
       failed: this.sim.failed(),
       error: this.error,
+      recording: this.recordingState(),
     };
+  }
+
+  recordingState(): RecordingState {
+    const steps = this.headStep;
+    return {
+      take: this.takes.live,
+      name: this.takes.name,
+      steps,
+      events: this.head ? this.head.take.events.length : this.recorder.eventCount,
+      marks: this.takes.marks,
+      scrub: this.head ? this.head.at : null,
+      keyframes: this.keyframes.count,
+      takes: this.takes.info(steps),
+    };
+  }
+
+  /** Time spent recording so far (the overhead figure). */
+  recordingCost(): RecordingCost {
+    return { ...this.cost };
   }
 
   /** Called after every change a panel or the storage should hear about (not on every frame). */
@@ -195,11 +293,21 @@ export class Session {
 
   /** The performer's input; it reaches the simulation at the next frame (or single step). */
   setInput(u: number, v: number): void {
-    this.pending = { u, v };
+    this.performer = { u, v };
+    this.performerDirty = true;
+  }
+
+  /**
+   * Automatic control's input for the coming frames, or null to give the performer's back. It is
+   * applied (and recorded, as automatic) at the next frame instead of the performer's.
+   */
+  setAuto(input: Input | null): void {
+    this.auto = input;
   }
 
   /** One animation frame at `nowMs`: applies the input, takes the steps the loop allows. */
   frame(nowMs: number): SessionTick {
+    this.cost.frames++;
     this.applyInput();
     const tick = this.loop.frame(nowMs, this.settings.tempo, this.paused);
     if (tick.steps > 0) this.step(tick.steps);
@@ -213,6 +321,8 @@ export class Session {
     // resuming after an error would only throw again; the performer resets instead (listeners
     // still hear about it, so a panel checkbox that asked to resume shows paused again)
     if (!paused && this.error) return this.changed();
+    // resuming from a past moment re-takes from there
+    if (!paused) this.retake();
     this.paused = paused;
     this.changed();
   }
@@ -225,6 +335,7 @@ export class Session {
   stepOnce(): void {
     if (this.error) return;
     if (!this.paused) this.setPaused(true);
+    this.retake();
     this.applyInput();
     this.step(Math.max(1, Math.round(SINGLE_STEP_SECONDS / this.sim.dt)));
     this.changed();
@@ -233,14 +344,17 @@ export class Session {
   /**
    * Holds (u, v) for exactly `steps` fixed steps now, whether paused or not: what the main loop does
    * when the performer keeps the pointer on a sample. The oracle check compares a prediction with it.
+   * The input goes through the Recorder like any other (quantised), so the take stays replayable.
    */
   stepHolding(u: number, v: number, steps: number): void {
     if (this.error || !(Number.isInteger(steps) && steps >= 0)) return;
-    this.pending = null;
+    this.retake();
+    this.performerDirty = false;
     this.guard(() => {
-      this.sim.setInput(u, v);
-      this.sim.step(steps);
+      this.record(() => this.recorder.input(u, v, false));
+      this.autoApplied = false;
     });
+    this.step(steps);
     this.changed();
   }
 
@@ -271,7 +385,8 @@ export class Session {
     const name = typeof which === 'number' ? names[which] : which;
     if (name === undefined || !names.includes(name)) return false;
     if (name !== this.sim.mapping()) {
-      this.sim.setMapping(name);
+      this.retake();
+      this.guard(() => this.record(() => this.recorder.mapping(name)));
       this.settings.mappings[this.character] = name;
       this.changed();
     }
@@ -280,7 +395,8 @@ export class Session {
 
   setMirror(on: boolean): void {
     if (on === this.sim.mirror()) return;
-    this.sim.setMirror(on);
+    this.retake();
+    this.guard(() => this.record(() => this.recorder.mirror(on)));
     this.changed();
   }
 
@@ -306,8 +422,9 @@ export class Session {
   setGainScale(s: number): void {
     const scale = clampGainScale(s);
     if (scale === this.settings.gainScale) return;
+    this.retake();
     this.settings.gainScale = scale;
-    this.guard(() => this.sim.setGainScale(scale));
+    this.guard(() => this.record(() => this.recorder.gainScale(scale)));
     this.changed();
   }
 
@@ -341,6 +458,132 @@ export class Session {
     this.setPrediction('lookahead', stepLookahead(this.settings.predictions.lookahead, notches));
   }
 
+  // ---- the take: marks, name, scrubbing back, re-takes, other takes
+
+  /** steps in the live take: its head, wherever scrubbing shows */
+  get headStep(): number {
+    return this.head ? this.head.take.endStep : this.sim.stepCount();
+  }
+
+  /** while scrubbing, the step shown; else null */
+  get scrubStep(): number | null {
+    return this.head ? this.head.at : null;
+  }
+
+  /** `I` / `O`: marks the take at the moment shown (while scrubbing, the past moment). */
+  mark(which: 'in' | 'out'): void {
+    this.takes.mark(which, this.sim.stepCount());
+    this.changed();
+  }
+
+  clearMarks(): void {
+    this.takes.clearMarks();
+    this.changed();
+  }
+
+  nameTake(name: string): void {
+    this.takes.rename(name);
+    this.changed();
+  }
+
+  /**
+   * The live take as a Recording, whole (0 … head), with its name and marks (an unset in mark is
+   * the start, an unset out mark the head). Throws RecordingError when it cannot be one (over
+   * the 10-minute limit).
+   */
+  take(): Recording {
+    if (this.headStep > LIMITS.steps) {
+      throw new RecordingError('size', `This take is ${Math.round(this.headStep * this.sim.dt)} s long; a recording holds at most ${Math.round(LIMITS.steps * this.sim.dt)} s. Press R to start a new take.`);
+    }
+    const base = this.head ? this.head.take : this.recorder.take();
+    return this.withMarks(base, this.takes.name, this.takes.marks);
+  }
+
+  /** Take `id` (the live one or a finished one) as a Recording with its name and marks. */
+  takeOf(id: number): Recording {
+    if (id === this.takes.live) return this.take();
+    const rec = this.takes.recording(id);
+    const info = this.takes.info(0).find((t) => t.id === id);
+    if (!rec || !info) throw new RecordingError('invalid', `There is no take ${id}.`);
+    return this.withMarks(rec, info.name, info.marks);
+  }
+
+  /**
+   * What a link carries: the take cut at its out mark (the in mark stays; a player starts there),
+   * the final hash recomputed by replaying into a fresh Sim.
+   */
+  shareable(id = this.takes.live): Recording {
+    const rec = this.takeOf(id);
+    if (rec.marks.out === rec.endStep) return rec;
+    const sim = this.physics.create(rec.character);
+    try {
+      return trimToOut(rec, sim);
+    } finally {
+      sim.free();
+    }
+  }
+
+  /**
+   * Shows the live take at `step` (0 … head): pauses, restores the nearest keyframe and replays
+   * the recorded events from there. Nothing recorded changes until the performer re-takes from
+   * here (resumes, steps, switches); scrubbing back to the head leaves the take as it was.
+   */
+  scrubTo(step: number): void {
+    if (this.error) return;
+    if (!this.head) {
+      const take = this.guardValue(() => this.recorder.take());
+      if (!take) return;
+      this.head = { take, snapshot: this.sim.snapshot(), at: take.endStep };
+    }
+    const head = this.head;
+    const at = Math.min(Math.max(Math.round(step), 0), head.take.endStep);
+    this.paused = true;
+    this.guard(() => {
+      if (at === head.take.endStep) this.sim.restore(head.snapshot);
+      else showPast(this.sim, this.keyframes, head.take.events, head.take.mappings.map((m) => m.name), at);
+      head.at = at;
+    });
+    this.generation++;
+    this.changed();
+  }
+
+  /** Back to the head of the take, as it was before scrubbing. */
+  endScrub(): void {
+    if (!this.head) return;
+    this.scrubTo(this.head.take.endStep);
+    this.head = null;
+    this.changed();
+  }
+
+  /**
+   * Takes up take `id` again: the live take is kept as it is now, the chosen one is replayed into a
+   * fresh Sim through a new Recorder and continues live from its end, paused.
+   */
+  switchTake(id: number): void {
+    if (id === this.takes.live || this.takes.recording(id) === null) return;
+    this.endScrub();
+    this.guard(() => {
+      const rec = this.takes.recording(id)!;
+      const sim = this.physics.create(rec.character);
+      const keyframes = new Keyframes({ every: this.keyframeEvery(sim) });
+      let recorder: Recorder;
+      try {
+        recorder = redrive(rec, sim, keyframes);
+      } catch (e) {
+        sim.free();
+        throw e;
+      }
+      // switching away keeps the live take however short it is: the performer chose to keep it
+      this.takes.finishLive(this.liveTakeOrNull(), 1);
+      this.takes.resume(id);
+      this.adopt(sim, recorder, keyframes);
+      this.settings.gainScale = sim.gainScale();
+      this.settings.mappings[sim.character] = sim.mapping();
+      this.paused = true;
+    });
+    this.changed();
+  }
+
   /** Frees the simulation; the session is unusable afterwards. */
   dispose(): void {
     this.sim.free();
@@ -349,42 +592,129 @@ export class Session {
 
   // ---- internals
 
+  private withMarks(rec: Recording, name: string, marks: Marks): Recording {
+    const out = Math.min(marks.out ?? rec.endStep, rec.endStep);
+    const inn = Math.min(marks.in ?? 0, out);
+    return { ...rec, name, marks: { in: inn, out } };
+  }
+
+  /**
+   * The performer acts on a past moment (resume, a step, a switch): the take from there on is
+   * replaced. The whole take up to the head is kept as a branch, and the live take continues from
+   * here: the Recorder forgets the events after it, the keyframes after it go.
+   */
+  private retake(): void {
+    const head = this.head;
+    if (!head) return;
+    this.head = null;
+    if (head.at === head.take.endStep) return;
+    this.takes.branch(this.withMarks(head.take, this.takes.name, this.takes.marks), head.at);
+    this.guard(() => {
+      this.record(() => this.recorder.rewound());
+      this.keyframes.truncate(head.at);
+    });
+    // the Sim now holds whatever input the take had at that moment
+    this.autoApplied = false;
+  }
+
+  // a take past the 10-minute limit cannot be a Recording: it is not kept (the HUD said so)
+  private liveTakeOrNull(): Recording | null {
+    try {
+      return this.withMarks(this.head ? this.head.take : this.recorder.take(), this.takes.name, this.takes.marks);
+    } catch {
+      return null;
+    }
+  }
+
+  private keyframeEvery(sim: PhysicsSim): number {
+    return Math.max(1, Math.round(KEYFRAME_SECONDS / sim.dt));
+  }
+
   private install(name: string): void {
     // build the new one completely before letting go of the old, so a failure leaves a working session
     const sim = this.physics.create(name);
     let drawing = this.drawings.get(name);
+    let recorder: Recorder;
     try {
       drawing ??= parseCharacterDrawing(this.physics.characterSpec(name));
       const wanted = this.settings.mappings[name];
       if (wanted && sim.mappings().includes(wanted)) sim.setMapping(wanted);
       sim.setGainScale(this.settings.gainScale);
+      // the take starts here: the Sim's settings now are its start
+      recorder = new Recorder(sim);
     } catch (e) {
       sim.free();
       throw e;
     }
     this.drawings.set(name, drawing);
+    if (this.recorder) this.takes.finishLive(this.liveTakeOrNull());
+    this.takes.startLive(name);
+    const keyframes = new Keyframes({ every: this.keyframeEvery(sim) });
+    keyframes.offer(0, () => sim.snapshot());
+    this.adopt(sim, recorder, keyframes);
+  }
+
+  /** Makes `sim` (with its recorder and keyframes) the main simulation. */
+  private adopt(sim: PhysicsSim, recorder: Recorder, keyframes: Keyframes): void {
     const old = this.sim as PhysicsSim | undefined;
     this.sim = sim;
+    this.recorder = recorder;
+    this.keyframes = keyframes;
+    this.head = null;
     old?.free();
+    const name = sim.character;
+    const drawing = this.drawings.get(name) ?? parseCharacterDrawing(this.physics.characterSpec(name));
+    this.drawings.set(name, drawing);
     this.settings.character = name;
     this.drawing = drawing;
     this.standingExtent = characterExtent(drawing, sim.linkPoses());
     this.loop = new FixedStepLoop({ dt: sim.dt });
     // the pointer's old position belongs to the old character; wait for it to move again
-    this.pending = null;
+    const i = sim.input();
+    this.performer = { u: i[0], v: i[1] };
+    this.performerDirty = false;
+    this.auto = null;
+    this.autoApplied = false;
     this.error = null;
     this.generation++;
   }
 
+  // automatic control's input while it is on; the performer's when it changed or takes over again
   private applyInput(): void {
-    if (!this.pending) return;
-    const { u, v } = this.pending;
-    this.pending = null;
-    this.guard(() => this.sim.setInput(u, v));
+    // showing a past moment: nothing is applied until the performer re-takes from it
+    if (this.head) return;
+    const auto = this.auto;
+    if (auto) {
+      this.performerDirty = false;
+      this.autoApplied = true;
+      this.guard(() => this.record(() => this.recorder.input(auto.u, auto.v, true)));
+      return;
+    }
+    if (!this.performerDirty && !this.autoApplied) return;
+    this.performerDirty = false;
+    this.autoApplied = false;
+    const { u, v } = this.performer;
+    this.guard(() => this.record(() => this.recorder.input(u, v, false)));
+  }
+
+  // times a Recorder call for the overhead figure
+  private record(call: () => void): void {
+    const t0 = performance.now();
+    try {
+      call();
+    } finally {
+      this.cost.recorderMs += performance.now() - t0;
+      this.cost.recorderCalls++;
+    }
   }
 
   private step(n: number): void {
     this.guard(() => this.sim.step(n));
+    const t0 = performance.now();
+    if (this.keyframes.offer(this.sim.stepCount(), () => this.sim.snapshot())) {
+      this.cost.keyframeMs += performance.now() - t0;
+      this.cost.keyframes++;
+    }
   }
 
   // a throwing simulation keeps its last good state (physics guarantees it), and a character that
@@ -397,6 +727,14 @@ export class Session {
       this.paused = true;
       this.changed();
     }
+  }
+
+  private guardValue<T>(f: () => T): T | null {
+    let out: T | null = null;
+    this.guard(() => {
+      out = f();
+    });
+    return out;
   }
 
   private changed(): void {

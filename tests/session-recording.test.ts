@@ -1,0 +1,227 @@
+// The session records everything the main simulation receives: its takes replay to the bit, scrubbing
+// back shows exactly the past, a re-take keeps what it replaced as a branch that can be taken up
+// again. Real wasm, a fake 60 Hz clock.
+import { afterEach, beforeAll, describe, expect, test } from 'vitest';
+import { Keyframes } from '../web/core/keyframes';
+import { decode, encode, replay, Replayer, type Recording } from '../web/core/recording';
+import { KEYFRAME_SECONDS, Session } from '../web/core/session';
+import { defaultSettings } from '../web/core/settings';
+import { simPhysics } from '../web/core/sim-physics';
+import { KEEP_MIN_STEPS } from '../web/core/takes';
+import { Sim } from '../web/physics';
+import { loadWasm } from './wasm';
+
+beforeAll(loadWasm);
+
+const FRAME_MS = 1000 / 60;
+let session: Session | null = null;
+afterEach(() => {
+  session?.dispose();
+  session = null;
+});
+
+function replays(rec: Recording): { hash: string; matched: boolean } {
+  const sim = new Sim(rec.character);
+  try {
+    return replay(rec, sim);
+  } finally {
+    sim.free();
+  }
+}
+
+/** The state at step `at` of a recording by the reference replayer: every event of a step ≤ at applied. */
+function replayedAt(rec: Recording, at: number): { hash: string; poses: number[] } {
+  const sim = new Sim(rec.character);
+  try {
+    const r = new Replayer(rec, sim);
+    r.seek(at);
+    return { hash: r.hash(), poses: Array.from(sim.linkPoses()) };
+  } finally {
+    sim.free();
+  }
+}
+
+/**
+ * A biped session at tempo 1 and a clock; `perform(n)` plays n frames of a wandering pointer,
+ * logging the link poses at every step a frame ends on. (Poses, not hashes: the hash at a step
+ * also covers the input the next frame applies at that step.)
+ */
+function bipedSession() {
+  const s = new Session(simPhysics, { ...defaultSettings(), character: 'biped', tempo: 1 });
+  session = s;
+  const clock = { ms: 0, frame: 0 };
+  const seen = new Map<number, number[]>();
+  seen.set(0, Array.from(s.poses().poses));
+  const perform = (frames: number, phase = 0) => {
+    for (let k = 0; k < frames; k++) {
+      const f = clock.frame++;
+      s.setInput(0.5 + 0.04 * Math.sin(f / 9 + phase), 0.75 + 0.2 * Math.sin(f / 23 + phase));
+      s.frame(clock.ms);
+      clock.ms += FRAME_MS;
+      seen.set(s.stepCount(), Array.from(s.poses().poses));
+    }
+  };
+  return { s, perform, seen, clock };
+}
+
+const posesNow = (s: Session) => Array.from(s.poses().poses);
+
+describe('the session records what the Sim receives', () => {
+  test('a take with inputs, switches and a gain change replays to its final hash, also through the codec', async () => {
+    const { s, perform } = bipedSession();
+    perform(40);
+    s.selectMapping('cossack');
+    perform(20);
+    s.toggleMirror();
+    perform(20);
+    s.setGainScale(1.5);
+    perform(20);
+    const rec = s.take();
+    expect(rec.endStep).toBe(s.stepCount());
+    expect(rec.finalHash).toBe(s.hash());
+    expect(rec.events.some((e) => e.kind === 'mapping')).toBe(true);
+    expect(rec.events.some((e) => e.kind === 'mirror')).toBe(true);
+    expect(rec.events.some((e) => e.kind === 'gain')).toBe(true);
+    expect(replays(rec)).toMatchObject({ matched: true });
+    const back = await decode(await encode(rec));
+    expect(replays(back)).toMatchObject({ matched: true, hash: s.hash() });
+  });
+
+  test('automatic input is recorded as automatic, and the performer\'s input takes over when it stops', () => {
+    const { s, perform } = bipedSession();
+    perform(10);
+    s.setAuto({ u: 0.42, v: 0.8 });
+    perform(10);
+    const auto = s.take().events.filter((e) => e.kind === 'input' && e.auto);
+    expect(auto.length).toBeGreaterThan(0);
+    expect(s.performerInput().u).not.toBeCloseTo(0.42, 3);
+    s.setAuto(null);
+    s.frame(1e9);
+    const last = s.take().events.at(-1)!;
+    expect(last).toMatchObject({ kind: 'input', auto: false });
+    expect(s.input().u).toBeCloseTo(s.performerInput().u, 4);
+    expect(replays(s.take()).matched).toBe(true);
+  });
+
+  test('in and out marks: the shared take is cut at the out mark and replays to the state there', () => {
+    const { s, perform, seen } = bipedSession();
+    perform(30);
+    s.mark('in');
+    const inStep = s.stepCount();
+    perform(30);
+    s.mark('out');
+    const outStep = s.stepCount();
+    perform(30);
+    const whole = s.take();
+    expect(whole.marks).toEqual({ in: inStep, out: outStep });
+    const cut = s.shareable();
+    expect(cut.endStep).toBe(outStep);
+    expect(cut.finalHash).toBe(replayedAt(whole, outStep).hash);
+    expect(replayedAt(whole, outStep).poses).toEqual(seen.get(outStep));
+    expect(replays(cut).matched).toBe(true);
+    s.nameTake('squats\u0007 at dusk');
+    expect(s.take().name).toBe('squats at dusk');
+  });
+});
+
+describe('scrubbing back and re-taking', () => {
+  test('scrubbing shows exactly the past state, and back at the head nothing changed', () => {
+    const { s, perform, seen } = bipedSession();
+    perform(200);
+    const head = { step: s.stepCount(), hash: s.hash(), take: s.take() };
+    for (const at of [0, 3, 91, 95, 180, 301, head.step - 3]) {
+      if (!seen.has(at)) continue;
+      s.scrubTo(at);
+      expect(s.paused).toBe(true);
+      expect(s.stepCount()).toBe(at);
+      expect(posesNow(s), `step ${at}`).toEqual(seen.get(at));
+      expect(s.hash(), `step ${at}`).toBe(replayedAt(head.take, at).hash);
+      expect(s.recordingState()).toMatchObject({ scrub: at, steps: head.step });
+    }
+    // scrubbing does not record, even with the pointer moving and frames going by
+    s.setInput(0.1, 0.1);
+    s.frame(1e6);
+    s.endScrub();
+    expect(s.stepCount()).toBe(head.step);
+    expect(s.hash()).toBe(head.hash);
+    expect(s.take().events).toEqual(head.take.events);
+  });
+
+  test('resuming from a past moment re-takes from there; the replaced take stays reachable', () => {
+    const { s, perform, seen } = bipedSession();
+    perform(150);
+    const first = { id: s.takes.live, step: s.stepCount(), hash: s.hash(), take: s.take() };
+    const at = [...seen.keys()].find((k) => k > 200)!;
+    s.scrubTo(at);
+    s.setPaused(false);
+    perform(60, 2); // a different gesture from there
+    const second = s.take();
+    expect(s.takes.live).not.toBe(first.id);
+    expect(second.events.every((e) => e.step <= second.endStep)).toBe(true);
+    expect(replays(second).matched).toBe(true);
+    const takes = s.recordingState().takes;
+    expect(takes.map((t) => t.live)).toEqual([false, true]);
+    expect(takes[1]).toMatchObject({ parent: first.id, from: at });
+    // the first take, taken up again: exactly where it was left, and still replayable
+    s.switchTake(first.id);
+    expect(s.takes.live).toBe(first.id);
+    expect(s.stepCount()).toBe(first.step);
+    expect(s.hash()).toBe(first.hash);
+    expect(s.paused).toBe(true);
+    expect(replays(s.take()).matched).toBe(true);
+    // and it can be scrubbed: its keyframes were rebuilt
+    s.scrubTo(at);
+    expect(posesNow(s)).toEqual(seen.get(at));
+    expect(s.hash()).toBe(replayedAt(first.take, at).hash);
+    s.endScrub();
+    // the second one is still there
+    s.switchTake(takes[1]!.id);
+    expect(s.hash()).toBe(second.finalHash);
+  });
+
+  test('a reset keeps the take before it (unless it is a stray moment)', () => {
+    const { s, perform } = bipedSession();
+    perform(KEEP_MIN_STEPS); // 3 steps a frame at tempo 1
+    s.reset();
+    expect(s.recordingState().takes).toHaveLength(2);
+    perform(5);
+    s.reset();
+    expect(s.recordingState().takes).toHaveLength(2);
+  });
+
+  test('keyframes are taken every half second of simulated time', () => {
+    const { s, perform } = bipedSession();
+    perform(120); // 2 s
+    const every = Math.round(KEYFRAME_SECONDS / s.dt);
+    expect(s.recordingState().keyframes).toBe(Math.floor(s.stepCount() / every) + 1);
+    expect(s.recordingCost().keyframes).toBe(s.recordingState().keyframes - 1);
+  });
+});
+
+describe('Keyframes', () => {
+  const snap = (step: number) => () => new Uint8Array([step & 255]);
+
+  test('one per interval, the latest at or before a step, truncation', () => {
+    const k = new Keyframes({ every: 10 });
+    for (let s = 0; s <= 100; s += 3) k.offer(s, snap(s));
+    expect(k.steps()).toEqual([0, 12, 24, 36, 48, 60, 72, 84, 96]);
+    expect(k.at(35)!.step).toBe(24);
+    expect(k.at(36)!.step).toBe(36);
+    expect(k.at(-1)).toBeNull();
+    k.truncate(50);
+    expect(k.steps()).toEqual([0, 12, 24, 36, 48]);
+  });
+
+  test('past the cap the older half thins, the first and the recent ones stay', () => {
+    const k = new Keyframes({ every: 1, cap: 8 });
+    for (let s = 0; s < 1000; s++) k.offer(s, snap(s));
+    expect(k.count).toBeLessThanOrEqual(8);
+    const steps = k.steps();
+    expect(steps[0]).toBe(0);
+    expect(steps.at(-1)).toBe(999);
+    // spacing grows towards the past
+    const gaps = steps.slice(1).map((x, i) => x - steps[i]!);
+    expect(gaps.at(-1)).toBe(1);
+    expect(Math.max(...gaps)).toBeGreaterThan(100);
+  });
+});

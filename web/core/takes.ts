@@ -1,0 +1,163 @@
+// The performer's takes: the live one (being recorded now) and earlier ones kept as branches —
+// a re-take from a past moment keeps what it replaced, a reset keeps what came before — so any of
+// them can be taken up again, shared or exported. Pure bookkeeping: the session holds the Sim and
+// the Recorder of the live take; a finished take is just its Recording.
+import type { Recording } from './recording';
+import { LIMITS } from './recording';
+
+export interface Marks {
+  /** step of the in mark, null: the start */
+  in: number | null;
+  /** step of the out mark, null: the end */
+  out: number | null;
+}
+
+export interface TakeInfo {
+  id: number;
+  name: string;
+  character: string;
+  /** steps recorded (for the live take: so far) */
+  steps: number;
+  marks: Marks;
+  live: boolean;
+  /** the take this one was re-taken from, and at which step (null for a take from reset) */
+  parent: number | null;
+  from: number | null;
+}
+
+interface Take {
+  id: number;
+  name: string;
+  character: string;
+  marks: Marks;
+  parent: number | null;
+  from: number | null;
+  /** null while live */
+  recording: Recording | null;
+}
+
+/** Takes shorter than this (steps) are not kept when the performer resets: a stray R or C. */
+export const KEEP_MIN_STEPS = 90;
+/** Finished takes kept; the oldest goes first. */
+export const KEEP_TAKES = 16;
+
+// a name is shown as text and carried in links: keep it within what a recording allows
+const UNSHOWABLE = /[\p{Cc}\u202A-\u202E\u2066-\u2069]/gu;
+export function cleanTakeName(name: string): string {
+  return [...name.replace(UNSHOWABLE, '')].slice(0, LIMITS.nameChars).join('');
+}
+
+export class Takes {
+  private list: Take[] = [];
+  private liveId = 0;
+  private nextId = 1;
+
+  /** Starts a new live take (after a reset or a character switch); returns its id. */
+  startLive(character: string, parent: number | null = null, from: number | null = null): number {
+    const id = this.nextId++;
+    this.list.push({ id, name: `take ${id}`, character, marks: { in: null, out: null }, parent, from, recording: null });
+    this.liveId = id;
+    return id;
+  }
+
+  get live(): number {
+    return this.liveId;
+  }
+
+  private find(id: number): Take | undefined {
+    return this.list.find((t) => t.id === id);
+  }
+
+  private liveTake(): Take {
+    const t = this.find(this.liveId);
+    if (!t) throw new Error('Takes: no live take');
+    return t;
+  }
+
+  /**
+   * The live take ends as `recording` (or is dropped when shorter than `minSteps`, or null);
+   * no take is live until startLive or resume.
+   */
+  finishLive(recording: Recording | null, minSteps = KEEP_MIN_STEPS): void {
+    const t = this.find(this.liveId);
+    if (!t) return;
+    if (recording === null || recording.endStep < minSteps) this.list = this.list.filter((x) => x !== t);
+    else t.recording = recording;
+    this.liveId = 0;
+    this.prune();
+  }
+
+  /**
+   * A re-take from step `from`: the live take is kept as `before` (everything up to now), and a
+   * new live take continues from `from`, with the marks that still make sense there.
+   */
+  branch(before: Recording, from: number): number {
+    const old = this.liveTake();
+    old.recording = before;
+    const id = this.startLive(old.character, old.id, from);
+    const t = this.liveTake();
+    t.marks = { in: old.marks.in !== null && old.marks.in <= from ? old.marks.in : null, out: null };
+    this.prune();
+    return id;
+  }
+
+  /** Makes a finished take live again (the session re-drives its recording); returns it. */
+  resume(id: number): Recording {
+    const t = this.find(id);
+    if (!t || t.recording === null) throw new Error(`Takes: no finished take ${id}`);
+    const rec = t.recording;
+    t.recording = null;
+    this.liveId = id;
+    return rec;
+  }
+
+  /** the finished take's recording, or null (live or unknown) */
+  recording(id: number): Recording | null {
+    return this.find(id)?.recording ?? null;
+  }
+
+  rename(name: string): void {
+    this.liveTake().name = cleanTakeName(name);
+  }
+
+  get name(): string {
+    return this.find(this.liveId)?.name ?? '';
+  }
+
+  get marks(): Marks {
+    const m = this.find(this.liveId)?.marks;
+    return m ? { ...m } : { in: null, out: null };
+  }
+
+  /** Sets a mark on the live take; a mark on the wrong side of the other clears the other. */
+  mark(which: 'in' | 'out', step: number): void {
+    const m = this.liveTake().marks;
+    m[which] = step;
+    if (m.in !== null && m.out !== null && m.in > m.out) m[which === 'in' ? 'out' : 'in'] = null;
+  }
+
+  clearMarks(): void {
+    this.liveTake().marks = { in: null, out: null };
+  }
+
+  /** Every take, oldest first; `liveSteps` is the live take's length so far. */
+  info(liveSteps: number): TakeInfo[] {
+    return this.list.map((t) => ({
+      id: t.id,
+      name: t.name,
+      character: t.character,
+      steps: t.recording ? t.recording.endStep : liveSteps,
+      marks: { ...t.marks },
+      live: t.id === this.liveId,
+      parent: t.parent,
+      from: t.from,
+    }));
+  }
+
+  private prune(): void {
+    while (this.list.filter((t) => t.id !== this.liveId).length > KEEP_TAKES) {
+      const i = this.list.findIndex((t) => t.id !== this.liveId);
+      this.list.splice(i, 1);
+    }
+  }
+}

@@ -25,6 +25,8 @@ describe('keyboard shortcuts', () => {
     expect(actionFor(key('.', 'Period'))).toEqual({ type: 'step' });
     expect(actionFor(key('?', 'Slash'))).toEqual({ type: 'help' });
     expect(actionFor(key('Escape', 'Escape'))).toEqual({ type: 'escape' });
+    expect(actionFor(key('a', 'KeyA'))).toEqual({ type: 'auto' });
+    expect(actionFor(key('a', 'KeyA', { repeat: true }))).toBeNull();
   });
 
   test('brackets and period go by position, so other keyboard layouts work', () => {

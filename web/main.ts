@@ -1,5 +1,7 @@
 // Composition root: load the physics once, then wire pointer, wheel and keys → session →
-// predictions → presenter.
+// predictions → automatic control → presenter.
+import type { AutoInput } from './core/autocontrol';
+import { AutoPilot } from './core/auto-pilot';
 import { calloutOffset } from './core/callout';
 import { CameraRig, framePpm, GROUND_AT } from './core/camera';
 import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
@@ -12,11 +14,12 @@ import { Session } from './core/session';
 import { simPhysics } from './core/sim-physics';
 import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
 import { compilePhysics, initPhysics } from './physics';
+import { autoDotLayer } from './ui/auto-dot';
 import { installHandle, type DrawnRecord, type GlimpseState, type PredictionState } from './ui/automation';
 import { fit, surface } from './ui/canvas';
 import { CursorLabel } from './ui/cursor-label';
 import { Help } from './ui/help';
-import { Hud, type PredictionHud } from './ui/hud';
+import { Hud, type AutoHud, type PredictionHud } from './ui/hud';
 import { bindKeys, type Action } from './ui/keys';
 import { drawMiniatures, type DrawnMiniature } from './ui/miniatures';
 import { Panel } from './ui/panel';
@@ -71,9 +74,11 @@ async function start(): Promise<void> {
   const workers = new TrackedWorkers();
   const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
   const predictions = new PredictionDriver(pool);
-  // layers drawn over the scene and the miniatures, in order. Empty for now: automatic control
-  // (issue 5) adds its dot here, and sets predictions.patternOverride to force line3h while on
-  const overlays: OverlayLayer[] = [];
+  // automatic control: the objective on, and the input it chose this frame (null while off)
+  const autopilot = new AutoPilot((name) => simPhysics.characterSpec(name));
+  let autoNow: AutoInput | null = null;
+  // layers drawn over the scene and the miniatures, in order: automatic control's red dot
+  const overlays: OverlayLayer[] = [autoDotLayer(() => autoNow)];
 
   const canvas = byId<HTMLCanvasElement>('stage');
   const surf = surface(canvas);
@@ -84,18 +89,29 @@ async function start(): Promise<void> {
     help.toggle();
     (e.currentTarget as HTMLElement).blur();
   });
-  new Panel(session, { help: () => help.toggle() });
+  const panel = new Panel(session, {
+    help: () => help.toggle(),
+    auto: {
+      objectives: () => autopilot.objectives(session.character),
+      current: () => autopilot.objective(session.character)?.id ?? null,
+      choose: (id) => autopilot.choose(id),
+    },
+  });
 
   let square: Square = inputSquare(window.innerWidth, window.innerHeight);
-  let pointer: { x: number; y: number; type: string } | null = null;
+  let pointer: { x: number; y: number; type: string; generation: number } | null = null;
   trackPointer(canvas, (x, y, type) => {
-    pointer = { x, y, type };
+    pointer = { x, y, type, generation: session.generation };
     const i = pointToInput(x, y, square);
     session.setInput(i.u, i.v);
     label.follow(x, y);
   });
-  // before the pointer has moved, the samples centre on the input the character holds
-  const cursor = (): Point => (pointer ? { x: pointer.x, y: pointer.y } : inputToPoint(session.input(), square));
+  // The samples centre on the performer's input: where the pointer is once it has moved since the
+  // state last jumped, else the input the character holds (after a reset or a character switch the
+  // old pointer position is not applied until it moves). Never automatic control's input: the
+  // samples stay where the performer put them.
+  const cursor = (): Point =>
+    pointer && pointer.generation === session.generation ? { x: pointer.x, y: pointer.y } : inputToPoint(session.performerInput(), square);
   trackWheel(canvas, (notches) => {
     session.stepLookahead(notches);
     const at = cursor();
@@ -114,6 +130,9 @@ async function start(): Promise<void> {
       case 'step': return session.stepOnce();
       case 'pattern': return session.cyclePattern(a.step);
       case 'spacing': return session.stepSpacing(a.step);
+      case 'auto':
+        autopilot.toggle(session.character);
+        return panel.sync();
       case 'help': return help.toggle();
       case 'escape': return help.close();
     }
@@ -149,6 +168,12 @@ async function start(): Promise<void> {
     };
   };
 
+  const autoHud = (): AutoHud | null => {
+    const o = autopilot.objective(session.character);
+    if (!o) return null;
+    return { objective: o.id, label: o.label, axis: o.axis, u: autoNow?.u ?? null, v: autoNow?.v ?? null, saturated: autoNow?.saturated ?? false };
+  };
+
   const state = (): GlimpseState => {
     const p = session.settings.predictions;
     const { shown, drawn } = onScreen;
@@ -178,6 +203,7 @@ async function start(): Promise<void> {
       lookaheadLabel: label.text,
       pointerType: pointer?.type ?? null,
       frame: { fps: meter.fps, workMs: meter.workMs },
+      auto: autoNow ? { ...autoNow } : null,
     };
   };
 
@@ -209,14 +235,21 @@ async function start(): Promise<void> {
   const frame = (now: number) => {
     try {
       const began = performance.now();
+      // automatic control reads the newest set (it may have arrived since the last frame) and its
+      // input is what the main simulation receives, and records, in this frame's steps
+      autoNow = autopilot.solve(session.character, predictions.displayed(), session.performerInput());
+      session.setAuto(autoNow);
       const tick = session.frame(now);
       fit(canvas, surf);
       square = inputSquare(surf.width, surf.height);
       const p = session.settings.predictions;
+      // while an objective is on, it picks the pattern (three samples along its axis), and the
+      // predictions run even when the performer has hidden them
+      predictions.patternOverride = autopilot.pattern(session.character);
       // after the main simulation stepped: this frame's state is what the next generation predicts from
       predictions.frame(
         {
-          on: p.on,
+          on: p.on || predictions.patternOverride !== null,
           // a reset, another character, mapping or mirror makes every earlier prediction wrong
           epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
           character: session.character,
@@ -253,7 +286,7 @@ async function start(): Promise<void> {
 
       const shown = predictions.displayed();
       const drawnNow = new Map<Prediction, DrawnMiniature>();
-      if (shown) {
+      if (shown && p.on) {
         const e = session.standingExtent;
         const layout = layoutMiniatures(shown.predictions, {
           square,
@@ -287,6 +320,7 @@ async function start(): Promise<void> {
           failed: session.failed(),
           error: session.error,
           predictions: predictionHud(),
+          auto: autoHud(),
         },
         now,
       );

@@ -137,8 +137,21 @@ describe('the main screen', () => {
 
   test('C switches character, 1–9 switch mapping', async () => {
     const a = await start();
-    await a.page.keyboard.press('c');
     let s = await a.state();
+    const names = s.characters;
+    const next = (name: string) => names[(names.indexOf(name) + 1) % names.length];
+    // C goes to the next character in state().characters order, whatever characters there are
+    expect(names).toContain('luxo');
+    expect(names).toContain('biped');
+    let want = next(s.character);
+    await a.page.keyboard.press('c');
+    s = await a.state();
+    expect(s.character).toBe(want);
+    // on to the biped for the mapping keys
+    for (let k = 0; k < names.length && s.character !== 'biped'; k++) {
+      await a.page.keyboard.press('c');
+      s = await a.state();
+    }
     expect(s.character).toBe('biped');
     expect(s.mapping).toBe('squat');
     expect(s.jointAngles).toHaveLength(6);
@@ -149,9 +162,14 @@ describe('the main screen', () => {
     expect((await a.state()).mapping).toBe('cossack');
     await a.page.keyboard.press('1');
     expect((await a.state()).mapping).toBe('squat');
-    await a.page.keyboard.press('c');
-    s = await a.state();
-    expect(s.character).toBe('luxo');
+    // and round: after as many presses as there are characters, back where it started
+    const from = s.character;
+    for (let k = 0; k < names.length; k++) {
+      want = next((await a.state()).character);
+      await a.page.keyboard.press('c');
+      expect((await a.state()).character).toBe(want);
+    }
+    expect((await a.state()).character).toBe(from);
   });
 
   test('? shows the help, ? or Esc hides it', async () => {

@@ -28,9 +28,12 @@ function offsets(s: GlimpseState): [number, number][] {
 function expectOffsets(s: GlimpseState, want: [number, number][]): void {
   const got = offsets(s);
   expect(got).toHaveLength(want.length);
+  // inputs are quantised to k / 65535 (as the simulation receives them): two of them differ by at
+  // most one quantum from their exact difference, in spacings that is size / spacing quanta
+  const tolerance = (s.inputSquare.size / s.spacing / 65535) * 1.01;
   got.forEach(([dx, dy], i) => {
-    expect(Math.abs(dx - want[i]![0]), `sample ${i} dx`).toBeLessThan(1e-9);
-    expect(Math.abs(dy - want[i]![1]), `sample ${i} dy`).toBeLessThan(1e-9);
+    expect(Math.abs(dx - want[i]![0]), `sample ${i} dx`).toBeLessThanOrEqual(tolerance);
+    expect(Math.abs(dy - want[i]![1]), `sample ${i} dy`).toBeLessThanOrEqual(tolerance);
   });
   // nothing here fails at the default look-ahead, so every entry is drawn, each on its own input
   for (const p of s.predictions) {

@@ -55,6 +55,11 @@ export interface GlimpseState extends SessionState {
   pointerType: string | null;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
+  /**
+   * automatic control's input this frame (quantised, what the simulation receives), null while off
+   * or before a set of its pattern has arrived; `saturated`: no bracket, clamped to the best sample
+   */
+  auto: { objective: string; u: number; v: number; saturated: boolean } | null;
 }
 
 /** A prediction of the displayed set in full, for the oracle check. */

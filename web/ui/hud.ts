@@ -43,6 +43,19 @@ export interface HudInfo {
   failed: boolean;
   error: string | null;
   predictions: PredictionHud;
+  /** automatic control: null while off */
+  auto: AutoHud | null;
+}
+
+/** What the HUD says about automatic control while it is on. */
+export interface AutoHud {
+  objective: string;
+  label: string;
+  /** the chosen input, null while waiting for a set of the right pattern */
+  u: number | null;
+  v: number | null;
+  axis: 'u' | 'v';
+  saturated: boolean;
 }
 
 const REFRESH_MS = 250;
@@ -64,7 +77,7 @@ const plural = (n: number, one: string) => `${n} ${one}${n === 1 ? '' : 's'}`;
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
-  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh', HTMLElement>;
+  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh' | 'auto', HTMLElement>;
   private lastAt = -Infinity;
   private lastKey = '';
 
@@ -85,13 +98,15 @@ export class Hud {
       predict: line('predict'),
       budget: line('budget'),
       fresh: line('fresh'),
+      auto: line('auto'),
     };
   }
 
   update(info: HudInfo, nowMs: number): void {
     const p = info.predictions;
     // what the performer just changed shows this frame; the running numbers only a few times a second
-    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l].join('|');
+    const a = info.auto;
+    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
@@ -103,6 +118,7 @@ export class Hud {
     this.lines.hash.hidden = info.hash === null;
     this.lines.hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
     this.showPredictions(p);
+    this.showAuto(info.auto);
 
     let text = '';
     let kind = '';
@@ -119,6 +135,16 @@ export class Hud {
     this.banner.textContent = text;
     this.banner.hidden = text === '';
     this.banner.dataset.kind = kind;
+  }
+
+  private showAuto(a: AutoHud | null): void {
+    const el = this.lines.auto;
+    el.hidden = a === null;
+    if (!a) return;
+    const at = a.axis === 'u' ? a.u : a.v;
+    const value = at === null ? 'waiting for predictions' : a.saturated ? `${a.axis} ${at.toFixed(2)} · saturated` : `${a.axis} ${at.toFixed(2)}`;
+    el.textContent = `auto ${a.objective} (${a.label}) · ${value}`;
+    el.classList.toggle('hud-warn', a.saturated);
   }
 
   private showPredictions(p: PredictionHud): void {

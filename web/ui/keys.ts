@@ -13,6 +13,7 @@ export type Action =
   | { type: 'step' }
   | { type: 'pattern'; step: 1 | -1 }
   | { type: 'spacing'; step: 1 | -1 }
+  | { type: 'auto' }
   | { type: 'help' }
   | { type: 'escape' };
 
@@ -29,6 +30,7 @@ export const SHORTCUTS: readonly { keys: string; does: string }[] = [
   { keys: 'mouse wheel', does: 'look-ahead of the predictions (0.1 … 1 s)' },
   { keys: 'P  Shift+P', does: 'next / previous sample pattern (cross, 3×3, lines, diagonals, single, fixed grid)' },
   { keys: '-  =', does: 'closer / wider sample spacing (30 … 200 px)' },
+  { keys: 'A', does: 'automatic control on / off (the red dot: balance by default; choose the objective in the panel)' },
   { keys: '?', does: 'this help' },
   { keys: 'Esc', does: 'close help' },
 ];
@@ -74,6 +76,7 @@ export function actionFor(e: KeyLike): Action | null {
   const key = e.key.toLowerCase();
   if (key === 'r') return once({ type: 'reset' });
   if (key === 'c') return once({ type: 'character' });
+  if (key === 'a') return once({ type: 'auto' });
   if (key === 'p') return { type: 'pattern', step: (e.shiftKey ?? e.key === 'P') ? -1 : 1 };
   if (key === '-') return { type: 'spacing', step: -1 };
   if (key === '=' || key === '+') return { type: 'spacing', step: 1 };

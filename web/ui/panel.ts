@@ -10,9 +10,21 @@ import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type Pr
 import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, PATTERNS, type PatternName } from '../core/sampling';
 import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
 
+/** Automatic control as the panel edits it (main.ts adapts the AutoPilot). */
+export interface AutoChoice {
+  /** the current character's objectives */
+  objectives(): readonly { id: string; label: string }[];
+  /** the objective on, or null */
+  current(): string | null;
+  choose(id: string | null): void;
+}
+
 export interface PanelActions {
   help(): void;
+  auto: AutoChoice;
 }
+
+const AUTO_OFF = 'off';
 
 // "1 · squat" labels teach the number keys
 const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
@@ -53,9 +65,14 @@ export class Panel {
   private readonly characterFolder: GUI;
   private mappingCtl: Controller;
   private mappingFor = '';
+  private readonly autoFolder: GUI;
+  private autoCtl: Controller;
+  private autoFor = '';
+  private readonly actions: PanelActions;
 
   constructor(session: Session, actions: PanelActions, container?: HTMLElement) {
     this.session = session;
+    this.actions = actions;
     const s = session.settings;
     this.model = {
       character: s.character,
@@ -69,6 +86,7 @@ export class Panel {
       step: () => session.stepOnce(),
       reset: () => session.reset(),
       help: () => actions.help(),
+      auto: actions.auto.current() ?? AUTO_OFF,
     };
     const m = this.model;
     this.gui = new GUI({ title: 'Settings', injectStyles: false, container, width: 250 });
@@ -103,6 +121,9 @@ export class Panel {
     pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.setPrediction('showFailed', v)).onFinishChange(release);
     pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.setPrediction('trails', v)).onFinishChange(release);
 
+    this.autoFolder = this.gui.addFolder('Automatic control');
+    this.autoCtl = this.addAuto();
+
     this.gui.add(m, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
     session.onChange(() => this.sync());
   }
@@ -112,6 +133,19 @@ export class Panel {
     return this.characterFolder
       .add(this.model, 'mapping', mappingOptions(this.session.mappings))
       .onChange((v: string) => this.session.selectMapping(v))
+      .onFinishChange(release);
+  }
+
+  // off, then the character's objectives ("balance — centre of mass over the feet")
+  private addAuto(): Controller {
+    this.autoFor = this.session.character;
+    const options: Record<string, string> = { off: AUTO_OFF };
+    for (const o of this.actions.auto.objectives()) options[`${o.id} — ${o.label}`] = o.id;
+    this.model.auto = this.actions.auto.current() ?? AUTO_OFF;
+    return this.autoFolder
+      .add(this.model, 'auto', options)
+      .name('objective (A)')
+      .onChange((v: string) => this.actions.auto.choose(v === AUTO_OFF ? null : v))
       .onFinishChange(release);
   }
 
@@ -131,6 +165,11 @@ export class Panel {
     if (this.mappingFor !== s.character) {
       this.mappingCtl.destroy();
       this.mappingCtl = this.addMapping();
+    }
+    this.model.auto = this.actions.auto.current() ?? AUTO_OFF;
+    if (this.autoFor !== s.character) {
+      this.autoCtl.destroy();
+      this.autoCtl = this.addAuto();
     }
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }

@@ -1,10 +1,16 @@
-// Cat tuning: builds the bound mapping's 3 × 3 key poses from paw targets by inverse kinematics,
-// writes them into characters/cat.json's text in memory, and runs the standing and bounding tests.
+// Cat tuning: builds the key poses of the cat's two mappings (3 × 3 grids) from paw targets by
+// inverse kinematics, puts them into characters/cat.json's text in memory, and runs it. The
+// defaults are the tuned values that characters/cat.json holds (`json` prints its poses).
 //
-//   cargo run --release --example cat_tune -- grid            print the grid and initialDeg as JSON
-//   cargo run --release --example cat_tune -- run             stand 10 s, then bound under the circle
-//   cargo run --release --example cat_tune -- search          a small search over the circle
-// Parameters come from env vars (see `Params::from_env`).
+//   cargo run --release --example cat_tune -- json     the generated initialDeg, poses and gains
+//   cargo run --release --example cat_tune -- grid     the grids, one row a line
+//   cargo run --release --example cat_tune -- run      stand 10 s; then circle (R, F, DIR) for SECS
+//   cargo run --release --example cat_tune -- static   hold each input of a 5 × 5 lattice for 3 s
+//   cargo run --release --example cat_tune -- objectives   the control objectives' measures
+//   cargo run --release --example cat_tune -- search | random | refine   searches over the circle
+//                                                      and the parameters (worst case of 5 circles)
+// Parameters come from env vars (see `Params::from_env`; STAGGER and LEAD shape the far legs,
+// TROT=1 runs the trot grid in the first mapping's place, V=1 traces the run).
 use physics_wasm::sim::Sim;
 use serde_json::{json, Value};
 
@@ -12,10 +18,10 @@ use serde_json::{json, Value};
 struct Params {
     /// standing height of the shoulder and hip joints above the paws, m
     h0: f64,
-    /// fore and hind paw reach forward/back at u = 1 / u = 0, m
+    /// fore and hind paw reach forward/back at the edges of the input square, m
     reach_f: f64,
     reach_h: f64,
-    /// paw lift of the swinging pair and push (extension) of the stance pair at v = 0 / v = 1, m
+    /// at the edges of the square, how much one pair of legs shortens and the other extends, m
     lift: f64,
     push: f64,
     /// gains
@@ -26,7 +32,7 @@ struct Params {
     r: f64,
     f: f64,
     secs: f64,
-    /// +1 counter-clockwise, -1 clockwise
+    /// +1 anticlockwise, -1 clockwise
     dir: f64,
 }
 
@@ -37,18 +43,18 @@ fn env(k: &str, d: f64) -> f64 {
 impl Params {
     fn from_env() -> Params {
         Params {
-            h0: env("H0", 0.205),
-            reach_f: env("RF", 0.05),
-            reach_h: env("RH", 0.05),
-            lift: env("LIFT", 0.05),
-            push: env("PUSH", 0.015),
-            ks: env("KS", 15.0),
-            kd: env("KD", 0.3),
+            h0: env("H0", 0.215),
+            reach_f: env("RF", 0.054),
+            reach_h: env("RH", 0.06),
+            lift: env("LIFT", 0.035),
+            push: env("PUSH", 0.0026),
+            ks: env("KS", 17.5),
+            kd: env("KD", 0.57),
             tl: env("TL", 6.0),
             r: env("R", 0.5),
-            f: env("F", 2.0),
+            f: env("F", 3.0),
             secs: env("SECS", 4.0),
-            dir: env("DIR", 1.0),
+            dir: env("DIR", -1.0),
         }
     }
 }
@@ -72,9 +78,10 @@ fn pose(p: &Params, xf: f64, lf: f64, xh: f64, lh: f64) -> Vec<f64> {
     vec![r(f[0]), r(f[1]), r(f[0]), r(f[1]), r(h[0]), r(h[1]), r(h[0]), r(h[1])]
 }
 
-/// The bound: u stretches (right: fore paws forward, hind paws back) or gathers (left); v shifts
-/// the weight: down lifts the fore paws while the hind legs push, up lifts the hind paws while
-/// the fore legs push. A counter-clockwise circle is a bound forward.
+/// The bound: u stretches (right: fore paws forward, hind paws back) or gathers (left); v rocks
+/// the body: up extends the fore legs and shortens the hind ones (chest up, rump down), down the
+/// reverse. The legs shorten far more than they extend, so a loaded pair that shortens lowers its
+/// end of the body and an unloaded one lifts its paws. A clockwise circle bounds forward.
 fn bound_grid(p: &Params) -> Vec<Vec<Vec<f64>>> {
     let mut rows = Vec::new();
     for j in 0..3 {
@@ -84,9 +91,44 @@ fn bound_grid(p: &Params) -> Vec<Vec<Vec<f64>>> {
             let u = i as f64 / 2.0;
             let s = 2.0 * u - 1.0;
             let w = 2.0 * v - 1.0;
-            // w < 0: fore lifted, hind pushing; w > 0: hind lifted, fore pushing
-            let (lf, lh) = if w < 0.0 { (p.lift * -w, -p.push * -w) } else { (-p.push * w, p.lift * w) };
-            row.push(pose(p, p.reach_f * s, lf, -p.reach_h * s, lh));
+            let near = legs(p, s, w, 0.0);
+            // the far legs LEAD degrees out of phase around the circle (0 in cat.json: a true
+            // bound), their paws STAGGER m wider apart than the near ones (so both pairs show)
+            let d = env("LEAD", 0.0).to_radians();
+            let far = legs(p, s * d.cos() - w * d.sin(), s * d.sin() + w * d.cos(), env("STAGGER", 0.015));
+            row.push(vec![near[0], near[1], far[0], far[1], near[4], near[5], far[4], far[5]]);
+        }
+        rows.push(row);
+    }
+    rows
+}
+
+/// the pose for stretch s ∈ [-1, 1] and weight shift w ∈ [-1, 1]
+fn legs(p: &Params, s: f64, w: f64, stagger: f64) -> Vec<f64> {
+    // w < 0: fore legs shortened, hind legs extended; w > 0 the reverse
+    let (lf, lh) = if w < 0.0 { (p.lift * -w, -p.push * -w) } else { (-p.push * w, p.lift * w) };
+    pose(p, p.reach_f * s + stagger, lf, -p.reach_h * s - stagger, lh)
+}
+
+/// The trot: the diagonal pairs (near fore with far hind, far fore with near hind) move as one.
+/// u strides (right: the near-fore pair reaches forward, the other pair back); v shifts the
+/// weight (up: the near-fore pair shortens and lifts, the other pair extends). A clockwise circle
+/// trots forward, as in the bound.
+fn trot_grid(p: &Params) -> Vec<Vec<Vec<f64>>> {
+    let st = env("STAGGER", 0.015);
+    let height = |w: f64| if w < 0.0 { p.lift * -w } else { -p.push * w };
+    let mut rows = Vec::new();
+    for j in 0..3 {
+        let w = 1.0 - j as f64;
+        let mut row = Vec::new();
+        for i in 0..3 {
+            let s = i as f64 - 1.0;
+            let a = pose(p, p.reach_f * s, height(w), p.reach_h * s, height(w));
+            let b = pose(p, -p.reach_f * s, height(-w), -p.reach_h * s, height(-w));
+            let af = pose(p, p.reach_f * s + st, height(w), p.reach_h * s - st, height(w));
+            let bf = pose(p, -p.reach_f * s + st, height(-w), -p.reach_h * s - st, height(-w));
+            // FL (a), FR (b, far), HL (b), HR (a, far)
+            row.push(vec![a[0], a[1], bf[0], bf[1], b[4], b[5], af[4], af[5]]);
         }
         rows.push(row);
     }
@@ -101,6 +143,9 @@ fn spec(p: &Params) -> String {
     s["mappings"][0]["nu"] = json!(3);
     s["mappings"][0]["nv"] = json!(3);
     s["mappings"][0]["posesDeg"] = json!(grid);
+    if std::env::var("TROT").is_ok() {
+        s["mappings"][0]["posesDeg"] = json!(trot_grid(p));
+    }
     for j in s["joints"].as_array_mut().unwrap() {
         j["ks"] = json!(p.ks);
         j["kd"] = json!(p.kd);
@@ -130,7 +175,7 @@ fn stand(p: &Params) -> (bool, f64, f64, f64) {
     (failed, creep, poses[1], poses[2].to_degrees())
 }
 
-/// Circles counter-clockwise from (0.5 + r, 0.5). Returns (COM dx, seconds run, failed, max |tilt|°, flight fraction).
+/// Circles from (0.5 + r, 0.5), clockwise for dir = -1. Returns (COM dx, seconds run, failed, max |tilt|°, flight fraction).
 fn bound(p: &Params, verbose: bool) -> (f64, f64, bool, f64, f64) {
     let mut sim = Sim::from_json(&spec(p)).unwrap();
     sim.step(90).unwrap();
@@ -166,10 +211,18 @@ fn main() {
     let mode = std::env::args().nth(1).unwrap_or_else(|| "run".into());
     let p = Params::from_env();
     match mode.as_str() {
+        "json" => {
+            // the generated data as one JSON object, for characters/cat.json
+            println!("{}", json!({ "initialDeg": bound_grid(&p)[1][1], "bound": bound_grid(&p), "trot": trot_grid(&p), "ks": p.ks, "kd": p.kd, "torqueLimit": p.tl }));
+        }
         "grid" => {
             let g = bound_grid(&p);
             println!("\"initialDeg\": {},", json!(g[1][1]));
             for row in &g {
+                println!("{}", json!(row));
+            }
+            println!("trot:");
+            for row in &trot_grid(&p) {
                 println!("{}", json!(row));
             }
         }
@@ -208,7 +261,7 @@ fn main() {
                     ks: 10.0 + 30.0 * rnd(),
                     kd: 0.1 + 0.6 * rnd(),
                     r: 0.25 + 0.25 * rnd(),
-                    f: 1.0 + 2.5 * rnd(),
+                    f: env("FMIN", 1.0) + (env("FMAX", 3.5) - env("FMIN", 1.0)) * rnd(),
                     dir: if env("DIR", 0.0) != 0.0 { env("DIR", 0.0) } else if rnd() < 0.5 { 1.0 } else { -1.0 },
                     ..p
                 };
@@ -226,6 +279,87 @@ fn main() {
                 }
             }
         }
-        _ => println!("modes: grid, run, search, random"),
+        "refine" => {
+            // hill climbing from the env parameters, on the same worst-case score
+            let mut seed: u64 = env("SEED", 1.0) as u64;
+            let mut rnd = move || {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            let score = |q: &Params| {
+                let mut worst = f64::INFINITY;
+                let mut tmax: f64 = 0.0;
+                let mut fmin: f64 = 1.0;
+                for (dr, df) in [(0.0, 1.0), (-0.05, 1.0), (0.05, 1.0), (0.0, 0.85), (0.0, 1.15)] {
+                    let c = Params { r: q.r + dr, f: q.f * df, ..*q };
+                    let (dx, _, failed, tilt, fl) = bound(&c, false);
+                    tmax = tmax.max(tilt);
+                    fmin = fmin.min(fl);
+                    worst = worst.min(if failed { -1.0 } else { dx });
+                }
+                (worst - 0.02 * (tmax - 15.0).max(0.0) + env("FLIGHT", 0.0) * fmin.min(0.25), worst, tmax, fmin)
+            };
+            let mut cur = p;
+            let mut best = score(&cur);
+            println!("start {best:?}");
+            let step = env("STEP", 0.1);
+            for _ in 0..env("TRIES", 100.0) as usize {
+                let q = Params {
+                    h0: (cur.h0 * (1.0 + 0.3 * step * rnd())).clamp(0.17, 0.23),
+                    reach_f: (cur.reach_f * (1.0 + step * rnd())).clamp(0.0, 0.09),
+                    reach_h: (cur.reach_h * (1.0 + step * rnd())).clamp(0.0, 0.09),
+                    lift: (cur.lift * (1.0 + step * rnd())).clamp(0.0, 0.08),
+                    push: (cur.push * (1.0 + step * rnd())).clamp(0.0, 0.035),
+                    ks: cur.ks * (1.0 + step * rnd()),
+                    kd: cur.kd * (1.0 + step * rnd()),
+                    r: (cur.r * (1.0 + step * rnd())).clamp(0.2, 0.45),
+                    f: (cur.f * (1.0 + 0.5 * step * rnd())).clamp(env("FMIN", 1.0), env("FMAX", 3.5)),
+                    ..cur
+                };
+                let s = score(&q);
+                if s.0 > best.0 {
+                    best = s;
+                    cur = q;
+                    println!("score {:.3} worst dx={:.3} tilt={:.1} flight={:.2} H0={:.4} RF={:.4} RH={:.4} LIFT={:.4} PUSH={:.4} KS={:.2} KD={:.3} R={:.3} F={:.3} DIR={}", s.0, s.1, s.2, s.3, q.h0, q.reach_f, q.reach_h, q.lift, q.push, q.ks, q.kd, q.r, q.f, q.dir);
+                }
+            }
+        }
+        "static" => {
+            // from standing, jump to each input of a 5 × 5 lattice and hold it for 3 s
+            for j in (0..5).rev() {
+                let mut line = String::new();
+                for i in 0..5 {
+                    let (u, v) = (f64::from(i) / 4.0, f64::from(j) / 4.0);
+                    let mut sim = Sim::from_json(&spec(&p)).unwrap();
+                    sim.step(90).unwrap();
+                    sim.set_input(u, v).unwrap();
+                    let mut failed = false;
+                    for _ in 0..540 {
+                        sim.step(1).unwrap();
+                        failed |= sim.failed();
+                    }
+                    let poses = sim.link_poses();
+                    line.push_str(&format!("  ({u:.2},{v:.2}) {} {:+5.1}° {}", if failed { "FAIL" } else { " ok " }, poses[2].to_degrees(), if sim.good() { "good" } else { "    " }));
+                }
+                println!("{line}");
+            }
+        }
+        "objectives" => {
+            // the control objectives' measures after holding (u, v) for 1.5 s: COM x minus the
+            // mean x of the near lower legs, and the torso angle
+            for &(u, v) in &[(0.0, 0.5), (0.25, 0.5), (0.5, 0.5), (0.75, 0.5), (1.0, 0.5), (0.5, 0.0), (0.5, 0.25), (0.5, 0.75), (0.5, 1.0)] {
+                let mut sim = Sim::from_json(&spec(&p)).unwrap();
+                sim.set_input(u, v).unwrap();
+                sim.step(270).unwrap();
+                let poses = sim.link_poses();
+                let c = sim.com();
+                let near = c.x - 0.5 * (poses[3 * 2] + poses[3 * 6]);
+                let all = c.x - 0.25 * (poses[3 * 2] + poses[3 * 4] + poses[3 * 6] + poses[3 * 8]);
+                println!("u={u:.2} v={v:.2}: com-near={near:+.4} com-all={all:+.4} torso={:+.2}°", poses[2].to_degrees());
+            }
+        }
+        _ => println!("modes: grid, run, search, random, refine, static, objectives"),
     }
 }

@@ -3,7 +3,7 @@
 // again. Real wasm, a fake 60 Hz clock.
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Keyframes } from '../web/core/keyframes';
-import { decode, encode, replay, Replayer, type Recording } from '../web/core/recording';
+import { decode, encode, LIMITS, replay, Replayer, type Recording } from '../web/core/recording';
 import { KEYFRAME_SECONDS, Session } from '../web/core/session';
 import { defaultSettings } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
@@ -187,6 +187,29 @@ describe('scrubbing back and re-taking', () => {
     perform(5);
     s.reset();
     expect(s.recordingState().takes).toHaveLength(2);
+  });
+
+  test('a take stops at the longest a recording holds; scrubbing back re-takes from a good moment', () => {
+    const s = new Session(simPhysics, { ...defaultSettings(), character: 'luxo', tempo: 1 });
+    session = s;
+    s.stepHolding(0.5, 0.5, LIMITS.steps + 500);
+    expect(s.stepCount()).toBe(LIMITS.steps);
+    s.frame(0);
+    s.frame(100);
+    expect(s.stepCount()).toBe(LIMITS.steps);
+    expect(s.paused).toBe(true);
+    expect(s.error).toMatch(/limit of a recording/);
+    // still a valid recording, and sharable
+    expect(s.take().endStep).toBe(LIMITS.steps);
+    s.scrubTo(LIMITS.steps - 1000);
+    expect(s.error).toBeNull();
+    s.setPaused(false);
+    expect(s.paused).toBe(false);
+    expect(s.take().endStep).toBe(LIMITS.steps - 1000);
+    // the thinned keyframes still cover it: scrub into the first minute
+    s.setPaused(true);
+    s.scrubTo(1000);
+    expect(s.stepCount()).toBe(1000);
   });
 
   test('keyframes are taken every half second of simulated time', () => {

@@ -529,7 +529,6 @@ export class Session {
    * here (resumes, steps, switches); scrubbing back to the head leaves the take as it was.
    */
   scrubTo(step: number): void {
-    if (this.error) return;
     if (!this.head) {
       const take = this.guardValue(() => this.recorder.take());
       if (!take) return;
@@ -538,6 +537,9 @@ export class Session {
     const head = this.head;
     const at = Math.min(Math.max(Math.round(step), 0), head.take.endStep);
     this.paused = true;
+    // scrubbing back is also the way out of a blow-up or a full take: every moment shown is a
+    // good state, and a re-take from it continues from there
+    this.error = null;
     this.guard(() => {
       if (at === head.take.endStep) this.sim.restore(head.snapshot);
       else showPast(this.sim, this.keyframes, head.take.events, head.take.mappings.map((m) => m.name), at);
@@ -709,7 +711,15 @@ export class Session {
   }
 
   private step(n: number): void {
-    this.guard(() => this.sim.step(n));
+    // a recording holds at most LIMITS.steps: the take stops there rather than becoming unshareable
+    const room = LIMITS.steps - this.sim.stepCount();
+    if (room <= 0) {
+      this.error = `This take has reached the ${Math.round((LIMITS.steps * this.sim.dt) / 60)}-minute limit of a recording. Share it, scrub back to re-take, or press R for a new take.`;
+      this.paused = true;
+      this.changed();
+      return;
+    }
+    this.guard(() => this.sim.step(Math.min(n, room)));
     const t0 = performance.now();
     if (this.keyframes.offer(this.sim.stepCount(), () => this.sim.snapshot())) {
       this.cost.keyframeMs += performance.now() - t0;

@@ -27,6 +27,9 @@ describe('keyboard shortcuts', () => {
     expect(actionFor(key('Escape', 'Escape'))).toEqual({ type: 'escape' });
     expect(actionFor(key('a', 'KeyA'))).toEqual({ type: 'auto' });
     expect(actionFor(key('a', 'KeyA', { repeat: true }))).toBeNull();
+    expect(actionFor(key('i', 'KeyI'))).toEqual({ type: 'markIn' });
+    expect(actionFor(key('O', 'KeyO'))).toEqual({ type: 'markOut' });
+    expect(actionFor(key('s', 'KeyS'))).toEqual({ type: 'share' });
   });
 
   test('brackets and period go by position, so other keyboard layouts work', () => {
@@ -66,6 +69,6 @@ describe('keyboard shortcuts', () => {
 
   test('the help lists every shortcut', () => {
     const text = SHORTCUTS.map((s) => s.keys).join(' ');
-    for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?', 'P', 'Shift+P', '-', '=', 'wheel']) expect(text).toContain(k);
+    for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?', 'P', 'Shift+P', '-', '=', 'wheel', 'A', 'I', 'O', 'S']) expect(text).toContain(k);
   });
 });

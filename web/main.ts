@@ -1,7 +1,9 @@
 // Composition root: load the physics once, then wire pointer, wheel and keys → session →
-// predictions → automatic control → presenter.
+// predictions → automatic control → presenter; and around the live screen, the recording: the
+// timeline of the take, sharing and files, exports, and the player for links and the gallery.
 import type { AutoInput } from './core/autocontrol';
 import { AutoPilot } from './core/auto-pilot';
+import { benchRecording } from './core/recording-bench';
 import { calloutOffset } from './core/callout';
 import { CameraRig, framePpm, GROUND_AT } from './core/camera';
 import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
@@ -16,10 +18,16 @@ import { loadSettings, saveSettings, type KeyValueStore } from './core/settings'
 import { compilePhysics, initPhysics } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
 import { installHandle, type DrawnRecord, type GlimpseState, type PredictionState } from './ui/automation';
+import { loadGallery, loadPiece, type GalleryEntry } from './ui/gallery';
+import { Notice } from './ui/notice';
+import { PlayerMode } from './ui/player-mode';
+import { RecordingDesk } from './ui/recording-desk';
+import { ShareBox } from './ui/share-box';
+import { TimelineBar } from './ui/timeline-bar';
 import { fit, surface } from './ui/canvas';
 import { CursorLabel } from './ui/cursor-label';
 import { Help } from './ui/help';
-import { Hud, type AutoHud, type PredictionHud } from './ui/hud';
+import { Hud, type AutoHud, type PredictionHud, type ReplayHud } from './ui/hud';
 import { bindKeys, type Action } from './ui/keys';
 import { drawMiniatures, type DrawnMiniature } from './ui/miniatures';
 import { Panel } from './ui/panel';
@@ -89,6 +97,18 @@ async function start(): Promise<void> {
     help.toggle();
     (e.currentTarget as HTMLElement).blur();
   });
+  const notice = new Notice(byId('notice'));
+  const shareBox = new ShareBox(byId('share'));
+  const timeline = new TimelineBar(byId('timeline'), {
+    scrubTo: (step) => session.scrubTo(step),
+    backToNow: () => session.endScrub(),
+    switchTake: (id) => session.switchTake(id),
+  });
+  const player = new PlayerMode(simPhysics, byId('player'), notice, () => {
+    // back to performing: a reload should not reopen the link
+    if (/(^#|&)r=/.test(location.hash)) history.replaceState(null, '', location.href.split('#')[0]);
+  });
+  const desk = new RecordingDesk({ session, physics: simPhysics, player, share: shareBox, notice, wireframe: () => session.settings.display.wireframe });
   const panel = new Panel(session, {
     help: () => help.toggle(),
     auto: {
@@ -96,7 +116,32 @@ async function start(): Promise<void> {
       current: () => autopilot.objective(session.character)?.id ?? null,
       choose: (id) => autopilot.choose(id),
     },
+    recording: desk,
   });
+
+  // a link to a performance: on load, and whenever the fragment changes to another one
+  const openHash = () => {
+    if (/(^#|&)r=/.test(location.hash)) void player.openFragment(location.hash);
+  };
+  window.addEventListener('hashchange', openHash);
+  openHash();
+
+  let gallery: GalleryEntry[] = [];
+  const openPiece = async (index: number) => {
+    const entry = gallery[index];
+    if (!entry) return;
+    try {
+      await player.openFragment(await loadPiece(entry), `“${entry.title}”`);
+    } catch (e) {
+      notice.show('error', `The gallery piece could not be opened: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  };
+  loadGallery()
+    .then((entries) => {
+      gallery = entries;
+      panel.setGallery(entries, (i) => void openPiece(i));
+    })
+    .catch((e) => panel.galleryUnavailable(e instanceof Error ? e.message : String(e)));
 
   let square: Square = inputSquare(window.innerWidth, window.innerHeight);
   let pointer: { x: number; y: number; type: string; generation: number } | null = null;
@@ -118,7 +163,22 @@ async function start(): Promise<void> {
     label.show(`look-ahead ${session.settings.predictions.lookahead.toFixed(2)} s`, at.x, at.y);
   });
 
+  // while the player shows a recording, the keys drive the player; the live take waits
+  const runPlayer = (a: Action) => {
+    const p = player.player!;
+    switch (a.type) {
+      case 'pause': return player.toggle();
+      case 'reset': return player.seek(p.recording.marks.in);
+      case 'share': return desk.share();
+      case 'help': return help.toggle();
+      case 'escape':
+        if (help.open) return help.close();
+        if (shareBox.open) return shareBox.hide();
+        return player.close();
+    }
+  };
   const run = (a: Action) => {
+    if (player.active) return runPlayer(a);
     switch (a.type) {
       case 'pause': return session.togglePause();
       case 'reset': return session.reset();
@@ -133,8 +193,13 @@ async function start(): Promise<void> {
       case 'auto':
         autopilot.toggle(session.character);
         return panel.sync();
+      case 'markIn': return session.mark('in');
+      case 'markOut': return session.mark('out');
+      case 'share': return desk.share();
       case 'help': return help.toggle();
-      case 'escape': return help.close();
+      case 'escape':
+        shareBox.hide();
+        return help.close();
     }
   };
   bindKeys(window, run);
@@ -204,10 +269,28 @@ async function start(): Promise<void> {
       pointerType: pointer?.type ?? null,
       frame: { fps: meter.fps, workMs: meter.workMs },
       auto: autoNow ? { ...autoNow } : null,
+      mode: player.active ? 'player' : 'live',
+      player: player.state(),
+      notice: notice.shown,
+      share: shareBox.url === null ? null : { url: shareBox.url, outcome: shareBox.outcome, open: shareBox.open },
+      exporting: desk.exporting,
     };
   };
 
-  installHandle(state, {
+  const replayHud = (): ReplayHud | null => {
+    const s = player.state();
+    return s ? { name: s.name, character: s.character, time: s.time, duration: s.duration, speed: s.speed, playing: s.playing } : null;
+  };
+
+  const takeHud = (): string | null => {
+    const r = session.recordingState();
+    const dt = session.dt;
+    const mark = (m: number | null) => (m === null ? '–' : (m * dt).toFixed(1));
+    const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
+    return r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`;
+  };
+
+  installHandle(state, () => desk.shareUrl(), {
     killWorker: (index = 0, mode = 'crash') => workers.kill(index, mode),
     workers: () => ({ live: workers.count, poolSize: pool.size, ...pool.stats }),
     prediction: (index) => {
@@ -230,18 +313,75 @@ async function start(): Promise<void> {
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
     answers: () => predictions.answers().map((a) => ({ ...a })),
+    recordingCost: () => session.recordingCost(),
+    recordingBench: (frames) => benchRecording(simPhysics, session.character, frames),
   });
+
+  // the player's frame: the replay on the stage; the live take waits where it was
+  let playerWasActive = false;
+  let lastNow: number | null = null;
+  const playerFrame = (now: number, began: number, realSeconds: number) => {
+    if (!playerWasActive) {
+      // nothing computed for the live state is drawn over a replay, or after it
+      predictions.invalidate();
+      onScreen = { shown: null, drawn: new Map() };
+      autoNow = null;
+    }
+    const display = session.settings.display;
+    player.frame(surf.ctx, surf.width, surf.height, realSeconds, display);
+    meter.add(realSeconds, performance.now() - began);
+    hud.update(
+      {
+        visible: display.hud,
+        fps: meter.fps,
+        workMs: meter.workMs,
+        time: session.time(),
+        tempo: session.tempo,
+        character: session.character,
+        mapping: session.mapping,
+        mirror: session.mirror,
+        hash: display.hash && player.player ? player.player.sim.stateHash() : null,
+        paused: session.paused,
+        failed: false,
+        error: null,
+        predictions: predictionHud(),
+        auto: null,
+        replay: replayHud(),
+        take: null,
+      },
+      now,
+    );
+  };
 
   const frame = (now: number) => {
     try {
       const began = performance.now();
+      const realSeconds = lastNow === null ? 0 : Math.max(0, (now - lastNow) / 1000);
+      lastNow = now;
+      fit(canvas, surf);
+      square = inputSquare(surf.width, surf.height);
+      timeline.visible = !player.active;
+      if (player.active) {
+        playerFrame(now, began, realSeconds);
+        playerWasActive = true;
+      } else {
+        liveFrame(now, began);
+        playerWasActive = false;
+      }
+      requestAnimationFrame(frame);
+    } catch (e) {
+      // a bug in drawing would repeat every frame: stop and say so once
+      showFatal(e);
+      throw e;
+    }
+  };
+
+  const liveFrame = (now: number, began: number) => {
       // automatic control reads the newest set (it may have arrived since the last frame) and its
       // input is what the main simulation receives, and records, in this frame's steps
       autoNow = autopilot.solve(session.character, predictions.displayed(), session.performerInput());
       session.setAuto(autoNow);
       const tick = session.frame(now);
-      fit(canvas, surf);
-      square = inputSquare(surf.width, surf.height);
       const p = session.settings.predictions;
       // while an objective is on, it picks the pattern (three samples along its axis), and the
       // predictions run even when the performer has hidden them
@@ -321,15 +461,12 @@ async function start(): Promise<void> {
           error: session.error,
           predictions: predictionHud(),
           auto: autoHud(),
+          replay: null,
+          take: takeHud(),
         },
         now,
       );
-      requestAnimationFrame(frame);
-    } catch (e) {
-      // a bug in drawing would repeat every frame: stop and say so once
-      showFatal(e);
-      throw e;
-    }
+      timeline.update(session.recordingState(), session.dt, now);
   };
   requestAnimationFrame(frame);
 }

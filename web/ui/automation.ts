@@ -6,8 +6,10 @@
 import type { Budget } from '../core/budget';
 import type { Square } from '../core/input';
 import type { AnswerRecord } from '../core/prediction-driver';
+import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
-import type { SessionState } from '../core/session';
+import type { RecordingBench } from '../core/recording-bench';
+import type { RecordingCost, SessionState } from '../core/session';
 import type { KillMode } from '../workers/tracked-workers';
 
 /** One answered sample of the displayed set, as state() reports it. */
@@ -60,6 +62,16 @@ export interface GlimpseState extends SessionState {
    * or before a set of its pattern has arrived; `saturated`: no bracket, clamped to the best sample
    */
   auto: { objective: string; u: number; v: number; saturated: boolean } | null;
+  /** 'player' while a recording (a link, the gallery, a file) is showing instead of the live take */
+  mode: 'live' | 'player';
+  /** the player: position, speed, loop, and the verdict once the end was reached; null when live */
+  player: PlayerState | null;
+  /** the message on screen (a link that could not be opened, an export saved), null if none */
+  notice: { kind: 'error' | 'info'; text: string } | null;
+  /** the last link shared: 'copied' to the clipboard, or only 'shown' in the box */
+  share: { url: string; outcome: 'copied' | 'shown' | null; open: boolean } | null;
+  /** an export in progress ('video'), else null */
+  exporting: string | null;
 }
 
 /** A prediction of the displayed set in full, for the oracle check. */
@@ -104,6 +116,10 @@ export interface GlimpseDebug {
   drawn(): DrawnRecord[];
   /** every answer the pool gave (the last 2000), oldest first */
   answers(): AnswerRecord[];
+  /** time spent recording since the page loaded: Recorder calls and keyframe snapshots */
+  recordingCost(): RecordingCost;
+  /** what recording adds to a frame, measured in this page on a scratch Sim of the live character */
+  recordingBench(frames?: number): RecordingBench;
 }
 
 export interface GlimpseHandle {
@@ -111,6 +127,12 @@ export interface GlimpseHandle {
   readonly version: 1;
   /** A fresh plain-data snapshot of the performance. */
   state(): GlimpseState;
+  /**
+   * The link the Share button would copy: this page with #r=… of the recording in front of the
+   * performer (the player's, else the live take cut at its out mark). A Promise (encoding
+   * compresses asynchronously); it rejects with the reason when no link can be made.
+   */
+  shareUrl(): Promise<string>;
   /** test-only hooks (see GlimpseDebug) */
   readonly debug: GlimpseDebug;
 }
@@ -121,8 +143,8 @@ declare global {
   }
 }
 
-export function installHandle(state: () => GlimpseState, debug: GlimpseDebug): GlimpseHandle {
-  const handle: GlimpseHandle = Object.freeze({ version: 1 as const, state, debug: Object.freeze(debug) });
+export function installHandle(state: () => GlimpseState, shareUrl: () => Promise<string>, debug: GlimpseDebug): GlimpseHandle {
+  const handle: GlimpseHandle = Object.freeze({ version: 1 as const, state, shareUrl, debug: Object.freeze(debug) });
   Object.defineProperty(window, 'glimpse', { value: handle, configurable: true, enumerable: true, writable: false });
   return handle;
 }

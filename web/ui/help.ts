@@ -20,7 +20,9 @@ export class Help {
     hint.textContent = 'Luxo: a quick crouch (bottom of the square) then extend (top) hops; left/right leans. Biped: the squat mapping stands at the top and crouches at the bottom; left/right leans on the ankles.';
     const predictions = document.createElement('p');
     predictions.textContent = 'The small figures around the pointer are predictions: each stands where you would move the pointer to, showing the pose the character will reach if you hold it there for the look-ahead. Bright green ones do well (upright, balanced); ones that would fall are hidden. Pause to explore them from a frozen moment.';
-    root.append(title, table, hint, predictions);
+    const recording = document.createElement('p');
+    recording.textContent = 'Everything is recorded from the last reset. Share (S) copies a link that replays the take exactly, from the in mark (I) to the out mark (O); the panel saves it as a file, exports video and motion data, and opens the Gallery of performances. The red dot is automatic control (A) keeping the balance.';
+    root.append(title, table, hint, predictions, recording);
     root.addEventListener('click', () => this.close());
   }
 

@@ -45,6 +45,19 @@ export interface HudInfo {
   predictions: PredictionHud;
   /** automatic control: null while off */
   auto: AutoHud | null;
+  /** the player is showing a recording: the HUD describes the replay instead of the live screen */
+  replay: ReplayHud | null;
+  /** the live take: recording on, its time, marks; null hides the line */
+  take: string | null;
+}
+
+export interface ReplayHud {
+  name: string;
+  character: string;
+  time: number;
+  duration: number;
+  speed: number;
+  playing: boolean;
 }
 
 /** What the HUD says about automatic control while it is on. */
@@ -77,7 +90,7 @@ const plural = (n: number, one: string) => `${n} ${one}${n === 1 ? '' : 's'}`;
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
-  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh' | 'auto', HTMLElement>;
+  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh' | 'auto' | 'take', HTMLElement>;
   private lastAt = -Infinity;
   private lastKey = '';
 
@@ -99,6 +112,7 @@ export class Hud {
       budget: line('budget'),
       fresh: line('fresh'),
       auto: line('auto'),
+      take: line('take'),
     };
   }
 
@@ -106,12 +120,15 @@ export class Hud {
     const p = info.predictions;
     // what the performer just changed shows this frame; the running numbers only a few times a second
     const a = info.auto;
-    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null].join('|');
+    const r = info.replay;
+    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
 
     this.root.hidden = !info.visible;
+    if (r) return this.showReplay(info, r);
+    for (const el of Object.values(this.lines)) el.hidden = false;
     this.lines.title.textContent = `${info.character} · ${info.mapping}${info.mirror ? ' · mirrored' : ''}`;
     this.lines.rate.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
     this.lines.time.textContent = `t ${info.time.toFixed(2)} s · tempo ${formatTempo(info.tempo)}`;
@@ -119,6 +136,8 @@ export class Hud {
     this.lines.hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
     this.showPredictions(p);
     this.showAuto(info.auto);
+    this.lines.take.hidden = info.take === null;
+    this.lines.take.textContent = info.take ?? '';
 
     let text = '';
     let kind = '';
@@ -135,6 +154,19 @@ export class Hud {
     this.banner.textContent = text;
     this.banner.hidden = text === '';
     this.banner.dataset.kind = kind;
+  }
+
+  // a replay: what is playing and where; the live screen's lines and banner are not about it
+  private showReplay(info: HudInfo, r: ReplayHud): void {
+    const { title, rate, time, hash } = this.lines;
+    for (const el of Object.values(this.lines)) el.hidden = !(el === title || el === rate || el === time || (el === hash && info.hash !== null));
+    title.textContent = `replay · ${r.name || 'untitled'} · ${r.character}`;
+    rate.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
+    time.textContent = `t ${r.time.toFixed(2)} / ${r.duration.toFixed(2)} s · ${r.playing ? 'playing' : 'paused'} at ${r.speed}×`;
+    hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
+    this.banner.textContent = '';
+    this.banner.hidden = true;
+    this.banner.dataset.kind = '';
   }
 
   private showAuto(a: AutoHud | null): void {

@@ -14,6 +14,9 @@ export type Action =
   | { type: 'pattern'; step: 1 | -1 }
   | { type: 'spacing'; step: 1 | -1 }
   | { type: 'auto' }
+  | { type: 'markIn' }
+  | { type: 'markOut' }
+  | { type: 'share' }
   | { type: 'help' }
   | { type: 'escape' };
 
@@ -31,6 +34,10 @@ export const SHORTCUTS: readonly { keys: string; does: string }[] = [
   { keys: 'P  Shift+P', does: 'next / previous sample pattern (cross, 3×3, lines, diagonals, single, fixed grid)' },
   { keys: '-  =', does: 'closer / wider sample spacing (30 … 200 px)' },
   { keys: 'A', does: 'automatic control on / off (the red dot: balance by default; choose the objective in the panel)' },
+  { keys: 'I  O', does: 'mark the take\'s in / out point at this moment (what a shared link plays)' },
+  { keys: 'S', does: 'share: copy a link to this take (it replays exactly)' },
+  { keys: 'timeline', does: 'drag back to see any moment of the take; Space there re-takes from it (the old take stays in the take list)' },
+  { keys: 'player', does: 'a shared link opens paused at its start: Space plays / pauses, R goes back to the start, S shares it on, Esc returns to performing' },
   { keys: '?', does: 'this help' },
   { keys: 'Esc', does: 'close help' },
 ];
@@ -77,6 +84,9 @@ export function actionFor(e: KeyLike): Action | null {
   if (key === 'r') return once({ type: 'reset' });
   if (key === 'c') return once({ type: 'character' });
   if (key === 'a') return once({ type: 'auto' });
+  if (key === 'i') return once({ type: 'markIn' });
+  if (key === 'o') return once({ type: 'markOut' });
+  if (key === 's') return once({ type: 'share' });
   if (key === 'p') return { type: 'pattern', step: (e.shiftKey ?? e.key === 'P') ? -1 : 1 };
   if (key === '-') return { type: 'spacing', step: -1 };
   if (key === '=' || key === '+') return { type: 'spacing', step: 1 };

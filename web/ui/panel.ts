@@ -19,9 +19,26 @@ export interface AutoChoice {
   choose(id: string | null): void;
 }
 
+/** The take: its name and marks, sharing, files and exports (main.ts does the work). */
+export interface RecordingActions {
+  /** the live take's name */
+  name(): string;
+  rename(name: string): void;
+  markIn(): void;
+  markOut(): void;
+  clearMarks(): void;
+  share(): void;
+  download(): void;
+  upload(): void;
+  exportVideo(): void;
+  exportCsv(): void;
+  exportJson(): void;
+}
+
 export interface PanelActions {
   help(): void;
   auto: AutoChoice;
+  recording: RecordingActions;
 }
 
 const AUTO_OFF = 'off';
@@ -69,6 +86,7 @@ export class Panel {
   private autoCtl: Controller;
   private autoFor = '';
   private readonly actions: PanelActions;
+  private readonly galleryFolder: GUI;
 
   constructor(session: Session, actions: PanelActions, container?: HTMLElement) {
     this.session = session;
@@ -87,6 +105,17 @@ export class Panel {
       reset: () => session.reset(),
       help: () => actions.help(),
       auto: actions.auto.current() ?? AUTO_OFF,
+      takeName: actions.recording.name(),
+      // bound, not spread: the actions may be a class instance whose methods live on its prototype
+      markIn: () => actions.recording.markIn(),
+      markOut: () => actions.recording.markOut(),
+      clearMarks: () => actions.recording.clearMarks(),
+      share: () => actions.recording.share(),
+      download: () => actions.recording.download(),
+      upload: () => actions.recording.upload(),
+      exportVideo: () => actions.recording.exportVideo(),
+      exportCsv: () => actions.recording.exportCsv(),
+      exportJson: () => actions.recording.exportJson(),
     };
     const m = this.model;
     this.gui = new GUI({ title: 'Settings', injectStyles: false, container, width: 250 });
@@ -104,7 +133,8 @@ export class Panel {
     perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.setTempo(v)).onFinishChange(release);
     perf.add(m, 'gainScale', GAIN_SCALE_MIN, GAIN_SCALE_MAX, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
 
-    const display = this.gui.addFolder('Display');
+    // closed by default: set once, rarely changed, and the panel is long
+    const display = this.gui.addFolder('Display').close();
     const toggle = (key: keyof DisplaySettings, name: string) =>
       display.add(m, key).name(name).onChange((v: boolean) => session.setDisplay(key, v)).onFinishChange(release);
     toggle('wireframe', 'desired pose');
@@ -123,6 +153,20 @@ export class Panel {
 
     this.autoFolder = this.gui.addFolder('Automatic control');
     this.autoCtl = this.addAuto();
+
+    const rec = this.gui.addFolder('Recording');
+    rec.add(m, 'takeName').name('take name').onFinishChange((v: string) => actions.recording.rename(v));
+    rec.add(m, 'markIn').name('in mark here (I)').onFinishChange(release);
+    rec.add(m, 'markOut').name('out mark here (O)').onFinishChange(release);
+    rec.add(m, 'clearMarks').name('clear marks').onFinishChange(release);
+    rec.add(m, 'share').name('share link (S)').onFinishChange(release);
+    rec.add(m, 'download').name('download recording (.glimpse)').onFinishChange(release);
+    rec.add(m, 'upload').name('open recording file…').onFinishChange(release);
+    rec.add(m, 'exportVideo').name('export video (WebM)').onFinishChange(release);
+    rec.add(m, 'exportCsv').name('export motion (CSV)').onFinishChange(release);
+    rec.add(m, 'exportJson').name('export motion (JSON)').onFinishChange(release);
+
+    this.galleryFolder = this.gui.addFolder('Gallery');
 
     this.gui.add(m, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
     session.onChange(() => this.sync());
@@ -149,6 +193,22 @@ export class Panel {
       .onFinishChange(release);
   }
 
+  /** Lists the gallery's pieces, each a button that opens it in the player. */
+  setGallery(entries: readonly { title: string; character: string }[], open: (index: number) => void): void {
+    for (const c of [...this.galleryFolder.controllers]) c.destroy();
+    entries.forEach((e, i) => {
+      const o = { open: () => open(i) };
+      this.galleryFolder.add(o, 'open').name(`${e.title} (${e.character})`).onFinishChange(release);
+    });
+  }
+
+  /** Says in the gallery folder why it is empty. */
+  galleryUnavailable(why: string): void {
+    for (const c of [...this.galleryFolder.controllers]) c.destroy();
+    const o = { why };
+    this.galleryFolder.add(o, 'why').name('unavailable').disable();
+  }
+
   /** Re-reads the session into the controls. */
   sync(): void {
     const s = this.session;
@@ -167,6 +227,7 @@ export class Panel {
       this.mappingCtl = this.addMapping();
     }
     this.model.auto = this.actions.auto.current() ?? AUTO_OFF;
+    this.model.takeName = this.actions.recording.name();
     if (this.autoFor !== s.character) {
       this.autoCtl.destroy();
       this.autoCtl = this.addAuto();

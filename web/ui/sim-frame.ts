@@ -1,0 +1,55 @@
+// One frame of a simulation that is not the live session — the player's replay, the video export —
+// drawn the way the main screen draws the live one: scene, character, desired pose, input square
+// with the input held, and the red dot when that input came from automatic control.
+import { CameraRig, framePpm, GROUND_AT, type Camera } from '../core/camera';
+import type { CharacterDrawing, Extent } from '../core/character';
+import { inputSquare, type Square } from '../core/input';
+import { autoDotLayer } from './auto-dot';
+import { drawOverlays, drawScene } from './presenter';
+
+/** What is drawn of the Sim. */
+export interface SimFrameSource {
+  linkPoses(): ArrayLike<number>;
+  targetPoses(): ArrayLike<number>;
+  com(): ArrayLike<number>;
+  input(): ArrayLike<number>;
+}
+
+export interface SimFrameOptions {
+  drawing: CharacterDrawing;
+  /** the character's standing box, for the scale */
+  extent: Extent;
+  wireframe: boolean;
+  inputSquare: boolean;
+  /** the input in force came from automatic control */
+  auto: boolean;
+}
+
+export class SimFramePainter {
+  private readonly rig = new CameraRig();
+  private key = 0;
+
+  /** The next frame starts a new shot: the camera snaps to the character instead of panning. */
+  cut(): void {
+    this.key++;
+  }
+
+  draw(ctx: CanvasRenderingContext2D, width: number, height: number, sim: SimFrameSource, o: SimFrameOptions, realSeconds: number): { camera: Camera; square: Square } {
+    const poses = sim.linkPoses();
+    const i = sim.input();
+    const input = { u: i[0], v: i[1] };
+    const camera: Camera = {
+      x: this.rig.update(this.key, sim.com()[0], realSeconds),
+      ppm: framePpm(o.extent, height),
+      groundY: height * GROUND_AT,
+      width,
+    };
+    const square = inputSquare(width, height);
+    drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input });
+    if (o.auto) {
+      const p = { x: square.x + input.u * square.size, y: square.y + (1 - input.v) * square.size };
+      drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null });
+    }
+    return { camera, square };
+  }
+}

@@ -1,9 +1,24 @@
-import { defineConfig } from 'vitest/config';
+import { defineConfig, type Plugin } from 'vitest/config';
 import { fileURLToPath } from 'node:url';
+import { CSP } from './scripts/csp.mjs';
 
 const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
 
+/**
+ * The production Content-Security-Policy as a <meta http-equiv> first in the built index.html, so
+ * any static host serves it (no header configuration needed). Build only: the dev server's module
+ * graph (HMR, /@vite/client) needs what the policy forbids.
+ */
+function cspMeta(): Plugin {
+  return {
+    name: 'glimpse-csp-meta',
+    apply: 'build',
+    transformIndexHtml: () => [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CSP }, injectTo: 'head-prepend' }],
+  };
+}
+
 export default defineConfig({
+  plugins: [cspMeta()],
   root: here('./web'),
   publicDir: here('./public'),
   base: './',

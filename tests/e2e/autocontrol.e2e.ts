@@ -71,19 +71,39 @@ describe('automatic control', () => {
     expect(s.auto!.objective).toBe('balance');
     expect(s.pattern).toBe('line3h');
     expect(await a.page.textContent('#hud')).toContain('auto balance');
-    await a.page.keyboard.press('Space');
-    // paused with the pointer still: the set, and so the dot, stop changing
-    const still = await until(a, (x) => x.paused && x.predictionsCurrent && x.auto !== null && !x.auto.saturated, 'a still, unsaturated dot');
-    const sq = still.inputSquare;
-    const at = { x: sq.x + still.auto!.u * sq.size, y: sq.y + (1 - still.auto!.v) * sq.size };
-    const { rgb, state } = await pixelAt(a, at.x, at.y);
-    expect(state.auto).toEqual(still.auto);
-    // red: the dot, drawn over everything
-    expect(rgb[0]).toBeGreaterThan(200);
-    expect(rgb[1]).toBeLessThan(90);
-    expect(rgb[2]).toBeLessThan(90);
-    // the input the simulation holds is the dot's (the lean axis) with the performer's v
-    expect(state.input.u).toBe(state.auto!.u);
+    // Paused with the pointer still, the set (and so the dot) stops changing. Where the balance
+    // needs more lean than the outer sample it is saturated, drawn as an orange ring instead: check
+    // that too when it happens, and try again from a later moment until a filled dot shows.
+    let red = false;
+    await moveToInput(a, 0.55, 0.9, 3);
+    for (let attempt = 0; attempt < 8 && !red; attempt++) {
+      await a.page.keyboard.press('Space');
+      const still = await until(a, (x) => x.paused && x.predictionsCurrent && x.auto !== null, 'a still dot');
+      const sq = still.inputSquare;
+      const at = { x: sq.x + still.auto!.u * sq.size, y: sq.y + (1 - still.auto!.v) * sq.size };
+      const { rgb, state } = await pixelAt(a, at.x, at.y);
+      expect(state.auto).toEqual(still.auto);
+      // the input the simulation holds is the dot's on the lean axis, with the performer's v
+      expect(state.input.u).toBe(state.auto!.u);
+      if (!still.auto!.saturated) {
+        // red: the dot, drawn over everything
+        expect(rgb[0]).toBeGreaterThan(200);
+        expect(rgb[1]).toBeLessThan(90);
+        expect(rgb[2]).toBeLessThan(90);
+        red = true;
+      } else {
+        // hollow and orange: the centre is not red, the ring (radius 7 px) is orange
+        expect(rgb[0] > 200 && rgb[1] < 90).toBe(false);
+        const ring = (await pixelAt(a, at.x + 7, at.y)).rgb;
+        expect(ring[0]).toBeGreaterThan(200);
+        expect(ring[1]).toBeGreaterThan(110);
+        expect(ring[2]).toBeLessThan(90);
+        expect(await a.page.textContent('.hud-auto')).toContain('saturated');
+        await a.page.keyboard.press('Space');
+        await a.page.waitForTimeout(250);
+      }
+    }
+    expect(red, 'never saw an unsaturated dot').toBe(true);
     await a.page.screenshot({ path: screenshotPath('glimpse-auto-biped.png') });
     // the same objective in the panel, and A again turns it off
     await a.page.keyboard.press('a');
@@ -112,6 +132,16 @@ describe('automatic control', () => {
     // what was performed is in the take, as automatic inputs
     const rec = (await a.state()).recording;
     expect(rec.events).toBeGreaterThan(100);
+    // the recording's cost in the live app, with an input to record nearly every frame
+    const cost = await a.page.evaluate(() => window.glimpse!.debug.recordingCost());
+    const us = (ms: number) => ((1000 * ms) / cost.frames).toFixed(2);
+    console.log(
+      `[e2e] recording overhead over ${cost.frames} frames: Recorder ${us(cost.recorderMs)} µs/frame (${cost.recorderCalls} calls), keyframes ${us(cost.keyframeMs)} µs/frame (${cost.keyframes} snapshots); ` +
+        'performance.now() here is coarsened to 0.1 ms with jitter, so these are means of coarse samples',
+    );
+    const bench = await a.page.evaluate(() => window.glimpse!.debug.recordingBench(4000));
+    console.log(`[e2e] recording bench in the page (biped, a new input every frame, 3 steps a frame): ${bench.directUs.toFixed(2)} µs/frame direct, ${bench.recordedUs.toFixed(2)} µs/frame through the Recorder: +${bench.overheadUs.toFixed(2)} µs/frame`);
+    expect(bench.overheadUs).toBeLessThan(50);
 
     // the control: the same squat by hand, the lean held where the mouse is
     await a.page.keyboard.press('a');

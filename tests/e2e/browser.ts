@@ -1,5 +1,5 @@
-// Opening the app in Debian's Chromium, with every console error, page error and failed request
-// collected so each test can insist there were none.
+// Opening the app in Debian's Chromium, with every console error, page error, failed request and
+// Content-Security-Policy violation collected so each test can insist there were none.
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
@@ -32,6 +32,8 @@ export interface OpenOptions {
   touch?: boolean;
   /** reuse a context (e.g. to test persistence across a reload) */
   context?: BrowserContext;
+  /** opened at this fragment ("#r=…"): a shared link */
+  hash?: string;
 }
 
 export async function open(browser: Browser, opts: OpenOptions = {}): Promise<App> {
@@ -47,15 +49,31 @@ export async function open(browser: Browser, opts: OpenOptions = {}): Promise<Ap
   const problems: string[] = [];
   page.on('console', (m) => {
     if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+    // Chromium reports a blocked resource or script as a console message mentioning the policy
+    else if (/Content.Security.Policy/i.test(m.text())) problems.push(`CSP: ${m.text()}`);
+  });
+  // every violation of the page's policy (the build's <meta http-equiv>), reported by the page itself
+  await page.exposeFunction('__cspViolation', (v: string) => problems.push(`CSP violation: ${v}`));
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => {
+      void (window as unknown as { __cspViolation(v: string): void }).__cspViolation(`${e.effectiveDirective} blocked ${e.blockedURI || '(inline)'} at ${e.sourceFile}:${e.lineNumber}`);
+    });
   });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
   page.on('response', (r) => {
     if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
   });
-  await page.goto(inject('baseURL'));
-  // ready = the handle exists and the loop has produced a frame
-  await page.waitForFunction(() => window.glimpse !== undefined && window.glimpse.state().time > 0, undefined, { timeout: 20_000 });
+  await page.goto(inject('baseURL') + (opts.hash ?? ''));
+  // ready = the handle exists and the loop has produced a frame (of the live take, or of the player)
+  await page.waitForFunction(
+    () => {
+      const s = window.glimpse?.state();
+      return s !== undefined && (s.time > 0 || s.player !== null || s.notice !== null);
+    },
+    undefined,
+    { timeout: 20_000 },
+  );
   const app: App = {
     context,
     page,
@@ -66,7 +84,7 @@ export async function open(browser: Browser, opts: OpenOptions = {}): Promise<Ap
   // park the mouse on the input the character already holds: a later gesture then starts from
   // there, not from the page corner (dragging through the square's corner would fling Luxo)
   const { input } = await app.state();
-  await moveToInput(app, input.u, input.v);
+  if (!opts.hash) await moveToInput(app, input.u, input.v);
   return app;
 }
 

@@ -1,6 +1,7 @@
 // Builds the site into dist/ and serves it with `vite preview` on a free port for the browser tests.
-// The server sends the Content-Security-Policy the production site will carry, so an inline script,
-// an injected <style> or an unexpected fetch shows up as a console error and fails the tests.
+// The server sends no policy header of its own: the Content-Security-Policy is the one the build
+// puts in index.html as a <meta http-equiv> (what any static host will serve), so an inline script,
+// an injected <style> or an unexpected fetch is a violation and fails the tests.
 import { createServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
 import { build, preview } from 'vite';
@@ -35,7 +36,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
   const server = await preview({
     configFile,
     logLevel: 'warn',
-    preview: { host: '127.0.0.1', port, strictPort: true, open: false, headers: { 'Content-Security-Policy': CSP } },
+    preview: { host: '127.0.0.1', port, strictPort: true, open: false },
   });
   const url = server.resolvedUrls?.local[0] ?? `http://127.0.0.1:${port}/`;
   project.provide('baseURL', url);

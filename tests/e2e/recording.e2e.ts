@@ -1,0 +1,334 @@
+// Recording in the real page: every performance is recorded from reset; a shared link opened in
+// another page replays to the recorded hash ("exact replay"); the timeline scrubs back to any moment
+// and a re-take keeps the old take reachable; the recording, a WebM video and the motion data
+// download as files; a hostile link is refused in words and the page stays usable; a gallery piece
+// plays exactly; the production build's Content-Security-Policy is in its index.html and in force.
+import { readFileSync, statSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, test } from 'vitest';
+import { CSP } from '../../scripts/csp.mjs';
+import type { GlimpseState } from '../../web/ui/automation';
+import { browserSuite, moveToInput, open, screenshotPath, sleep, type App } from './browser';
+
+const suite = browserSuite();
+const DIST_INDEX = fileURLToPath(new URL('../../dist/index.html', import.meta.url));
+
+/** Until state() satisfies `ok`. */
+async function until(a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 8000): Promise<GlimpseState> {
+  const deadline = Date.now() + ms;
+  for (;;) {
+    const s = await a.state();
+    if (ok(s)) return s;
+    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}: ${JSON.stringify({ mode: s.mode, player: s.player, notice: s.notice, recording: { ...s.recording, takes: s.recording.takes.length } })}`);
+    await sleep(30);
+  }
+}
+
+async function tempoOne(a: App): Promise<void> {
+  for (let k = 0; k < 8 && (await a.state()).tempo < 1; k++) await a.page.keyboard.press(']');
+  expect((await a.state()).tempo).toBe(1);
+}
+
+/** A few seconds of Luxo hopping about, by mouse, in real time. */
+async function hopAbout(a: App, gestures = 3): Promise<void> {
+  for (let k = 0; k < gestures; k++) {
+    await moveToInput(a, 0.45 + 0.05 * k, 0.05, 4);
+    await sleep(250);
+    await moveToInput(a, 0.55 - 0.04 * k, 0.95, 3);
+    await sleep(300);
+  }
+}
+
+/** Logs (steps → root pose and joint angles) on every animation frame, for comparing the past. */
+async function startPoseLog(a: App): Promise<() => Promise<Record<number, { root: GlimpseState['root']; jointAngles: number[] }>>> {
+  await a.page.evaluate(() => {
+    const log: Record<number, unknown> = {};
+    const w = window as unknown as { __poses: typeof log; __posesOn: boolean };
+    w.__poses = log;
+    w.__posesOn = true;
+    const tick = () => {
+      const s = window.glimpse!.state();
+      if (s.recording.scrub === null) log[s.steps] = { root: s.root, jointAngles: s.jointAngles };
+      if (w.__posesOn) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  return () =>
+    a.page.evaluate(() => {
+      const w = window as unknown as { __poses: Record<number, { root: GlimpseState['root']; jointAngles: number[] }>; __posesOn: boolean };
+      w.__posesOn = false;
+      return w.__poses;
+    });
+}
+
+/** Clicks the range input `selector` at `fraction` of its value range. */
+async function clickRange(a: App, selector: string, fraction: number): Promise<void> {
+  const box = (await a.page.locator(selector).boundingBox())!;
+  // Chromium's thumb is about 16 px wide: values run between the thumb's half-widths
+  const x = box.x + 8 + fraction * (box.width - 16);
+  await a.page.mouse.click(x, box.y + box.height / 2);
+}
+
+/** Clicks a button of the settings panel by its label. */
+async function panelButton(a: App, name: string): Promise<void> {
+  await a.page.locator('.lil-gui button', { hasText: name }).click();
+}
+
+/** The player of a page opened at a link, played to the end at 4×: its final state. */
+async function playToEnd(b: App): Promise<GlimpseState> {
+  await b.page.selectOption('#player-speed', '4');
+  await b.page.click('#player-play');
+  return until(b, (s) => s.player?.verdict !== null && s.player?.verdict !== undefined, 'the end of the replay', 20_000);
+}
+
+describe('recording and sharing', () => {
+  test('the build carries the Content-Security-Policy in index.html, and the page is held to it', async () => {
+    const html = readFileSync(DIST_INDEX, 'utf8');
+    const meta = /<meta http-equiv="Content-Security-Policy" content="([^"]*)">/.exec(html);
+    expect(meta).not.toBeNull();
+    expect(meta![1]!.replaceAll('&#39;', "'")).toBe(CSP);
+    // before any script: the policy covers everything the page loads
+    expect(html.indexOf('http-equiv="Content-Security-Policy"')).toBeLessThan(html.indexOf('<script'));
+    // no eval of any kind, no inline script: only the site's own files and its wasm
+    expect(CSP).not.toMatch(/'unsafe-eval'|'unsafe-inline'/);
+    const a = await suite.open();
+    // the policy is in force (it comes from the meta alone: the test server sends no header): an
+    // inline script added to the page does not run, and the page reports the violation
+    // (eval cannot be tested from here: code the test evaluates runs outside the page's policy)
+    const ran = await a.page.evaluate(async () => {
+      const s = document.createElement('script');
+      s.textContent = 'window.__inlineRan = true';
+      document.head.append(s);
+      await new Promise((r) => setTimeout(r, 100));
+      return (window as unknown as { __inlineRan?: boolean }).__inlineRan ?? false;
+    });
+    expect(ran).toBe(false);
+    expect(a.problems.some((p) => p.startsWith('CSP violation: script-src-elem blocked inline'))).toBe(true);
+    // those were the test's own doing; the app itself caused none
+    a.problems.splice(0);
+  });
+
+  test('perform, share, open the link in a new page: the replay reproduces the recorded hash', async () => {
+    const a = await suite.open();
+    await tempoOne(a);
+    await a.page.keyboard.press('r');
+    await hopAbout(a, 1);
+    await a.page.keyboard.press('i');
+    await hopAbout(a, 2);
+    await a.page.keyboard.press('Space');
+    const live = await until(a, (s) => s.paused, 'paused');
+    expect(live.recording.marks.in).toBeGreaterThan(0);
+    expect(live.recording.events).toBeGreaterThan(10);
+    // S: the link is copied or, where the clipboard refuses, shown; either way it is in the box
+    await a.page.keyboard.press('s');
+    const shared = await until(a, (s) => s.share !== null && s.share.outcome !== null, 'the share box');
+    const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    expect(url).toBe(shared.share!.url);
+    expect(url.startsWith(new URL('.', a.page.url()).href)).toBe(true);
+    expect(url).toMatch(/#r=[A-Za-z0-9_-]+$/);
+    expect(await a.page.inputValue('#share-link')).toBe(url);
+    expect(await a.page.textContent('#share .share-status')).toMatch(shared.share!.outcome === 'copied' ? /Copied/ : /Could not copy/);
+    const after = await a.state();
+    // the take ends where the performer paused: its hash is the live hash now
+    const cost = await a.page.evaluate(() => window.glimpse!.debug.recordingCost());
+    console.log(`[e2e] recording overhead: ${((1000 * (cost.recorderMs + cost.keyframeMs)) / cost.frames).toFixed(2)} µs/frame over ${cost.frames} frames (Recorder ${((1000 * cost.recorderMs) / cost.frames).toFixed(2)} µs/frame in ${cost.recorderCalls} calls, keyframes ${((1000 * cost.keyframeMs) / Math.max(1, cost.keyframes)).toFixed(1)} µs each × ${cost.keyframes}; performance.now() in this page is coarsened to 0.1 ms, so these are averages of coarse samples)`);
+
+    const b = await open(suite.browser(), { hash: new URL(url).hash });
+    try {
+      const opened = await until(b, (s) => s.player !== null, 'the player');
+      expect(opened.mode).toBe('player');
+      // paused at the in mark, where the performer said the take starts
+      expect(opened.player).toMatchObject({ playing: false, step: live.recording.marks.in, inStep: live.recording.marks.in, endStep: after.steps, verdict: null });
+      expect(await b.page.isVisible('#player')).toBe(true);
+      expect(await b.page.isVisible('#timeline')).toBe(false);
+      const end = await playToEnd(b);
+      expect(end.player!.verdict).toBe('exact');
+      expect(end.player!.endHash).toBe(after.hash);
+      expect(await b.page.textContent('#player-verdict')).toContain('exact replay');
+      await b.page.screenshot({ path: screenshotPath('glimpse-player.png') });
+      // scrubbing back (keyframes) and to the end again lands on the same hash
+      await clickRange(b, '#player-scrub', 0.3);
+      expect((await b.state()).player!.step).toBeLessThan(end.player!.endStep);
+      await b.page.focus('#player-scrub');
+      await b.page.keyboard.press('End');
+      const again = await until(b, (s) => s.player!.step === s.player!.endStep, 'the end again');
+      expect(again.player!).toMatchObject({ verdict: 'exact', endHash: after.hash });
+      // back to performing: the live page, and the link is gone from the address
+      await b.page.click('#player-close');
+      const back = await until(b, (s) => s.mode === 'live', 'live mode');
+      expect(back.player).toBeNull();
+      expect(new URL(b.page.url()).hash).toBe('');
+      expect(b.problems).toEqual([]);
+    } finally {
+      await b.close();
+    }
+  });
+
+  test('scrub back on the timeline, re-take from there; both takes stay reachable', async () => {
+    const a = await suite.open();
+    await tempoOne(a);
+    await a.page.keyboard.press('r');
+    const poses = await startPoseLog(a);
+    await hopAbout(a, 3);
+    await a.page.keyboard.press('Space');
+    const head = await until(a, (s) => s.paused, 'paused');
+    const log = await poses();
+    const first = head.recording.take;
+    // drag the timeline back to about 40 %: the past shows, paused
+    await clickRange(a, '#timeline-scrub', 0.4);
+    let past = await until(a, (s) => s.recording.scrub !== null, 'scrubbing');
+    expect(past.paused).toBe(true);
+    expect(past.steps).toBeLessThan(head.steps);
+    expect(Math.abs(past.steps - 0.4 * head.steps)).toBeLessThan(0.1 * head.steps);
+    expect(await a.page.textContent('#timeline')).toContain('re-takes from here');
+    // step the slider onto a moment the page logged while performing (frames end every 3 steps)
+    for (let k = 0; k < 3 && !(past.steps in log); k++) {
+      await a.page.focus('#timeline-scrub');
+      await a.page.keyboard.press('ArrowRight');
+      past = await a.state();
+    }
+    expect(log[past.steps], `no pose logged at step ${past.steps}`).toBeDefined();
+    // exactly the state the performance had then
+    expect(past.root).toEqual(log[past.steps]!.root);
+    expect(past.jointAngles).toEqual(log[past.steps]!.jointAngles);
+    expect(past.recording.steps).toBe(head.steps);
+    const from = past.steps;
+
+    // Space resumes from here: a new take, the old one kept
+    await a.page.keyboard.press('Space');
+    await moveToInput(a, 0.3, 0.2, 3);
+    await sleep(600);
+    await a.page.keyboard.press('Space');
+    const retake = await until(a, (s) => s.paused, 'paused after the re-take');
+    expect(retake.recording.scrub).toBeNull();
+    expect(retake.recording.take).not.toBe(first);
+    expect(retake.recording.takes).toHaveLength(2);
+    expect(retake.recording.takes.find((t) => t.live)).toMatchObject({ parent: first, from });
+    expect(retake.recording.takes.find((t) => t.id === first)).toMatchObject({ live: false, steps: head.steps });
+
+    // the take list switches back to the first take: exactly where it was left
+    await a.page.selectOption('#take-select', String(first));
+    const back = await until(a, (s) => s.recording.take === first, 'the first take');
+    expect(back.steps).toBe(head.steps);
+    expect(back.hash).toBe(head.hash);
+    // and to the re-take again
+    await a.page.selectOption('#take-select', String(retake.recording.take));
+    const again = await until(a, (s) => s.recording.take === retake.recording.take, 'the re-take');
+    expect(again.steps).toBe(retake.steps);
+    expect(again.hash).toBe(retake.hash);
+    await a.page.screenshot({ path: screenshotPath('glimpse-timeline.png') });
+  });
+
+  test('the recording, a WebM video and the motion data download as files; the file opens in the player', async () => {
+    const a = await suite.open();
+    await tempoOne(a);
+    await a.page.keyboard.press('r');
+    await hopAbout(a, 1);
+    await a.page.keyboard.press('Space');
+    const live = await until(a, (s) => s.paused, 'paused');
+    const save = async (button: string, timeout = 10_000) => {
+      const [dl] = await Promise.all([a.page.waitForEvent('download', { timeout }), panelButton(a, button)]);
+      const path = screenshotPath(`download-${dl.suggestedFilename()}`);
+      await dl.saveAs(path);
+      return { name: dl.suggestedFilename(), path, size: statSync(path).size };
+    };
+    const csv = await save('export motion (CSV)');
+    expect(csv.name).toMatch(/\.csv$/);
+    const rows = readFileSync(csv.path, 'utf8').trimEnd().split('\n');
+    expect(rows[0]).toMatch(/^step,time,base_x,base_y,base_angle,/);
+    expect(rows).toHaveLength(Math.ceil(live.steps / 3) + 2);
+    const json = await save('export motion (JSON)');
+    expect(JSON.parse(readFileSync(json.path, 'utf8'))).toMatchObject({ format: 'glimpse-motion', character: 'luxo', finalHash: live.hash });
+    const file = await save('download recording (.glimpse)');
+    expect(file.name).toMatch(/\.glimpse$/);
+    expect(file.size).toBeGreaterThan(20);
+    // WebM: played in real time into a canvas and recorded (about 2 s of performance)
+    const video = await save('export video (WebM)', 30_000);
+    expect(video.name).toMatch(/\.webm$/);
+    expect(video.size).toBeGreaterThan(2000);
+    // the EBML header every WebM file starts with
+    expect([...readFileSync(video.path).subarray(0, 4)]).toEqual([0x1a, 0x45, 0xdf, 0xa3]);
+    expect((await a.state()).exporting).toBeNull();
+
+    // the saved file opens in the player and replays exactly
+    await a.page.setInputFiles('#recording-file', file.path);
+    await until(a, (s) => s.player !== null, 'the player');
+    const end = await playToEnd(a);
+    expect(end.player).toMatchObject({ verdict: 'exact', endHash: live.hash });
+    await a.page.keyboard.press('Escape');
+    await until(a, (s) => s.mode === 'live', 'live mode');
+  }, 60_000);
+
+  test('a hostile or damaged link shows its error as text and the page stays usable', async () => {
+    let dialogs = 0;
+    const hostile = '#r=<img src=x onerror=alert(1)>';
+    const a = await suite.open({ hash: hostile });
+    a.page.on('dialog', (d) => {
+      dialogs++;
+      void d.dismiss();
+    });
+    const s = await until(a, (x) => x.notice !== null, 'the notice');
+    expect(s.mode).toBe('live');
+    expect(s.notice!.kind).toBe('error');
+    // (the browser percent-escapes the '<' of the address, and the message names what it found)
+    expect(s.notice!.text).toMatch(/^This link could not be opened: The link contains '%' \(percent-escaping\) at position 1/);
+    // shown as text: the message's markup is characters, not elements
+    expect(await a.page.locator('#notice .notice-text').textContent()).toBe(s.notice!.text);
+    expect(await a.page.locator('#notice .notice-text *').count()).toBe(0);
+    expect(await a.page.locator('#notice img').count()).toBe(0);
+    // the live page goes on, and the keys work
+    const t0 = s.time;
+    await sleep(300);
+    expect((await a.state()).time).toBeGreaterThan(t0);
+    const before = (await a.state()).character;
+    await a.page.keyboard.press('c');
+    expect((await a.state()).character).not.toBe(before);
+    // a real link with one letter changed fails its checksum, reported the same way (hashchange)
+    const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    const hash = new URL(url).hash;
+    const i = hash.length - 8;
+    const damaged = hash.slice(0, i) + (hash[i] === 'A' ? 'B' : 'A') + hash.slice(i + 1);
+    await a.page.evaluate((h) => (location.hash = h), damaged);
+    const d = await until(a, (x) => x.notice !== null && x.notice.text !== s.notice!.text, 'the second notice');
+    expect(d.notice!.text).toMatch(/could not be opened: .*(damaged|checksum|altered|cut short)/i);
+    expect(d.mode).toBe('live');
+
+    // a valid link can still carry hostile text: a take named like markup shows as those characters
+    const name = '<img src=x onerror=alert(1)>';
+    await a.page.getByLabel('take name').fill(name);
+    await a.page.getByLabel('take name').press('Enter');
+    expect((await a.state()).recording.name).toBe(name);
+    const named = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    const b = await open(suite.browser(), { hash: new URL(named).hash });
+    b.page.on('dialog', (x) => {
+      dialogs++;
+      void x.dismiss();
+    });
+    try {
+      const p = await until(b, (x) => x.player !== null, 'the player');
+      expect(p.player!.name).toBe(name);
+      expect(await b.page.textContent('#player-title')).toBe(`${name} · ${p.player!.character}`);
+      expect(await b.page.locator('#player img, #hud img').count()).toBe(0);
+      await sleep(200);
+      expect(b.problems).toEqual([]);
+    } finally {
+      await b.close();
+    }
+    expect(dialogs).toBe(0);
+  });
+
+  test('the gallery lists public/gallery/index.json; a piece opens in the player and replays exactly', async () => {
+    const index = JSON.parse(readFileSync(fileURLToPath(new URL('../../public/gallery/index.json', import.meta.url)), 'utf8')) as { title: string; character: string }[];
+    const a = await suite.open();
+    for (const e of index) await a.page.locator('.lil-gui button', { hasText: `${e.title} (${e.character})` }).waitFor();
+    const piece = index[0]!;
+    await panelButton(a, `${piece.title} (${piece.character})`);
+    const s = await until(a, (x) => x.player !== null, 'the gallery piece');
+    expect(s.player!.character).toBe(piece.character);
+    await a.page.focus('#player-scrub');
+    await a.page.keyboard.press('End');
+    const end = await until(a, (x) => x.player!.verdict !== null, 'the end of the piece');
+    expect(end.player!.verdict).toBe('exact');
+    expect(await a.page.textContent('#player-verdict')).toContain('exact replay');
+  });
+});

@@ -139,7 +139,7 @@ describe('automatic control', () => {
       `[e2e] recording overhead over ${cost.frames} frames: Recorder ${us(cost.recorderMs)} µs/frame (${cost.recorderCalls} calls), keyframes ${us(cost.keyframeMs)} µs/frame (${cost.keyframes} snapshots); ` +
         'performance.now() here is coarsened to 0.1 ms with jitter, so these are means of coarse samples',
     );
-    const bench = await a.page.evaluate(() => window.glimpse!.debug.recordingBench(4000));
+    const bench = await a.page.evaluate(() => window.glimpse!.debug.recordingBench(20000));
     console.log(`[e2e] recording bench in the page (biped, a new input every frame, 3 steps a frame): ${bench.directUs.toFixed(2)} µs/frame direct, ${bench.recordedUs.toFixed(2)} µs/frame through the Recorder: +${bench.overheadUs.toFixed(2)} µs/frame`);
     expect(bench.overheadUs).toBeLessThan(50);
 

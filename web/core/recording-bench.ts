@@ -16,7 +16,7 @@ export interface RecordingBench {
   overheadUs: number;
 }
 
-export function benchRecording(physics: Physics, character: string, frames = 4000, stepsPerFrame = 3): RecordingBench {
+export function benchRecording(physics: Physics, character: string, frames = 20000, stepsPerFrame = 3): RecordingBench {
   // a pointer's path: a new quantised input on every frame, the worst case for the Recorder
   const u = (f: number) => 0.5 + 0.3 * Math.sin(f / 17);
   const v = (f: number) => 0.5 + 0.3 * Math.cos(f / 23);

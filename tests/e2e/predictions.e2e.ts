@@ -223,8 +223,10 @@ describe('predictions', () => {
     await chooseLookahead(a, 1.0);
     const s = await settled(a, (x) => x.character === 'biped' && x.budget?.l === 1);
     expect(s.predictions.some((p) => p.failed)).toBe(true);
-    const i = s.predictions.findIndex((p) => p.failed);
-    const d = (await a.page.evaluate((k) => window.glimpse!.debug.prediction(k), i))!;
+    // of the failing samples, the one that fails earliest (a sample may fall only at the end)
+    const failing = s.predictions.map((p, k) => (p.failed ? k : -1)).filter((k) => k >= 0);
+    const all = await a.page.evaluate((ks) => ks.map((k) => window.glimpse!.debug.prediction(k)!), failing);
+    const d = all.reduce((x, y) => (y.stepsTaken < x.stepsTaken ? y : x));
     expect(d.verdict).toBe('failed');
     expect(d.stepsTaken).toBeLessThan(180);
     await a.page.evaluate(([u, v, steps]) => window.glimpse!.debug.holdInput(u!, v!, steps!), [d.u, d.v, d.stepsTaken]);
@@ -248,7 +250,9 @@ describe('predictions', () => {
     expect(standing.length).toBeGreaterThan(0);
     expect(failed.every((p) => !p.drawn && p.at === null)).toBe(true);
     expect(standing.every((p) => p.drawn)).toBe(true);
-    const f = failed[0]!;
+    // the failed sample farthest from the pointer: the pointer's own mark sits on the centre one
+    const f = failed.reduce((x, y) => (Math.abs(y.u - 0.25) + Math.abs(y.v - 0.75) > Math.abs(x.u - 0.25) + Math.abs(x.v - 0.75) ? y : x));
+    expect(Math.abs(f.u - 0.25) + Math.abs(f.v - 0.75)).toBeGreaterThan(0.05);
     const sq = s.inputSquare;
     const fx = sq.x + f.u * sq.size, fy = sq.y + (1 - f.v) * sq.size;
     // the box a miniature standing on the failed sample's point would cover

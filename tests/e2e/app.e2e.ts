@@ -40,12 +40,15 @@ describe('the main screen', () => {
     expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
     // served without COOP/COEP headers: no SharedArrayBuffer, and none needed
     expect(await a.page.evaluate(() => crossOriginIsolated)).toBe(false);
-    const t0 = s.time;
+    // simulated over wall time, both read inside the page so that round trips don't count:
+    // ⅓ at tempo ⅓; long frames are clamped, never caught up, so a busy machine only lowers it
+    const read = () => a.page.evaluate(() => ({ sim: window.glimpse!.state().time, wall: performance.now() / 1000 }));
+    const r0 = await read();
     await sleep(600);
-    // about 0.6 s × 1/3 of simulated time; generous bounds for a busy machine
-    const dt = (await a.state()).time - t0;
-    expect(dt).toBeGreaterThan(0.05);
-    expect(dt).toBeLessThan(0.25);
+    const r1 = await read();
+    const rate = (r1.sim - r0.sim) / (r1.wall - r0.wall);
+    expect(rate).toBeGreaterThan(0.1);
+    expect(rate).toBeLessThan(1 / 3 + 0.05);
     expect(await a.page.textContent('#hud')).toContain('tempo 1/3×');
   });
 

@@ -30,6 +30,9 @@ describe('keyboard shortcuts', () => {
     expect(actionFor(key('i', 'KeyI'))).toEqual({ type: 'markIn' });
     expect(actionFor(key('O', 'KeyO'))).toEqual({ type: 'markOut' });
     expect(actionFor(key('s', 'KeyS'))).toEqual({ type: 'share' });
+    expect(actionFor(key('e', 'KeyE'))).toEqual({ type: 'editor' });
+    expect(actionFor(key('e', 'KeyE', { repeat: true }))).toBeNull();
+    expect(actionFor(key('g', 'KeyG'))).toEqual({ type: 'ghost' });
   });
 
   test('brackets and period go by position, so other keyboard layouts work', () => {

@@ -4,8 +4,9 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Keyframes } from '../web/core/keyframes';
 import { decode, encode, LIMITS, replay, Replayer, type Recording } from '../web/core/recording';
+import { CustomMappings, editorSpec, MappingDraft } from '../web/core/mapping-editor';
 import { KEYFRAME_SECONDS, Session } from '../web/core/session';
-import { defaultSettings } from '../web/core/settings';
+import { defaultSettings, type KeyValueStore } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
 import { KEEP_MIN_STEPS } from '../web/core/takes';
 import { Sim } from '../web/physics';
@@ -218,6 +219,103 @@ describe('scrubbing back and re-taking', () => {
     const every = Math.round(KEYFRAME_SECONDS / s.dt);
     expect(s.recordingState().keyframes).toBe(Math.floor(s.stepCount() / every) + 1);
     expect(s.recordingCost().keyframes).toBe(s.recordingState().keyframes - 1);
+  });
+});
+
+describe('custom mappings and the mapping editor', () => {
+  /** A luxo session whose store holds "nod" (the neck to 60° at the bottom-right corner), wired as main.ts does. */
+  function nodSession() {
+    const data = new Map<string, string>();
+    const storage: KeyValueStore = { getItem: (k) => data.get(k) ?? null, setItem: (k, v) => void data.set(k, v) };
+    const store = new CustomMappings(storage, (c) => Sim.characterSpec(c));
+    const d = MappingDraft.blank(editorSpec(Sim.characterSpec('luxo')));
+    d.select(1, 0);
+    d.setAngle('neck', 60);
+    d.name = 'nod';
+    store.save(d);
+    const s = new Session(simPhysics, { ...defaultSettings(), character: 'luxo', tempo: 1 }, {
+      customMappings: (sim) => new Map(store.applyTo(sim as Sim).map((n) => [n, store.json(sim.character, n)!])),
+    });
+    session = s;
+    const clock = { ms: 0 };
+    const perform = (frames: number, u = 0.5, v = 0.5) => {
+      for (let k = 0; k < frames; k++) {
+        s.setInput(u + 0.03 * Math.sin(k / 7), v);
+        s.frame(clock.ms);
+        clock.ms += FRAME_MS;
+      }
+    };
+    return { s, store, perform };
+  }
+
+  test('every main Sim holds the saved mappings; takes with and without them replay in a plain Sim', () => {
+    const { s, store, perform } = nodSession();
+    expect(s.mappings).toEqual(['hop', 'nod']);
+    expect(s.customMappings).toEqual([store.json('luxo', 'nod')]);
+    perform(40);
+    // never used, still listed: the Sim's identity covers it, so the replay must hold it too
+    const unused = s.take();
+    expect(unused.mappings.map((m) => [m.name, m.custom !== undefined])).toEqual([['hop', false], ['nod', true]]);
+    expect(replays(unused)).toMatchObject({ matched: true, hash: s.hash() });
+    expect(s.selectMapping('nod')).toBe(true);
+    perform(120, 1, 0);
+    // the mapping drives the character: the neck is near 60°
+    // (the pointer wobbles 0.03 in u about the corner: the target is 58.5–60°)
+    expect(Math.abs(s.jointAngles()[2]! - Math.PI / 3)).toBeLessThan(0.1);
+    expect(replays(s.take())).toMatchObject({ matched: true, hash: s.hash() });
+    s.mark('out');
+    perform(10);
+    const cut = s.shareable();
+    expect(replays(cut).matched).toBe(true);
+    // a reset keeps the mapping chosen; taking the earlier take up again keeps its mappings
+    const first = s.recordingState().take;
+    s.reset();
+    expect(s.mapping).toBe('nod');
+    perform(5);
+    s.switchTake(first);
+    expect(s.recordingState().take).toBe(first);
+    expect(s.customMappings).toEqual([store.json('luxo', 'nod')]);
+    s.setPaused(false);
+    perform(20, 1, 0);
+    expect(replays(s.take()).matched).toBe(true);
+  });
+
+  test('while the editor holds the Sim nothing is recorded; the take before it is kept, its own time is not', () => {
+    const { s, perform } = nodSession();
+    perform(120);
+    const before = s.recordingState().take;
+    const hashThen = s.hash();
+    s.beginEditing();
+    expect(s.editing).toBe(true);
+    expect(s.state().editing).toBe(true);
+    const kept = s.takeOf(before);
+    expect(kept.finalHash).toBe(hashThen);
+    expect(replays(kept).matched).toBe(true);
+    // the editor drives the Sim itself; the performer's pointer, switches and the oracle hook do nothing
+    s.liveSim.setInput(1, 0);
+    perform(30, 0.2, 0.9);
+    expect(s.input()).toEqual({ u: 1, v: 0 });
+    expect(s.selectMapping('nod')).toBe(false);
+    const steps = s.stepCount();
+    s.stepHolding(0.5, 0.5, 10);
+    expect(s.stepCount()).toBe(steps);
+    s.scrubTo(10);
+    expect(s.scrubStep).toBeNull();
+    expect(() => s.take()).toThrow(/mapping editor is open/);
+    // a reset while editing: still editing, and still nothing of it kept
+    const takes = s.recordingState().takes.length;
+    s.reset();
+    expect(s.editing).toBe(true);
+    perform(120);
+    expect(s.recordingState().takes.length).toBe(takes);
+    s.endEditing();
+    expect(s.editing).toBe(false);
+    expect(s.stepCount()).toBe(0);
+    const after = s.recordingState().takes;
+    expect(after.map((t) => t.live)).toEqual([false, true]);
+    expect(after[0]!.id).toBe(before);
+    perform(30);
+    expect(replays(s.take()).matched).toBe(true);
   });
 });
 

@@ -1,25 +1,31 @@
 // Composition root: load the physics once, then wire pointer, wheel and keys → session →
 // predictions → automatic control → presenter; and around the live screen, the recording: the
-// timeline of the take, sharing and files, exports, and the player for links and the gallery.
+// timeline of the take, sharing and files, exports, and the player for links and the gallery;
+// the mapping editor, the mode-change previews and the ghost of an earlier take.
 import type { AutoInput } from './core/autocontrol';
 import { AutoPilot } from './core/auto-pilot';
 import { benchRecording } from './core/recording-bench';
 import { calloutOffset } from './core/callout';
-import { CameraRig, framePpm, GROUND_AT } from './core/camera';
+import { CameraRig, framePpm, GROUND_AT, worldToScreen, type Camera } from './core/camera';
+import { parseCharacterDrawing, type CharacterDrawing } from './core/character';
+import { Ghost, type GhostPose } from './core/ghost';
+import { CustomMappings } from './core/mapping-editor';
+import { alternateMode, mirroredMappings, type ModeSwitch } from './core/mode-previews';
 import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
-import { layoutMiniatures, type MiniatureItem } from './core/miniature-layout';
+import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from './core/miniature-layout';
 import { PredictionDriver, type DisplayedSet } from './core/prediction-driver';
 import type { Prediction } from './core/predictions';
 import type { Point } from './core/sampling';
 import { Session } from './core/session';
 import { simPhysics } from './core/sim-physics';
 import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
-import { compilePhysics, initPhysics } from './physics';
+import { compilePhysics, initPhysics, Sim } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
-import { installHandle, type DrawnRecord, type GlimpseState, type PredictionState } from './ui/automation';
+import { installHandle, type DrawnRecord, type GlimpseState, type PredictionDetail, type PredictionState } from './ui/automation';
 import { loadGallery, loadPiece, type GalleryEntry } from './ui/gallery';
 import { Notice } from './ui/notice';
+import { drawMappingEditorOverlay, mountMappingEditor, screenToWorld, type EditorOverlay } from './ui/mapping-editor-panel';
 import { PlayerMode } from './ui/player-mode';
 import { RecordingDesk } from './ui/recording-desk';
 import { ShareBox } from './ui/share-box';
@@ -29,7 +35,7 @@ import { CursorLabel } from './ui/cursor-label';
 import { Help } from './ui/help';
 import { Hud, type AutoHud, type PredictionHud, type ReplayHud } from './ui/hud';
 import { bindKeys, type Action } from './ui/keys';
-import { drawMiniatures, type DrawnMiniature } from './ui/miniatures';
+import { drawAltLabel, drawMiniatures, type DrawnMiniature } from './ui/miniatures';
 import { Panel } from './ui/panel';
 import { trackPointer, trackWheel } from './ui/pointer';
 import { drawOverlays, drawScene, type OverlayLayer } from './ui/presenter';
@@ -71,17 +77,70 @@ function showFatal(e: unknown): void {
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
 const DRAWN_LOG = 600;
 
+/**
+ * The mode-change previews beside the ordinary set: this much smaller, moved right by this share
+ * of the spacing, so each stands next to the miniature of the same input without covering it.
+ */
+const ALT_SHRINK = 0.55;
+const ALT_BESIDE = 0.42;
+
+const worldToScreenXY = (cam: Camera, x: number, y: number) => {
+  const [sx, sy] = worldToScreen(cam, x, y);
+  return { x: sx, y: sy };
+};
+
+/** A displayed set's entries as state() reports them. */
+function stateEntries(shown: DisplayedSet | null, drawn: ReadonlyMap<Prediction, DrawnMiniature>): PredictionState[] {
+  return (shown?.predictions ?? [])
+    .filter((q) => q.verdict !== 'missing')
+    .map((q) => {
+      const d = drawn.get(q);
+      return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null };
+    });
+}
+
+/** Prediction `index` of a displayed set in full, for the oracle check. */
+function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail | null {
+  const q = shown?.predictions[index];
+  if (!shown || !q?.result) return null;
+  return {
+    u: q.u,
+    v: q.v,
+    generation: q.generation,
+    verdict: q.verdict,
+    stepsTaken: q.result.stepsTaken,
+    hash: q.result.hash,
+    final: Array.from(q.result.final),
+    sourceHash: shown.source.stateHash,
+    sourceSteps: shown.source.steps,
+  };
+}
+
 async function start(): Promise<void> {
   compiled = await compilePhysics();
   await initPhysics(compiled);
   const store = storage();
-  const session = new Session(simPhysics, loadSettings(store));
+  // the performer's own mappings (the mapping editor's): every main Sim gets them after its
+  // built-in ones, so they are on 1–9 and in every take
+  const mappingStore = new CustomMappings(store, (c) => Sim.characterSpec(c));
+  const session = new Session(simPhysics, loadSettings(store), {
+    customMappings: (sim) => {
+      const held = mappingStore.applyTo(sim as unknown as Sim);
+      return new Map(held.map((n) => [n, mappingStore.json(sim.character, n)!]));
+    },
+  });
   session.onChange(() => saveSettings(store, session.settings));
 
   // the workers get the module compiled above, so none of them fetches or compiles the wasm again
   const workers = new TrackedWorkers();
   const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
   const predictions = new PredictionDriver(pool);
+  // the mode-change previews run on a pool of their own (a pool runs one generation at a time),
+  // resting longer when over budget so they never starve the ordinary set
+  const altWorkers = new TrackedWorkers();
+  const altPool = new RolloutPool({ size: 1, module: compiled, createWorker: altWorkers.create });
+  const alternates = new PredictionDriver(altPool, { rest: 2 });
+  let altSwitch: ModeSwitch | null = null;
   // automatic control: the objective on, and the input it chose this frame (null while off)
   const autopilot = new AutoPilot((name) => simPhysics.characterSpec(name));
   let autoNow: AutoInput | null = null;
@@ -108,9 +167,103 @@ async function start(): Promise<void> {
     // back to performing: a reload should not reopen the link
     if (/(^#|&)r=/.test(location.hash)) history.replaceState(null, '', location.href.split('#')[0]);
   });
+  // the ghost of an earlier take: the one chosen (a take id) and its replay, built when first drawn
+  let ghostChoice: number | null = null;
+  let ghost: Ghost | null = null;
+  let ghostNow: GhostPose | null = null;
+  let ghostDrawn = false;
+  const drawings = new Map<string, CharacterDrawing>();
+  const drawingOf = (c: string) => {
+    let d = drawings.get(c);
+    if (!d) drawings.set(c, (d = parseCharacterDrawing(Sim.characterSpec(c))));
+    return d;
+  };
+  // the mappings that mirror (Tab previews), built in and custom, for the mappings the Sim holds now
+  let mirroredFor = '';
+  let mirrored = new Set<string>();
+  const mirroredNow = (): Set<string> => {
+    const customs = session.customMappings;
+    const key = `${session.character}|${customs.join('\u0000')}`;
+    if (key !== mirroredFor) {
+      mirroredFor = key;
+      mirrored = mirroredMappings(Sim.characterSpec(session.character));
+      for (const name of mirroredMappings(JSON.stringify({ mappings: customs.map((j) => JSON.parse(j) as unknown) }))) mirrored.add(name);
+    }
+    return mirrored;
+  };
+
+  const ghostTakes = () =>
+    session
+      .recordingState()
+      .takes.filter((t) => !t.live && t.steps > 0)
+      .map((t) => ({ id: t.id, label: `${t.name} (${t.character}, ${(t.steps * session.dt).toFixed(1)} s)` }));
+  let panelSync = () => {};
+  const chooseGhost = (id: number | null) => {
+    ghost?.free();
+    ghost = null;
+    ghostNow = null;
+    ghostChoice = id;
+    panelSync();
+  };
+  const toggleGhost = () => {
+    if (ghostChoice !== null) return chooseGhost(null);
+    const last = ghostTakes().at(-1);
+    if (last) chooseGhost(last.id);
+    else notice.show('info', 'There is no finished take to ghost yet: perform, press R to start a new take, then G.');
+  };
+  // the ghost at the live take's step; null when off. A take that is gone or live now turns it off
+  const ghostFrame = (): GhostPose | null => {
+    if (ghostChoice === null || session.editing) return null;
+    const rec = ghostChoice === session.takes.live ? null : session.takes.recording(ghostChoice);
+    if (!rec) {
+      chooseGhost(null);
+      return null;
+    }
+    try {
+      ghost ??= new Ghost(ghostChoice, rec, new Sim(rec.character));
+      return (ghostNow = ghost.at(session.stepCount()));
+    } catch (e) {
+      notice.show('error', `The ghost of that take could not be shown: ${e instanceof Error ? e.message : String(e)}`);
+      chooseGhost(null);
+      return null;
+    }
+  };
+
   const desk = new RecordingDesk({ session, physics: simPhysics, player, share: shareBox, notice, wireframe: () => session.settings.display.wireframe });
+  // the mapping editor (paper §3.5): it previews its draft on the live Sim; closing reinstalls it
+  let lastCamera: Camera | null = null;
+  const editor = mountMappingEditor(byId('mapping-editor'), {
+    character: () => session.character,
+    spec: (n) => Sim.characterSpec(n),
+    sim: () => session.liveSim as unknown as Sim,
+    store: mappingStore,
+    canvasToWorld: (px, py) => (lastCamera ? screenToWorld(lastCamera, px, py) : null),
+    onClosed: () => session.endEditing(),
+    onSaved: (name) => session.selectMapping(name),
+    requestRedraw: () => {},
+  });
+  let editorDrawn: EditorOverlay | null = null;
+  overlays.push((ctx, f) => {
+    const o = (editorDrawn = editor.overlay());
+    if (o) drawMappingEditorOverlay(ctx, o, { camera: f.camera, square: f.square, drawing: session.drawing });
+  });
+  // the mode-change previews' marker: which key makes the switch they show
+  overlays.push((ctx, f) => {
+    if (!altSwitch || !altOnScreen.shown || altOnScreen.drawn.size === 0) return;
+    drawAltLabel(ctx, altSwitch.label, f.cursor, altOnScreen.shown.source.spacing);
+  });
+
+  const toggleEditor = () => {
+    if (editor.isOpen) return editor.close();
+    session.beginEditing();
+    autopilot.choose(null);
+    editor.open();
+  };
+
   const panel = new Panel(session, {
     help: () => help.toggle(),
+    editor: toggleEditor,
+    ghost: { takes: ghostTakes, current: () => ghostChoice, choose: chooseGhost },
     auto: {
       objectives: () => autopilot.objectives(session.character),
       current: () => autopilot.objective(session.character)?.id ?? null,
@@ -118,6 +271,7 @@ async function start(): Promise<void> {
     },
     recording: desk,
   });
+  panelSync = () => panel.sync();
 
   // a link to a performance: on load, and whenever the fragment changes to another one
   const openHash = () => {
@@ -145,10 +299,28 @@ async function start(): Promise<void> {
 
   let square: Square = inputSquare(window.innerWidth, window.innerHeight);
   let pointer: { x: number; y: number; type: string; generation: number } | null = null;
+  // the editor's drags come first: a press on the character poses it instead of performing
+  const local = (e: PointerEvent) => {
+    const r = canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top] as const;
+  };
+  canvas.addEventListener('pointerdown', (e) => {
+    if (editor.isOpen && editor.pointerDown(...local(e))) {
+      canvas.setPointerCapture(e.pointerId);
+      e.stopImmediatePropagation();
+    }
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    if (editor.isOpen && editor.pointerMove(...local(e))) e.stopImmediatePropagation();
+  });
+  for (const t of ['pointerup', 'pointercancel'] as const) canvas.addEventListener(t, (e) => void (editor.isOpen && editor.pointerUp(...local(e))));
   trackPointer(canvas, (x, y, type) => {
     pointer = { x, y, type, generation: session.generation };
-    const i = pointToInput(x, y, square);
-    session.setInput(i.u, i.v);
+    // the editor holds the input at the key pose being edited
+    if (!editor.isOpen) {
+      const i = pointToInput(x, y, square);
+      session.setInput(i.u, i.v);
+    }
     label.follow(x, y);
   });
   // The samples centre on the performer's input: where the pointer is once it has moved since the
@@ -185,8 +357,9 @@ async function start(): Promise<void> {
       case 'tempoDown': return session.tempoDown();
       case 'tempoUp': return session.tempoUp();
       case 'character': return session.nextCharacter();
-      case 'mapping': return void session.selectMapping(a.index);
-      case 'mirror': return session.toggleMirror();
+      // the editor holds the mapping and the mirror while it is open
+      case 'mapping': return void (editor.isOpen || session.selectMapping(a.index));
+      case 'mirror': return editor.isOpen ? undefined : session.toggleMirror();
       case 'step': return session.stepOnce();
       case 'pattern': return session.cyclePattern(a.step);
       case 'spacing': return session.stepSpacing(a.step);
@@ -196,10 +369,12 @@ async function start(): Promise<void> {
       case 'markIn': return session.mark('in');
       case 'markOut': return session.mark('out');
       case 'share': return desk.share();
+      case 'editor': return toggleEditor();
+      case 'ghost': return toggleGhost();
       case 'help': return help.toggle();
       case 'escape':
         shareBox.hide();
-        return help.close();
+        return editor.isOpen ? editor.close() : help.close();
     }
   };
   bindKeys(window, run);
@@ -209,6 +384,7 @@ async function start(): Promise<void> {
   // what is on screen: the set drawn in the last frame and each miniature the painter drew of it.
   // state() reports this, not the scheduler's newest set, which may have arrived since
   let onScreen: { shown: DisplayedSet | null; drawn: Map<Prediction, DrawnMiniature> } = { shown: null, drawn: new Map() };
+  let altOnScreen: { shown: DisplayedSet | null; drawn: Map<Prediction, DrawnMiniature> } = { shown: null, drawn: new Map() };
   const drawnLog: DrawnRecord[] = [];
 
   const frameSeconds = () => (meter.fps > 0 ? 1 / meter.fps : 1 / 60);
@@ -242,12 +418,8 @@ async function start(): Promise<void> {
   const state = (): GlimpseState => {
     const p = session.settings.predictions;
     const { shown, drawn } = onScreen;
-    const entries: PredictionState[] = (shown?.predictions ?? [])
-      .filter((q) => q.verdict !== 'missing')
-      .map((q) => {
-        const d = drawn.get(q);
-        return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null };
-      });
+    const entries = stateEntries(shown, drawn);
+    const alt = altOnScreen.shown && altSwitch ? altSwitch : null;
     const hudInfo = predictionHud();
     const b = predictions.budget(hudInfo.K, hudInfo.R);
     return {
@@ -274,6 +446,24 @@ async function start(): Promise<void> {
       notice: notice.shown,
       share: shareBox.url === null ? null : { url: shareBox.url, outcome: shareBox.outcome, open: shareBox.open },
       exporting: desk.exporting,
+      alternates: alt
+        ? {
+            key: alt.key,
+            label: alt.label,
+            mode: { ...alt.mode },
+            generation: altOnScreen.shown?.generation ?? null,
+            current: altOnScreen.shown?.current ?? false,
+            predictions: stateEntries(altOnScreen.shown, altOnScreen.drawn),
+          }
+        : null,
+      ghost:
+        ghost && ghostNow
+          ? { take: ghost.take, character: ghost.character, step: ghostNow.step, endStep: ghost.recording.endStep, ended: ghostNow.ended, hash: ghost.hash(), drawn: ghostDrawn }
+          : null,
+      editor: {
+        open: editor.isOpen,
+        hinges: editor.isOpen && editorDrawn && lastCamera ? editorDrawn.pivots.map(([x, y]) => worldToScreenXY(lastCamera!, x, y)) : [],
+      },
     };
   };
 
@@ -283,32 +473,20 @@ async function start(): Promise<void> {
   };
 
   const takeHud = (): string | null => {
+    if (session.editing) return '✎ mapping editor · not recording';
     const r = session.recordingState();
     const dt = session.dt;
     const mark = (m: number | null) => (m === null ? '–' : (m * dt).toFixed(1));
     const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
-    return r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`;
+    const g = ghost && ghostNow ? ` · ghost ${session.takes.info(0).find((t) => t.id === ghost!.take)?.name ?? ''}` : '';
+    return (r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`) + g;
   };
 
   installHandle(state, () => desk.shareUrl(), {
     killWorker: (index = 0, mode = 'crash') => workers.kill(index, mode),
     workers: () => ({ live: workers.count, poolSize: pool.size, ...pool.stats }),
-    prediction: (index) => {
-      const { shown } = onScreen;
-      const q = shown?.predictions[index];
-      if (!shown || !q?.result) return null;
-      return {
-        u: q.u,
-        v: q.v,
-        generation: q.generation,
-        verdict: q.verdict,
-        stepsTaken: q.result.stepsTaken,
-        hash: q.result.hash,
-        final: Array.from(q.result.final),
-        sourceHash: shown.source.stateHash,
-        sourceSteps: shown.source.steps,
-      };
-    },
+    prediction: (index) => detailOf(onScreen.shown, index),
+    alternate: (index) => detailOf(altOnScreen.shown, index),
     mainPoses: () => Array.from(session.poses().poses),
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
@@ -323,8 +501,11 @@ async function start(): Promise<void> {
   const playerFrame = (now: number, began: number, realSeconds: number) => {
     if (!playerWasActive) {
       // nothing computed for the live state is drawn over a replay, or after it
+      ghostDrawn = false;
       predictions.invalidate();
+      alternates.invalidate();
       onScreen = { shown: null, drawn: new Map() };
+      altOnScreen = { shown: null, drawn: new Map() };
       autoNow = null;
     }
     const display = session.settings.display;
@@ -379,7 +560,7 @@ async function start(): Promise<void> {
   const liveFrame = (now: number, began: number) => {
       // automatic control reads the newest set (it may have arrived since the last frame) and its
       // input is what the main simulation receives, and records, in this frame's steps
-      autoNow = autopilot.solve(session.character, predictions.displayed(), session.performerInput());
+      autoNow = session.editing ? null : autopilot.solve(session.character, predictions.displayed(), session.performerInput());
       session.setAuto(autoNow);
       const tick = session.frame(now);
       const p = session.settings.predictions;
@@ -387,24 +568,28 @@ async function start(): Promise<void> {
       // predictions run even when the performer has hidden them
       predictions.patternOverride = autopilot.pattern(session.character);
       // after the main simulation stepped: this frame's state is what the next generation predicts from
-      predictions.frame(
-        {
-          on: p.on || predictions.patternOverride !== null,
-          // a reset, another character, mapping or mirror makes every earlier prediction wrong
-          epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
-          character: session.character,
-          stateHash: session.hash(),
-          steps: session.stepCount(),
-          snapshot: () => session.snapshot(),
-          cursor: cursor(),
-          square,
-          pattern: p.pattern,
-          spacing: p.spacing,
-          lookahead: p.lookahead,
-          fixedSize: p.fixedSize,
-        },
-        began,
-      );
+      // while the editor is open the live Sim holds its preview mapping, which no worker has
+      const question = {
+        on: (p.on || predictions.patternOverride !== null) && !session.editing,
+        // a reset, another character, mapping or mirror makes every earlier prediction wrong
+        epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
+        character: session.character,
+        stateHash: session.hash(),
+        steps: session.stepCount(),
+        snapshot: () => session.snapshot(),
+        cursor: cursor(),
+        square,
+        pattern: p.pattern,
+        spacing: p.spacing,
+        lookahead: p.lookahead,
+        fixedSize: p.fixedSize,
+        customMappings: session.customMappings,
+      };
+      predictions.frame(question, began);
+      // the mode-change previews: the same question with the switch one key away made first
+      altSwitch = p.on && p.modePreviews && !session.editing ? alternateMode(session.mappings, session.mapping, session.mirror, mirroredNow()) : null;
+      alternates.patternOverride = predictions.patternOverride;
+      alternates.frame({ ...question, on: question.on && altSwitch !== null, epoch: `${question.epoch}|${altSwitch?.key}`, mode: altSwitch?.mode }, began);
       const { poses, target, com } = session.poses();
       const display = session.settings.display;
       const camera = {
@@ -413,6 +598,9 @@ async function start(): Promise<void> {
         groundY: surf.height * GROUND_AT,
         width: surf.width,
       };
+      lastCamera = camera;
+      const ghostPose = ghostFrame();
+      ghostDrawn = ghost !== null && ghostPose !== null;
       drawScene(surf.ctx, {
         width: surf.width,
         height: surf.height,
@@ -422,22 +610,33 @@ async function start(): Promise<void> {
         target: display.wireframe ? target : null,
         inputSquare: display.inputSquare ? square : null,
         input: session.input(),
+        ghost: ghost && ghostPose ? { drawing: drawingOf(ghost.character), poses: ghostPose.poses } : null,
       });
 
-      const shown = predictions.displayed();
-      const drawnNow = new Map<Prediction, DrawnMiniature>();
-      if (shown && p.on) {
-        const e = session.standingExtent;
-        const layout = layoutMiniatures(shown.predictions, {
+      const e = session.standingExtent;
+      const layoutOf = (set: DisplayedSet, more: Partial<LayoutOptions> = {}) =>
+        layoutMiniatures(set.predictions, {
           square,
-          spacing: shown.source.spacing,
+          spacing: set.source.spacing,
           standingHeight: e.maxY - Math.min(0, e.minY),
           mainRootX: poses[0]!,
           offset: calloutOffset(pointer?.type ?? 'mouse'),
           showFailed: p.showFailed,
+          ...more,
         });
-        const drawn = drawMiniatures(surf.ctx, session.drawing, layout, { trails: p.trails });
-        layout.items.forEach((item: MiniatureItem, k) => drawnNow.set(item.prediction, drawn[k]!));
+      const drawnOf = (layout: MiniatureLayout, drawn: DrawnMiniature[]) => new Map(layout.items.map((item: MiniatureItem, k) => [item.prediction, drawn[k]!]));
+      // the alternates first, so the set the pointer drives now is drawn over them
+      const altShown = altSwitch ? alternates.displayed() : null;
+      altOnScreen = { shown: altShown, drawn: new Map() };
+      if (altShown && altSwitch) {
+        const layout = layoutOf(altShown, { shrink: ALT_SHRINK, beside: { dx: ALT_BESIDE * altShown.source.spacing, dy: 0 } });
+        altOnScreen.drawn = drawnOf(layout, drawMiniatures(surf.ctx, session.drawing, layout, { trails: false, alternate: { marker: altSwitch.key } }));
+      }
+      const shown = predictions.displayed();
+      let drawnNow = new Map<Prediction, DrawnMiniature>();
+      if (shown && p.on) {
+        const layout = layoutOf(shown);
+        drawnNow = drawnOf(layout, drawMiniatures(surf.ctx, session.drawing, layout, { trails: p.trails }));
       }
       onScreen = { shown, drawn: drawnNow };
       drawnLog.push({ at: began, generation: shown?.generation ?? null, generations: [...drawnNow.values()].map((d) => d.generation) });

@@ -55,6 +55,12 @@ export interface LayoutOptions {
   offset: { dx: number; dy: number };
   /** draw failed predictions faint instead of culling them */
   showFailed: boolean;
+  /**
+   * a second set beside the first (the mode-change previews): drawn this much smaller, its
+   * miniatures moved by `beside` px from their inputs so the two sets do not stand on each other
+   */
+  shrink?: number;
+  beside?: { dx: number; dy: number };
 }
 
 const ORDER: Record<MiniatureLook, number> = { failed: 0, ordinary: 1, good: 2 };
@@ -73,11 +79,12 @@ export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOp
     // through the current square, so a resize keeps every miniature on its input
     const input = inputToPoint({ u: p.u, v: p.v }, o.square);
     const look: MiniatureLook = p.failed ? 'failed' : p.highlighted ? 'good' : 'ordinary';
-    items.push({ prediction: p, input, anchor: { x: input.x + o.offset.dx, y: input.y + o.offset.dy }, look });
+    const dx = o.offset.dx + (o.beside?.dx ?? 0), dy = o.offset.dy + (o.beside?.dy ?? 0);
+    items.push({ prediction: p, input, anchor: { x: input.x + dx, y: input.y + dy }, look });
   }
   items.sort((a, b) => ORDER[a.look] - ORDER[b.look]);
   return {
-    scale: miniatureScale(o.spacing, o.standingHeight),
+    scale: miniatureScale(o.spacing, o.standingHeight) * (o.shrink ?? 1),
     originX: o.mainRootX,
     lifted: o.offset.dx !== 0 || o.offset.dy !== 0,
     items,

@@ -16,6 +16,11 @@ export interface PredictionSettings {
   showFailed: boolean;
   /** each rollout's strobe drawn behind its miniature, older poses fainter */
   trails: boolean;
+  /**
+   * a second, dimmer set: what switching mode now (Tab's mirror, else the next mapping) would give
+   * (paper §5.2's open problem of feedback on mode changes)
+   */
+  modePreviews: boolean;
 }
 
 /** Below 30 px a miniature (≲ 0.8 × spacing tall) is too small to read; above 200 px the pattern leaves the square. */
@@ -28,7 +33,7 @@ export const FIXED_SIZE_MIN = 3;
 export const FIXED_SIZE_MAX = 9;
 
 export function defaultPredictionSettings(): PredictionSettings {
-  return { on: true, pattern: DEFAULT_PATTERN, spacing: DEFAULT_SPACING_PX, lookahead: LOOKAHEAD_DEFAULT_S, fixedSize: DEFAULT_FIXED_SIZE, showFailed: false, trails: false };
+  return { on: true, pattern: DEFAULT_PATTERN, spacing: DEFAULT_SPACING_PX, lookahead: LOOKAHEAD_DEFAULT_S, fixedSize: DEFAULT_FIXED_SIZE, showFailed: false, trails: false, modePreviews: true };
 }
 
 export function clampFixedSize(n: number): number {

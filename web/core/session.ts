@@ -6,11 +6,17 @@
 // reaches the Sim through the take's Recorder, which quantises, applies and records it, so what
 // the Sim receives is by construction what a replay will apply. Keyframes along the take let the
 // performer scrub back; re-taking from a past moment keeps the replaced take as a branch.
+//
+// Custom mappings (the mapping editor's) are given to every main Sim by SessionOptions, and every
+// take starts by switching through them so its recording carries them all (startRecording). While
+// the editor is open it drives the Sim directly: the take so far is kept, nothing more is recorded,
+// and closing the editor reinstalls the Sim.
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
 import { Keyframes } from './keyframes';
 import { FixedStepLoop } from './loop';
 import { cyclePattern, normalisePrediction, stepLookahead, stepSpacing, type PredictionSettings } from './prediction-settings';
+import { startRecording } from './mapping-editor';
 import { LIMITS, Recorder, RecordingError, trimToOut, type Recording } from './recording';
 import { redrive, showPast } from './rewind';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
@@ -55,6 +61,15 @@ export interface Physics {
   create(name: string): PhysicsSim;
 }
 
+export interface SessionOptions {
+  /**
+   * Gives a freshly made main Sim the performer's custom mappings (after its built-in ones) and
+   * returns them, name → mapping JSON, in the order the Sim now holds them. Replays (sharing,
+   * taking up an earlier take) use a plain Sim instead: a recording carries its own.
+   */
+  customMappings?: (sim: PhysicsSim) => ReadonlyMap<string, string>;
+}
+
 /** What `window.glimpse.state()` reports about the session (plain data, a fresh copy each call). */
 export interface SessionState {
   character: string;
@@ -86,6 +101,8 @@ export interface SessionState {
   failed: boolean;
   /** the message of a simulation error that paused the session, else null */
   error: string | null;
+  /** the mapping editor holds the Sim (nothing is recorded) */
+  editing: boolean;
   /** the live take: its recording, marks, keyframes, the scrub position and the other takes */
   recording: RecordingState;
 }
@@ -169,11 +186,16 @@ export class Session {
   private head: Head | null = null;
   private readonly cost: RecordingCost = { frames: 0, recorderMs: 0, recorderCalls: 0, keyframeMs: 0, keyframes: 0 };
   private readonly physics: Physics;
+  private readonly options: SessionOptions;
+  /** the main Sim's custom mappings, name → JSON, in its order */
+  private customs: ReadonlyMap<string, string> = new Map();
+  private editingNow = false;
   private readonly listeners = new Set<() => void>();
   private readonly drawings = new Map<string, CharacterDrawing>();
 
-  constructor(physics: Physics, settings: Settings) {
+  constructor(physics: Physics, settings: Settings, options: SessionOptions = {}) {
     this.physics = physics;
+    this.options = options;
     this.settings = structuredClone(settings);
     const names = physics.characters();
     if (!names.includes(this.settings.character)) this.settings.character = names.includes('luxo') ? 'luxo' : names[0];
@@ -201,6 +223,21 @@ export class Session {
   }
   get tempo(): number {
     return this.settings.tempo;
+  }
+  /**
+   * The main simulation itself, for the mapping editor (it previews its draft on it). Everything
+   * else goes through the session, so that it is recorded.
+   */
+  get liveSim(): PhysicsSim {
+    return this.sim;
+  }
+  /** The main Sim's custom mappings as JSON, in its order: what a worker adds to restore its snapshots. */
+  get customMappings(): string[] {
+    return [...this.customs.values()];
+  }
+  /** The mapping editor holds the Sim: nothing the performer does is recorded until it closes. */
+  get editing(): boolean {
+    return this.editingNow;
   }
   get dt(): number {
     return this.sim.dt;
@@ -260,6 +297,7 @@ export class Session {
       gainScale: this.settings.gainScale,
       failed: this.sim.failed(),
       error: this.error,
+      editing: this.editingNow,
       recording: this.recordingState(),
     };
   }
@@ -347,7 +385,7 @@ export class Session {
    * The input goes through the Recorder like any other (quantised), so the take stays replayable.
    */
   stepHolding(u: number, v: number, steps: number): void {
-    if (this.error || !(Number.isInteger(steps) && steps >= 0)) return;
+    if (this.error || this.editingNow || !(Number.isInteger(steps) && steps >= 0)) return;
     this.retake();
     this.performerDirty = false;
     this.guard(() => {
@@ -383,7 +421,7 @@ export class Session {
   selectMapping(which: string | number): boolean {
     const names = this.sim.mappings();
     const name = typeof which === 'number' ? names[which] : which;
-    if (name === undefined || !names.includes(name)) return false;
+    if (name === undefined || !names.includes(name) || this.editingNow) return false;
     if (name !== this.sim.mapping()) {
       this.retake();
       this.guard(() => this.record(() => this.recorder.mapping(name)));
@@ -394,7 +432,7 @@ export class Session {
   }
 
   setMirror(on: boolean): void {
-    if (on === this.sim.mirror()) return;
+    if (on === this.sim.mirror() || this.editingNow) return;
     this.retake();
     this.guard(() => this.record(() => this.recorder.mirror(on)));
     this.changed();
@@ -424,7 +462,8 @@ export class Session {
     if (scale === this.settings.gainScale) return;
     this.retake();
     this.settings.gainScale = scale;
-    this.guard(() => this.record(() => this.recorder.gainScale(scale)));
+    if (this.editingNow) this.guard(() => this.sim.setGainScale(scale));
+    else this.guard(() => this.record(() => this.recorder.gainScale(scale)));
     this.changed();
   }
 
@@ -492,6 +531,9 @@ export class Session {
    * the 10-minute limit).
    */
   take(): Recording {
+    if (this.editingNow) {
+      throw new RecordingError('invalid', 'The mapping editor is open: what the character does now is not a performance. Close the editor, then share.');
+    }
     if (this.headStep > LIMITS.steps) {
       throw new RecordingError('size', `This take is ${Math.round(this.headStep * this.sim.dt)} s long; a recording holds at most ${Math.round(LIMITS.steps * this.sim.dt)} s. Press R to start a new take.`);
     }
@@ -529,6 +571,7 @@ export class Session {
    * here (resumes, steps, switches); scrubbing back to the head leaves the take as it was.
    */
   scrubTo(step: number): void {
+    if (this.editingNow) return;
     if (!this.head) {
       const take = this.guardValue(() => this.recorder.take());
       if (!take) return;
@@ -562,7 +605,7 @@ export class Session {
    * fresh Sim through a new Recorder and continues live from its end, paused.
    */
   switchTake(id: number): void {
-    if (id === this.takes.live || this.takes.recording(id) === null) return;
+    if (this.editingNow || id === this.takes.live || this.takes.recording(id) === null) return;
     this.endScrub();
     this.guard(() => {
       const rec = this.takes.recording(id)!;
@@ -578,11 +621,36 @@ export class Session {
       // switching away keeps the live take however short it is: the performer chose to keep it
       this.takes.finishLive(this.liveTakeOrNull(), 1);
       this.takes.resume(id);
+      // a replay gives the Sim the recording's custom mappings, in the recording's order
+      this.customs = new Map(rec.mappings.filter((m) => m.custom !== undefined).map((m) => [m.name, m.custom!]));
       this.adopt(sim, recorder, keyframes);
       this.settings.gainScale = sim.gainScale();
       this.settings.mappings[sim.character] = sim.mapping();
       this.paused = true;
     });
+    this.changed();
+  }
+
+  /**
+   * The mapping editor takes the Sim: the take so far is kept as it is, and until endEditing the
+   * performer's inputs, mapping and mirror switches are not applied (the editor holds them).
+   */
+  beginEditing(): void {
+    if (this.editingNow) return;
+    this.endScrub();
+    this.takes.finishLive(this.liveTakeOrNull());
+    // a stand-in live take: what the editor does to the Sim is dropped, not kept
+    this.takes.startLive(this.character);
+    this.editingNow = true;
+    this.autoApplied = false;
+    this.changed();
+  }
+
+  /** The editor closed: a fresh Sim (built-in and saved mappings, no preview) and a new take. */
+  endEditing(): void {
+    if (!this.editingNow) return;
+    this.guard(() => this.install(this.character));
+    this.editingNow = false;
     this.changed();
   }
 
@@ -637,19 +705,24 @@ export class Session {
     const sim = this.physics.create(name);
     let drawing = this.drawings.get(name);
     let recorder: Recorder;
+    let customs: ReadonlyMap<string, string>;
     try {
       drawing ??= parseCharacterDrawing(this.physics.characterSpec(name));
+      customs = this.options.customMappings?.(sim) ?? new Map<string, string>();
       const wanted = this.settings.mappings[name];
       if (wanted && sim.mappings().includes(wanted)) sim.setMapping(wanted);
       sim.setGainScale(this.settings.gainScale);
-      // the take starts here: the Sim's settings now are its start
-      recorder = new Recorder(sim);
+      // the take starts here: the Sim's settings now are its start. It lists every custom mapping
+      // the Sim holds, used or not, because the Sim's identity (and so every hash) covers them
+      recorder = startRecording(sim, customs);
     } catch (e) {
       sim.free();
       throw e;
     }
     this.drawings.set(name, drawing);
-    if (this.recorder) this.takes.finishLive(this.liveTakeOrNull());
+    // while editing, the live take is the editor's stand-in: dropped
+    if (this.recorder) this.takes.finishLive(this.editingNow ? null : this.liveTakeOrNull());
+    this.customs = customs;
     this.takes.startLive(name);
     const keyframes = new Keyframes({ every: this.keyframeEvery(sim) });
     keyframes.offer(0, () => sim.snapshot());
@@ -683,8 +756,9 @@ export class Session {
 
   // automatic control's input while it is on; the performer's when it changed or takes over again
   private applyInput(): void {
-    // showing a past moment: nothing is applied until the performer re-takes from it
-    if (this.head) return;
+    // showing a past moment: nothing is applied until the performer re-takes from it; the mapping
+    // editor holds the input at its key pose
+    if (this.head || this.editingNow) return;
     const auto = this.auto;
     if (auto) {
       this.performerDirty = false;

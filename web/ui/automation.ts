@@ -72,6 +72,25 @@ export interface GlimpseState extends SessionState {
   share: { url: string; outcome: 'copied' | 'shown' | null; open: boolean } | null;
   /** an export in progress ('video'), else null */
   exporting: string | null;
+  /**
+   * mode-change previews (paper §5.2): the switch one key away (`key`, and the mode the workers
+   * apply) and its displayed set, drawn dimmer beside the ordinary one; null while none is shown
+   */
+  alternates: {
+    key: string;
+    label: string;
+    mode: { mirror?: boolean; mapping?: string };
+    generation: number | null;
+    current: boolean;
+    predictions: PredictionState[];
+  } | null;
+  /** the ghost of an earlier take, in step with the live one; null while off */
+  ghost: { take: number; character: string; step: number; endStep: number; ended: boolean; hash: string; drawn: boolean } | null;
+  /**
+   * the mapping editor (its panel is [data-role=mapping-editor]): open or not, and while open the
+   * hinges of the key pose being edited, CSS px in joint order, where a drag grabs them
+   */
+  editor: { open: boolean; hinges: { x: number; y: number }[] };
 }
 
 /** A prediction of the displayed set in full, for the oracle check. */
@@ -108,6 +127,8 @@ export interface GlimpseDebug {
   workers(): { live: number; poolSize: number; respawns: number; timeouts: number; crashes: number; stale: number };
   /** prediction `index` of the displayed set in full, or null */
   prediction(index: number): PredictionDetail | null;
+  /** the same for the mode-change previews' displayed set */
+  alternate(index: number): PredictionDetail | null;
   /** the main simulation's link poses now, [x, y, angle] per link */
   mainPoses(): number[];
   /** Holds (u, v) on the main simulation for exactly `steps` fixed steps, now (the oracle check). */

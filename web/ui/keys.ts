@@ -17,6 +17,8 @@ export type Action =
   | { type: 'markIn' }
   | { type: 'markOut' }
   | { type: 'share' }
+  | { type: 'editor' }
+  | { type: 'ghost' }
   | { type: 'help' }
   | { type: 'escape' };
 
@@ -29,13 +31,15 @@ export const SHORTCUTS: readonly { keys: string; does: string }[] = [
   { keys: '[  ]', does: 'slower / faster tempo (1/8 … 1)' },
   { keys: 'C', does: 'next character' },
   { keys: '1 – 9', does: 'choose mapping' },
-  { keys: 'Tab', does: 'mirror the legs (the Cossack switch)' },
+  { keys: 'Tab', does: 'mirror the legs (the Cossack switch); the dimmer violet miniatures beside the others show what switching now would give' },
   { keys: 'mouse wheel', does: 'look-ahead of the predictions (0.1 … 1 s)' },
   { keys: 'P  Shift+P', does: 'next / previous sample pattern (cross, 3×3, lines, diagonals, single, fixed grid)' },
   { keys: '-  =', does: 'closer / wider sample spacing (30 … 200 px)' },
   { keys: 'A', does: 'automatic control on / off (the red dot: balance by default; choose the objective in the panel)' },
   { keys: 'I  O', does: 'mark the take\'s in / out point at this moment (what a shared link plays)' },
   { keys: 'S', does: 'share: copy a link to this take (it replays exactly)' },
+  { keys: 'G', does: 'ghost of the last finished take, in step with this one, on / off (choose another take in the panel)' },
+  { keys: 'E', does: 'mapping editor: make and change mappings (drag the character\'s parts, or type angles)' },
   { keys: 'timeline', does: 'drag back to see any moment of the take; Space there re-takes from it (the old take stays in the take list)' },
   { keys: 'player', does: 'a shared link opens paused at its start: Space plays / pauses, R goes back to the start, S shares it on, Esc returns to performing' },
   { keys: '?', does: 'this help' },
@@ -87,6 +91,8 @@ export function actionFor(e: KeyLike): Action | null {
   if (key === 'i') return once({ type: 'markIn' });
   if (key === 'o') return once({ type: 'markOut' });
   if (key === 's') return once({ type: 'share' });
+  if (key === 'e') return once({ type: 'editor' });
+  if (key === 'g') return once({ type: 'ghost' });
   if (key === 'p') return { type: 'pattern', step: (e.shiftKey ?? e.key === 'P') ? -1 : 1 };
   if (key === '-') return { type: 'spacing', step: -1 };
   if (key === '=' || key === '+') return { type: 'spacing', step: 1 };

@@ -164,12 +164,13 @@ export function drawMappingEditorOverlay(
 
 type Css = Partial<CSSStyleDeclaration>;
 
+// on the left under the HUD: the settings panel holds the right, the timeline the bottom
 const PANEL_CSS: Css = {
   position: 'fixed',
-  right: '12px',
-  bottom: '12px',
+  left: '12px',
+  top: '160px',
   width: '270px',
-  maxHeight: 'calc(100vh - 80px)',
+  maxHeight: 'calc(100vh - 230px)',
   overflow: 'auto',
   padding: '10px 12px',
   borderRadius: '8px',

@@ -33,9 +33,46 @@ const STYLES: Record<MiniatureLook, CharacterStyle> = {
 
 const HALO: CharacterStyle = { ...tintStyle('#0b0e14', 0.55), outline: '#0b0e14', outlinePx: 3.5 };
 
+// the mode-change previews: violet and see-through, so they read as "another possibility", never
+// as the set the pointer drives now
+const ALT_TINT: Record<MiniatureLook, { color: string; alpha: number }> = {
+  ordinary: { color: '#b89cff', alpha: 0.55 },
+  good: { color: '#e2a8ff', alpha: 0.75 },
+  failed: { color: '#ff7b6e', alpha: 0.2 },
+};
+const ALT_STYLES: Record<MiniatureLook, CharacterStyle> = {
+  ordinary: { ...tintStyle(ALT_TINT.ordinary.color, ALT_TINT.ordinary.alpha), outline: '#1a1330', outlinePx: 1 },
+  good: { ...tintStyle(ALT_TINT.good.color, ALT_TINT.good.alpha), outline: '#1a1330', outlinePx: 1 },
+  failed: { ...tintStyle(ALT_TINT.failed.color, ALT_TINT.failed.alpha), outline: 'rgba(0,0,0,0.3)', outlinePx: 1 },
+};
+
 export interface MiniatureOptions {
   /** draw each rollout's strobe, older poses fainter */
   trails: boolean;
+  /**
+   * the mode-change previews: the dimmer violet set, each miniature marked with the key that makes
+   * the switch (`marker`, e.g. "Tab"), no leader lines (the ordinary set has them)
+   */
+  alternate?: { marker: string };
+}
+
+// a little key cap on the miniature's bit of ground: this one needs that key pressed
+function drawMarker(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, color: string): void {
+  ctx.font = '9px system-ui, sans-serif';
+  const w = Math.ceil(ctx.measureText(text).width) + 6;
+  ctx.globalAlpha = 0.85;
+  ctx.fillStyle = '#1a1330';
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.roundRect(Math.round(x) + 0.5, Math.round(y) + 2.5, w, 12, 3);
+  ctx.fill();
+  ctx.stroke();
+  ctx.fillStyle = color;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, Math.round(x) + 3.5, Math.round(y) + 8.5);
+  ctx.globalAlpha = 1;
 }
 
 function drawTrail(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, item: MiniatureItem, layout: MiniatureLayout): void {
@@ -55,10 +92,11 @@ export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: Character
   const drawn: DrawnMiniature[] = [];
   const groundHalf = Math.max(6, layout.scale * 0.12);
   ctx.save();
+  const alt = o.alternate;
   for (const item of layout.items) {
     const { anchor, input } = item;
-    const tint = TINT[item.look];
-    if (layout.lifted) {
+    const tint = (alt ? ALT_TINT : TINT)[item.look];
+    if (layout.lifted && !alt) {
       // the input stays under the finger; a thin leader says which miniature it produces
       ctx.globalAlpha = 0.55 * tint.alpha;
       ctx.strokeStyle = tint.color;
@@ -81,15 +119,42 @@ export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: Character
     ctx.lineTo(anchor.x + groundHalf, anchor.y + 0.5);
     ctx.stroke();
     ctx.globalAlpha = 1;
-    if (o.trails) drawTrail(ctx, drawing, item, layout);
+    if (o.trails && !alt) drawTrail(ctx, drawing, item, layout);
     const map = mapAround([layout.originX, 0], anchor, layout.scale);
     const final = item.prediction.result!.final;
     // a dark rim first: the miniature stays readable over the sky, the ground and the main character
-    if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, HALO);
-    drawCharacter(ctx, drawing, final, map, STYLES[item.look]);
+    if (item.look !== 'failed' && !alt) drawCharacter(ctx, drawing, final, map, HALO);
+    drawCharacter(ctx, drawing, final, map, (alt ? ALT_STYLES : STYLES)[item.look]);
+    if (alt) drawMarker(ctx, alt.marker, anchor.x + groundHalf + 2, anchor.y - 7, tint.color);
     const p = item.prediction;
     drawn.push({ u: p.u, v: p.v, generation: p.generation, failed: p.failed, highlighted: p.highlighted, x: anchor.x, y: anchor.y });
   }
   ctx.restore();
   return drawn;
+}
+
+/**
+ * The mode-change previews' legend, below the pattern (the miniatures stand above their inputs,
+ * so that is free): a violet key cap with what the switch is, e.g. "Tab: swap legs".
+ */
+export function drawAltLabel(ctx: CanvasRenderingContext2D, label: string, cursor: { x: number; y: number }, spacing: number): void {
+  ctx.save();
+  const color = ALT_TINT.good.color;
+  ctx.font = '11px system-ui, sans-serif';
+  const text = `${label} ▸ violet`;
+  const w = Math.ceil(ctx.measureText(text).width) + 10;
+  const x = Math.round(cursor.x - w / 2) + 0.5, y = Math.round(cursor.y + spacing + 12) + 0.5;
+  ctx.globalAlpha = 0.9;
+  ctx.fillStyle = '#1a1330';
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.roundRect(x, y, w, 17, 4);
+  ctx.fill();
+  ctx.stroke();
+  ctx.fillStyle = color;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, x + 5, y + 9);
+  ctx.restore();
 }

@@ -35,13 +35,26 @@ export interface RecordingActions {
   exportJson(): void;
 }
 
+/** The ghost of an earlier take (main.ts owns it). */
+export interface GhostChoice {
+  /** the takes that can be ghosted: the finished ones */
+  takes(): readonly { id: number; label: string }[];
+  /** the take shown as a ghost, or null */
+  current(): number | null;
+  choose(id: number | null): void;
+}
+
 export interface PanelActions {
   help(): void;
+  /** opens or closes the mapping editor */
+  editor(): void;
   auto: AutoChoice;
   recording: RecordingActions;
+  ghost: GhostChoice;
 }
 
 const AUTO_OFF = 'off';
+const GHOST_OFF = -1;
 
 // "1 · squat" labels teach the number keys
 const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
@@ -67,6 +80,7 @@ const predictionModel = (p: PredictionSettings) => ({
   fixedSize: p.fixedSize,
   showFailed: p.showFailed,
   trails: p.trails,
+  modePreviews: p.modePreviews,
 });
 
 // a panel control keeps focus after a click; give it back to the page so Space, Tab… perform
@@ -87,6 +101,9 @@ export class Panel {
   private autoFor = '';
   private readonly actions: PanelActions;
   private readonly galleryFolder: GUI;
+  private readonly recordingFolder: GUI;
+  private ghostCtl: Controller;
+  private ghostFor = '';
 
   constructor(session: Session, actions: PanelActions, container?: HTMLElement) {
     this.session = session;
@@ -104,6 +121,8 @@ export class Panel {
       step: () => session.stepOnce(),
       reset: () => session.reset(),
       help: () => actions.help(),
+      editor: () => actions.editor(),
+      ghost: actions.ghost.current() ?? GHOST_OFF,
       auto: actions.auto.current() ?? AUTO_OFF,
       takeName: actions.recording.name(),
       // bound, not spread: the actions may be a class instance whose methods live on its prototype
@@ -123,6 +142,7 @@ export class Panel {
     this.characterFolder = this.gui.addFolder('Character');
     this.characterFolder.add(m, 'character', session.characters).onChange((v: string) => session.setCharacter(v)).onFinishChange(release);
     this.characterFolder.add(m, 'mirror').name('mirror legs (Tab)').onChange((v: boolean) => session.setMirror(v)).onFinishChange(release);
+    this.characterFolder.add(m, 'editor').name('mapping editor (E)').onFinishChange(release);
     // last in its folder: options() rebuilds the controller at the end of its parent
     this.mappingCtl = this.addMapping();
 
@@ -150,11 +170,12 @@ export class Panel {
     pred.add(m, 'fixedSize', FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1).name('fixed grid per side').onChange((v: number) => session.setPrediction('fixedSize', v)).onFinishChange(release);
     pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.setPrediction('showFailed', v)).onFinishChange(release);
     pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.setPrediction('trails', v)).onFinishChange(release);
+    pred.add(m, 'modePreviews').name('mode-change previews').onChange((v: boolean) => session.setPrediction('modePreviews', v)).onFinishChange(release);
 
     this.autoFolder = this.gui.addFolder('Automatic control');
     this.autoCtl = this.addAuto();
 
-    const rec = this.gui.addFolder('Recording');
+    const rec = (this.recordingFolder = this.gui.addFolder('Recording'));
     rec.add(m, 'takeName').name('take name').onFinishChange((v: string) => actions.recording.rename(v));
     rec.add(m, 'markIn').name('in mark here (I)').onFinishChange(release);
     rec.add(m, 'markOut').name('out mark here (O)').onFinishChange(release);
@@ -165,6 +186,8 @@ export class Panel {
     rec.add(m, 'exportVideo').name('export video (WebM)').onFinishChange(release);
     rec.add(m, 'exportCsv').name('export motion (CSV)').onFinishChange(release);
     rec.add(m, 'exportJson').name('export motion (JSON)').onFinishChange(release);
+    // last in its folder: it is rebuilt whenever the takes change
+    this.ghostCtl = this.addGhost();
 
     this.galleryFolder = this.gui.addFolder('Gallery');
 
@@ -172,8 +195,13 @@ export class Panel {
     session.onChange(() => this.sync());
   }
 
+  // the dropdown is rebuilt when the character or its mapping list (saved custom ones) changes
+  private mappingKey(): string {
+    return `${this.session.character}|${this.session.mappings.join('\u0000')}`;
+  }
+
   private addMapping(): Controller {
-    this.mappingFor = this.session.character;
+    this.mappingFor = this.mappingKey();
     return this.characterFolder
       .add(this.model, 'mapping', mappingOptions(this.session.mappings))
       .onChange((v: string) => this.session.selectMapping(v))
@@ -190,6 +218,26 @@ export class Panel {
       .add(this.model, 'auto', options)
       .name('objective (A)')
       .onChange((v: string) => this.actions.auto.choose(v === AUTO_OFF ? null : v))
+      .onFinishChange(release);
+  }
+
+  private ghostKey(): string {
+    return this.actions.ghost
+      .takes()
+      .map((t) => `${t.id}:${t.label}`)
+      .join('\u0000');
+  }
+
+  // none, then every finished take ("take 3 (biped, 12.5 s)")
+  private addGhost(): Controller {
+    this.ghostFor = this.ghostKey();
+    const options: Record<string, number> = { none: GHOST_OFF };
+    for (const t of this.actions.ghost.takes()) options[t.label] = t.id;
+    this.model.ghost = this.actions.ghost.current() ?? GHOST_OFF;
+    return this.recordingFolder
+      .add(this.model, 'ghost', options)
+      .name('ghost of take (G)')
+      .onChange((v: number) => this.actions.ghost.choose(v === GHOST_OFF ? null : v))
       .onFinishChange(release);
   }
 
@@ -222,7 +270,7 @@ export class Panel {
       ...s.settings.display,
       ...predictionModel(s.settings.predictions),
     });
-    if (this.mappingFor !== s.character) {
+    if (this.mappingFor !== this.mappingKey()) {
       this.mappingCtl.destroy();
       this.mappingCtl = this.addMapping();
     }
@@ -231,6 +279,11 @@ export class Panel {
     if (this.autoFor !== s.character) {
       this.autoCtl.destroy();
       this.autoCtl = this.addAuto();
+    }
+    this.model.ghost = this.actions.ghost.current() ?? GHOST_OFF;
+    if (this.ghostFor !== this.ghostKey()) {
+      this.ghostCtl.destroy();
+      this.ghostCtl = this.addGhost();
     }
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }

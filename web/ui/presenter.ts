@@ -7,7 +7,7 @@ import { characterExtent, type CharacterDrawing } from '../core/character';
 import { inputToPoint, type Input, type Square } from '../core/input';
 import type { DisplayedSet } from '../core/prediction-driver';
 import type { Point } from '../core/sampling';
-import { drawCharacter, drawWireframe, mapAround, styleFor, WIRE_STYLE, type ScreenMap } from './character-painter';
+import { drawCharacter, drawWireframe, mapAround, styleFor, tintStyle, WIRE_STYLE, type ScreenMap } from './character-painter';
 
 export interface SceneFrame {
   /** CSS px */
@@ -23,7 +23,12 @@ export interface SceneFrame {
   inputSquare: Square | null;
   /** the input the targets came from, marked in the square */
   input: Input | null;
+  /** an earlier take in step with this one, drawn faint behind the character; null: none */
+  ghost?: { drawing: CharacterDrawing; poses: ArrayLike<number> } | null;
 }
+
+/** The ghost of an earlier take: pale and see-through, so it never reads as the character. */
+export const GHOST_STYLE = tintStyle('#d8e4ff', 0.28);
 
 const SKY_TOP = '#1b2230';
 const SKY_BOTTOM = '#2f3a4d';
@@ -132,6 +137,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   if (f.inputSquare) drawInputSquare(ctx, f.inputSquare, f.input);
   drawShadow(ctx, f);
   const map = cameraMap(f.camera);
+  if (f.ghost) drawCharacter(ctx, f.ghost.drawing, f.ghost.poses, map, GHOST_STYLE);
   drawCharacter(ctx, f.drawing, f.poses, map, styleFor(f.drawing.name));
   if (f.target) drawWireframe(ctx, f.drawing, f.target, map, WIRE_STYLE);
 }

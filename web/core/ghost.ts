@@ -1,0 +1,71 @@
+// The ghost of an earlier take (issue 7): while performing, a finished take is replayed in step
+// with the live one, so the performer sees where they were at this moment last time and can
+// match it or beat it. In step means at the same step count: a take starts at step 0 after a reset,
+// and a re-take continues the step count of the take it branched from. The replay is the
+// reference Replayer on a Sim of its own, so the ghost is exactly the take (its final hash is the
+// take's). No DOM.
+import { Replayer, type Recording, type SimLike } from './recording';
+
+/** What the ghost looks like now. */
+export interface GhostPose {
+  /** the step shown: the live step, or the take's end once the live one has gone past it */
+  step: number;
+  /** [x, y, angle] per link, world metres (Sim.linkPoses()) */
+  poses: Float64Array;
+  /** the live take has gone past the end of the ghost's take: it stands at its last pose */
+  ended: boolean;
+}
+
+/** Keyframes every half second: following a scrub back costs at most that much replay. */
+const GHOST_KEYFRAME_STEPS = 90;
+
+export interface GhostSim extends SimLike {
+  linkPoses(): Float64Array;
+  free(): void;
+}
+
+export class Ghost {
+  private readonly replayer: Replayer;
+  private shown: GhostPose | null = null;
+
+  /** Throws a RecordingError when the take cannot be replayed into `sim` (which it then frees). */
+  constructor(
+    /** the take's id in Takes */
+    readonly take: number,
+    readonly recording: Recording,
+    private readonly sim: GhostSim,
+  ) {
+    try {
+      this.replayer = new Replayer(recording, sim, { keyframeEvery: GHOST_KEYFRAME_STEPS });
+    } catch (e) {
+      sim.free();
+      throw e;
+    }
+  }
+
+  get character(): string {
+    return this.recording.character;
+  }
+
+  /**
+   * The ghost at the live take's step `liveStep`. Forward is a few steps per frame; back (the
+   * performer scrubbed, or took up another take) restores a keyframe. Throws the Replayer's
+   * RecordingError if the physics refuses the replay.
+   */
+  at(liveStep: number): GhostPose {
+    const step = Math.min(Math.max(0, Math.floor(liveStep)), this.recording.endStep);
+    if (this.shown && this.shown.step === step) return { ...this.shown, ended: liveStep > this.recording.endStep };
+    this.replayer.seek(step);
+    this.shown = { step, poses: this.sim.linkPoses(), ended: liveStep > this.recording.endStep };
+    return this.shown;
+  }
+
+  /** The ghost Sim's state hash at the step last shown. */
+  hash(): string {
+    return this.replayer.hash();
+  }
+
+  free(): void {
+    this.sim.free();
+  }
+}

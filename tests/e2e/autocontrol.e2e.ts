@@ -4,7 +4,9 @@
 // moving the mouse only up and down, stays up, and the same squat without it falls.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, screenshotPath, type App } from './browser';
+import { browserSuite, moveToInput, screenshotPath, tempoOne, until as untilState, type App } from './browser';
+
+const until = (a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 5000) => untilState(a, ok, what, ms, (s) => ({ auto: s.auto, pattern: s.pattern }));
 
 const suite = browserSuite();
 
@@ -25,16 +27,6 @@ function pixelAt(a: App, x: number, y: number): Promise<{ rgb: number[]; state: 
 }
 
 /** Until state() satisfies `ok` (polled on animation frames). */
-async function until(a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 5000): Promise<GlimpseState> {
-  const deadline = Date.now() + ms;
-  for (;;) {
-    const s = await a.state();
-    if (ok(s)) return s;
-    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}: ${JSON.stringify({ auto: s.auto, pattern: s.pattern })}`);
-    await a.page.waitForTimeout(30);
-  }
-}
-
 /**
  * The paper's task at tempo 1: the mouse moves only vertically, crouch ↔ stand at 0.5 Hz, in step
  * with simulated time. Returns when the biped falls or after `seconds` of simulated time.
@@ -54,11 +46,6 @@ async function squat(a: App, seconds: number): Promise<{ failed: boolean; time: 
     const v = 0.5 + 0.5 * Math.cos(Math.PI * s.time);
     await a.page.mouse.move(x, sq.y + (1 - v) * sq.size);
   }
-}
-
-async function tempoOne(a: App): Promise<void> {
-  for (let k = 0; k < 8 && (await a.state()).tempo < 1; k++) await a.page.keyboard.press(']');
-  expect((await a.state()).tempo).toBe(1);
 }
 
 describe('automatic control', () => {

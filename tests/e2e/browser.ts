@@ -140,3 +140,42 @@ export function screenshotPath(name: string): string {
   mkdirSync(RESULTS_DIR, { recursive: true });
   return `${RESULTS_DIR}${name}`;
 }
+
+/**
+ * Until state() satisfies `ok`; on timeout, throws with `detail` of the last state (by default a
+ * summary of the mode, the player, the notice and the take).
+ */
+export async function until(
+  a: App,
+  ok: (s: GlimpseState) => boolean,
+  what: string,
+  ms = 8000,
+  detail: (s: GlimpseState) => unknown = (s) => ({ mode: s.mode, player: s.player, notice: s.notice, recording: { ...s.recording, takes: s.recording.takes.length } }),
+): Promise<GlimpseState> {
+  const deadline = Date.now() + ms;
+  for (;;) {
+    const s = await a.state();
+    if (ok(s)) return s;
+    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}: ${JSON.stringify(detail(s))}`);
+    await sleep(30);
+  }
+}
+
+/** Presses ] until the tempo is 1 (real time). */
+export async function tempoOne(a: App): Promise<void> {
+  for (let k = 0; k < 8 && (await a.state()).tempo < 1; k++) await a.page.keyboard.press(']');
+  expect((await a.state()).tempo).toBe(1);
+}
+
+/** Space, unless already paused. */
+export async function pause(a: App): Promise<void> {
+  if (!(await a.state()).paused) await a.page.keyboard.press('Space');
+  expect((await a.state()).paused).toBe(true);
+}
+
+/** The player of a page opened at a link, played to the end at 4×: its final state. */
+export async function playToEnd(b: App): Promise<GlimpseState> {
+  await b.page.selectOption('#player-speed', '4');
+  await b.page.click('#player-play');
+  return until(b, (s) => s.player?.verdict !== null && s.player?.verdict !== undefined, 'the end of the replay', 20_000);
+}

@@ -3,7 +3,7 @@
 // window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, inputReaches, moveToInput, open, screenshotPath, sleep, type App } from './browser';
+import { browserSuite, inputReaches, moveToInput, open, pause, screenshotPath, sleep, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -62,11 +62,6 @@ async function chooseLookahead(a: App, seconds: number): Promise<void> {
     await sleep(10);
   }
   expect((await a.state()).lookahead).toBeCloseTo(seconds, 9);
-}
-
-async function pause(a: App): Promise<void> {
-  if (!(await a.state()).paused) await a.page.keyboard.press('Space');
-  expect((await a.state()).paused).toBe(true);
 }
 
 /** Counts canvas pixels in a CSS-px box that differ from their row's left-edge background. */

@@ -8,26 +8,10 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, open, screenshotPath, sleep, type App } from './browser';
+import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL('../../dist/index.html', import.meta.url));
-
-/** Until state() satisfies `ok`. */
-async function until(a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 8000): Promise<GlimpseState> {
-  const deadline = Date.now() + ms;
-  for (;;) {
-    const s = await a.state();
-    if (ok(s)) return s;
-    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}: ${JSON.stringify({ mode: s.mode, player: s.player, notice: s.notice, recording: { ...s.recording, takes: s.recording.takes.length } })}`);
-    await sleep(30);
-  }
-}
-
-async function tempoOne(a: App): Promise<void> {
-  for (let k = 0; k < 8 && (await a.state()).tempo < 1; k++) await a.page.keyboard.press(']');
-  expect((await a.state()).tempo).toBe(1);
-}
 
 /** A few seconds of Luxo hopping about, by mouse, in real time. */
 async function hopAbout(a: App, gestures = 3): Promise<void> {
@@ -72,13 +56,6 @@ async function clickRange(a: App, selector: string, fraction: number): Promise<v
 /** Clicks a button of the settings panel by its label. */
 async function panelButton(a: App, name: string): Promise<void> {
   await a.page.locator('.lil-gui button', { hasText: name }).click();
-}
-
-/** The player of a page opened at a link, played to the end at 4×: its final state. */
-async function playToEnd(b: App): Promise<GlimpseState> {
-  await b.page.selectOption('#player-speed', '4');
-  await b.page.click('#player-play');
-  return until(b, (s) => s.player?.verdict !== null && s.player?.verdict !== undefined, 'the end of the replay', 20_000);
 }
 
 describe('recording and sharing', () => {
@@ -330,5 +307,66 @@ describe('recording and sharing', () => {
     const end = await until(a, (x) => x.player!.verdict !== null, 'the end of the piece');
     expect(end.player!.verdict).toBe('exact');
     expect(await a.page.textContent('#player-verdict')).toContain('exact replay');
+  });
+
+  test('the ghost of an earlier take moves in step with the live one, exactly as it was recorded', async () => {
+    const a = await suite.open();
+    // paused, then R: the take starts at step 0 and stays there until the test steps it
+    await a.page.keyboard.press('Space');
+    await until(a, (s) => s.paused, 'paused');
+    await a.page.keyboard.press('r');
+    await until(a, (s) => s.steps === 0 && s.paused, 'a fresh take, paused');
+    // G with no finished take says so
+    await a.page.keyboard.press('g');
+    await until(a, (s) => s.notice?.kind === 'info' && /no finished take/.test(s.notice.text), 'the notice');
+    // the first take: three held inputs from step 0, the way a performer holds still on a sample
+    const hold = (u: number, v: number, steps: number) => a.page.evaluate(([u, v, n]) => window.glimpse!.debug.holdInput(u!, v!, n!), [u, v, steps]);
+    const perform = async (log: (step: number, hash: string) => void) => {
+      for (const [u, v, n] of [[0.3, 0.1, 60], [0.3, 0.1, 60], [0.8, 0.9, 90], [0.5, 0.5, 150]] as const) {
+        await hold(u, v, n);
+        const s = await a.state();
+        log(s.steps, s.hash);
+      }
+    };
+    const first: [number, string][] = [];
+    await perform((step, hash) => first.push([step, hash]));
+    const take1 = (await a.state()).recording.take;
+    await a.page.keyboard.press('r');
+    const fresh = await until(a, (s) => s.steps === 0 && s.recording.take !== take1, 'the next take');
+    expect(fresh.recording.takes.find((t) => t.id === take1)).toMatchObject({ live: false, steps: 360 });
+    await a.page.keyboard.press('g');
+    let s = await until(a, (x) => x.ghost !== null, 'the ghost');
+    expect(s.ghost).toMatchObject({ take: take1, character: 'luxo', step: 0, endStep: 360, ended: false, drawn: true });
+    // the HUD says so (it redraws a few times a second)
+    await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('· ghost take'), undefined, { timeout: 3000 });
+    // the same performance again: at every moment the ghost is where the first take was then
+    // (the hash covers bodies, contacts and input: the ghost is the take, not an approximation)
+    const second: [number, string][] = [];
+    await perform((step, hash) => second.push([step, hash]));
+    expect(second).toEqual(first);
+    const ghostAt: [number, string][] = [];
+    await a.page.keyboard.press('r');
+    await until(a, (x) => x.steps === 0 && x.ghost?.step === 0, 'the ghost back at the start');
+    let at = 0;
+    for (const [, , n] of [[0.3, 0.1, 60], [0.3, 0.1, 60], [0.8, 0.9, 90], [0.5, 0.5, 150]] as const) {
+      // the live take now does something else (held still); the ghost keeps to the first take
+      await hold(0.5, 0.5, n);
+      at += n;
+      s = await until(a, (x) => x.ghost?.step === at, `the ghost at step ${at}`);
+      ghostAt.push([s.ghost!.step, s.ghost!.hash]);
+    }
+    // (at steps 120 and 210 the ghost has already taken the next input of its take, which the
+    // first performance's log was read just before; at 60 and at the end there is none)
+    expect(ghostAt[0]).toEqual(first[0]);
+    expect(ghostAt.at(-1)).toEqual(first.at(-1));
+    await a.page.screenshot({ path: screenshotPath('glimpse-ghost.png') });
+    // past the end of its take the ghost stands at its last pose
+    await hold(0.5, 0.5, 30);
+    s = await until(a, (x) => x.ghost?.ended === true, 'the ghost ended');
+    expect(s.ghost!.step).toBe(360);
+    // G again: gone
+    await a.page.keyboard.press('g');
+    s = await until(a, (x) => x.ghost === null, 'the ghost gone');
+    await a.page.waitForFunction(() => !document.getElementById('hud')!.textContent!.includes('ghost'), undefined, { timeout: 3000 });
   });
 });

@@ -1,0 +1,145 @@
+// The mapping editor in the real page (paper §3.5): E opens it on the mapping being performed, the
+// character shows the key pose being edited, a drag on the character turns a joint, a typed angle
+// sets one; saving names the mapping, puts it on the next number key and in localStorage, and the
+// character then follows it under the pointer; a reload keeps it, and a take performed with it
+// shared as a link replays exactly in a page that never saw the mapping.
+import { describe, expect, test } from 'vitest';
+import { browserSuite, moveToInput, open, playToEnd, sleep, tempoOne, until, type App } from './browser';
+
+const suite = browserSuite();
+const DEG = Math.PI / 180;
+
+const angleInput = (a: App, joint: string) => a.page.locator(`[data-role=angle][data-joint=${joint}]`);
+
+async function typeAngle(a: App, joint: string, deg: number): Promise<void> {
+  await angleInput(a, joint).fill(String(deg));
+  await angleInput(a, joint).dispatchEvent('change');
+}
+
+/** Opens the editor (E) and picks the key pose at grid point (col, row). */
+async function editKeyPose(a: App, col: number, row: number): Promise<void> {
+  await a.page.keyboard.press('e');
+  await until(a, (s) => s.editor.open && s.editing, 'the editor open');
+  expect(await a.page.isVisible('[data-role=mapping-editor]')).toBe(true);
+  await a.page.click(`[data-role=grid-point][data-col="${col}"][data-row="${row}"]`);
+  expect(await a.page.getAttribute(`[data-role=grid-point][data-col="${col}"][data-row="${row}"]`, 'aria-pressed')).toBe('true');
+}
+
+describe('mapping editor', () => {
+  test('makes a mapping that then drives the character; it persists, and a link performed with it replays exactly', async () => {
+    const a = await suite.open();
+    await tempoOne(a);
+    expect((await a.state()).mappings).toEqual(['hop']);
+    await editKeyPose(a, 1, 0);
+    // the character is held at the key pose being edited: hop's bottom-right corner
+    await until(a, (s) => Math.abs(s.input.u - 1) < 1e-9 && Math.abs(s.input.v) < 1e-9, 'the input held at (1, 0)');
+    await typeAngle(a, 'neck', 60);
+    expect(await angleInput(a, 'neck').inputValue()).toBe('60');
+    // the real character goes to the edited pose: the neck turns to 60° while the editor is open
+    await until(a, (s) => Math.abs(s.jointAngles[2]! - 60 * DEG) < 4 * DEG, 'the neck at 60° under the editor', 5000, (s) => s.jointAngles);
+    await a.page.fill('[data-role=name]', 'nod');
+    await a.page.press('[data-role=name]', 'Enter');
+    const saved = await until(a, (s) => !s.editor.open && !s.editing, 'the editor closed');
+    expect(saved.mappings).toEqual(['hop', 'nod']);
+    expect(saved.mapping).toBe('nod');
+    expect(await a.page.isVisible('[data-role=mapping-editor]')).toBe(false);
+    const stored = await a.page.evaluate(() => localStorage.getItem('glimpse.mappings.v1.luxo'));
+    expect(JSON.parse(stored!)).toMatchObject([{ name: 'nod', nu: 2, nv: 2 }]);
+    // the panel lists it on key 2
+    expect(await a.page.locator('.lil-gui select option', { hasText: '2 · nod' }).count()).toBe(1);
+
+    // 1 then 2: the number key selects it, and the pointer at the corner drives the neck to 60°
+    await a.page.keyboard.press('1');
+    expect((await a.state()).mapping).toBe('hop');
+    await a.page.keyboard.press('2');
+    expect((await a.state()).mapping).toBe('nod');
+    await a.page.keyboard.press('r');
+    await moveToInput(a, 0.5, 0.5, 2);
+    await sleep(300);
+    await moveToInput(a, 1, 0, 6);
+    await sleep(1500);
+    const driven = await a.state();
+    expect(driven.mapping).toBe('nod');
+    expect(Math.abs(driven.jointAngles[2]! - 60 * DEG)).toBeLessThan(4 * DEG);
+    // predictions run with it (the workers were given the custom mapping)
+    expect(driven.predictions.length).toBeGreaterThan(0);
+
+    // shared: the link carries the mapping, and a page without it replays the take exactly
+    await moveToInput(a, 0.2, 0.6, 4);
+    await sleep(400);
+    await a.page.keyboard.press('Space');
+    const live = await until(a, (s) => s.paused, 'paused');
+    const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    const b = await open(suite.browser(), { hash: new URL(url).hash });
+    try {
+      expect(await b.page.evaluate(() => localStorage.getItem('glimpse.mappings.v1.luxo'))).toBeNull();
+      await until(b, (s) => s.player !== null, 'the player');
+      const end = await playToEnd(b);
+      expect(end.player!.verdict).toBe('exact');
+      expect(end.player!.endHash).toBe(live.hash);
+    } finally {
+      await b.close();
+    }
+    expect(b.problems).toEqual([]);
+
+    // a reload keeps the mapping, and the choice of it
+    await a.page.reload();
+    await a.page.waitForFunction(() => (window.glimpse?.state().time ?? 0) > 0);
+    const reloaded = await a.state();
+    expect(reloaded.mappings).toEqual(['hop', 'nod']);
+    expect(reloaded.mapping).toBe('nod');
+  });
+
+  test('a drag on the character turns the joint under the pointer; Esc cancels and nothing is kept', async () => {
+    const a = await suite.open();
+    await tempoOne(a);
+    // a take long enough to be kept (more than half a second)
+    await sleep(900);
+    const takesBefore = (await a.state()).recording.takes.length;
+    // the crouch (hop's bottom-left key pose): the lamp holds it still, so its hinges stay put
+    await editKeyPose(a, 0, 0);
+    await sleep(1200);
+    let last = '';
+    const s = await until(
+      a,
+      (x) => {
+        const now = JSON.stringify(x.editor.hinges.map((h) => [Math.round(h.x), Math.round(h.y)]));
+        const still = x.editor.hinges.length === 3 && now === last;
+        last = now;
+        return still;
+      },
+      'the hinges still on screen',
+    );
+    const elbowBefore = Number(await angleInput(a, 'elbow').inputValue());
+    // grab the upper arm halfway between the elbow and the neck, and swing it about the elbow
+    const [, elbow, neck] = s.editor.hinges as [{ x: number; y: number }, { x: number; y: number }, { x: number; y: number }];
+    const grab = { x: (elbow.x + neck.x) / 2, y: (elbow.y + neck.y) / 2 };
+    const r = Math.hypot(grab.x - elbow.x, grab.y - elbow.y);
+    const start = Math.atan2(-(grab.y - elbow.y), grab.x - elbow.x);
+    // 25° anticlockwise (the screen's y axis points down): the elbow angle goes up by about that
+    const turn = 25 * DEG;
+    await a.page.mouse.move(grab.x, grab.y);
+    await a.page.mouse.down();
+    for (let k = 1; k <= 8; k++) {
+      const t = start + (turn * k) / 8;
+      await a.page.mouse.move(elbow.x + r * Math.cos(t), elbow.y - r * Math.sin(t));
+    }
+    await a.page.mouse.up();
+    const elbowAfter = Number(await angleInput(a, 'elbow').inputValue());
+    expect(elbowAfter - elbowBefore).toBeGreaterThan(20);
+    expect(elbowAfter - elbowBefore).toBeLessThan(30);
+    // the drag posed the draft, not the performance: the input is still held at the key pose
+    const held = await a.state();
+    expect(held.input).toEqual({ u: 0, v: 0 });
+    await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('mapping editor · not recording'), undefined, { timeout: 3000 });
+    // Esc cancels: nothing saved, the Sim reinstalled with its own mappings, a new take
+    await a.page.keyboard.press('Escape');
+    const closed = await until(a, (x) => !x.editor.open && !x.editing, 'the editor closed');
+    expect(closed.mappings).toEqual(['hop']);
+    expect(closed.mapping).toBe('hop');
+    expect(closed.steps).toBeLessThan(60);
+    expect(await a.page.evaluate(() => localStorage.getItem('glimpse.mappings.v1.luxo'))).toBeNull();
+    // the take before the editor was kept (it was long enough); the editor's own time was not
+    expect(closed.recording.takes.length).toBe(takesBefore + 1);
+  });
+});

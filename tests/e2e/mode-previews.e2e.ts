@@ -1,0 +1,114 @@
+// Mode-change previews in the real page (paper §5.2): on a mapping with a mirror (the biped's
+// squat), a second, dimmer set shows what pressing Tab now would give, beside the ordinary set and
+// marked with its key; pressing Tab and holding a sample's input then lands exactly on that
+// sample's preview (the oracle check of the ordinary predictions, for the other mode). A setting
+// turns them off; a character with nothing to switch to shows none.
+import { describe, expect, test } from 'vitest';
+import type { GlimpseState } from '../../web/ui/automation';
+import { browserSuite, moveToInput, pause, screenshotPath, until, type App } from './browser';
+
+const suite = browserSuite();
+
+/** Two frames on from now, the state (so a key or a move just made is in the frame's question). */
+const afterFrames = (a: App) =>
+  a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
+
+/** Until both sets answer exactly this paused state and pointer: returns the state. */
+async function bothSettled(a: App, extra: (s: GlimpseState) => boolean = () => true): Promise<GlimpseState> {
+  return until(
+    a,
+    (s) => s.predictionsCurrent && s.generation === s.issuedGeneration && s.predictions.length === 5 && s.alternates !== null && s.alternates.current && s.alternates.predictions.length === 5 && extra(s),
+    'both prediction sets for this state',
+    10_000,
+    (s) => ({ current: s.predictionsCurrent, n: s.predictions.length, alternates: s.alternates && { ...s.alternates, predictions: s.alternates.predictions.length } }),
+  );
+}
+
+async function biped(a: App): Promise<void> {
+  await a.page.keyboard.press('c');
+  await until(a, (s) => s.character === 'biped', 'the biped');
+}
+
+describe('mode-change previews', () => {
+  test('on a mirrored mapping, a dimmer set beside the ordinary one shows Tab; Tab then gives exactly what it showed', async () => {
+    const a = await suite.open();
+    await biped(a);
+    await moveToInput(a, 0.5, 0.35, 3);
+    await a.page.waitForTimeout(600);
+    await pause(a);
+    let s = await bothSettled(a);
+    expect(s.mapping).toBe('squat');
+    expect(s.mirror).toBe(false);
+    expect(s.alternates).toMatchObject({ key: 'Tab', label: 'Tab: swap legs', mode: { mirror: true } });
+    // the same inputs as the ordinary set, each drawn beside its ordinary miniature, to the right
+    expect(s.alternates!.predictions.map((p) => [p.u, p.v])).toEqual(s.predictions.map((p) => [p.u, p.v]));
+    s.alternates!.predictions.forEach((p, i) => {
+      const ordinary = s.predictions[i]!;
+      expect(p.drawn && ordinary.drawn).toBe(true);
+      expect(p.at!.x - ordinary.at!.x).toBeCloseTo(0.42 * s.spacing, 6);
+      expect(p.at!.y).toBeCloseTo(ordinary.at!.y, 6);
+    });
+    await a.page.screenshot({ path: screenshotPath('glimpse-mode-previews.png') });
+
+    // the oracle: for two samples in turn, Tab and then that sample's input held for its steps
+    for (const k of [0, 2]) {
+      const d = (await a.page.evaluate((i) => window.glimpse!.debug.alternate(i), k))!;
+      const before = await a.state();
+      expect(d.sourceHash).toBe(before.hash);
+      expect(d.sourceSteps).toBe(before.steps);
+      await a.page.keyboard.press('Tab');
+      await a.page.evaluate(([u, v, steps]) => window.glimpse!.debug.holdInput(u!, v!, steps!), [d.u, d.v, d.stepsTaken]);
+      const after = await a.state();
+      expect(after.mirror).toBe(!before.mirror);
+      expect(after.hash, `alternate sample ${k}`).toBe(d.hash);
+      expect(after.steps).toBe(d.sourceSteps + d.stepsTaken);
+      const poses = await a.page.evaluate(() => window.glimpse!.debug.mainPoses());
+      poses.forEach((x, j) => expect(Math.abs(x - d.final[j]!)).toBeLessThanOrEqual(1e-12));
+      // and from there, the other way round: Tab now puts the legs back
+      s = await bothSettled(a, (x) => x.hash === after.hash);
+      expect(s.alternates).toMatchObject({ key: 'Tab', mode: { mirror: !after.mirror } });
+    }
+  });
+
+  test('the setting turns them off and on; Luxo, with one mapping and no mirror, has none', async () => {
+    const a = await suite.open();
+    // Luxo: nothing one key away
+    await a.page.waitForTimeout(500);
+    const luxo = await afterFrames(a);
+    expect(luxo.character).toBe('luxo');
+    expect(luxo.predictions.length).toBeGreaterThan(0);
+    expect(luxo.alternates).toBeNull();
+    await biped(a);
+    // the pointer mid-square, so all five samples are inside it
+    await moveToInput(a, 0.5, 0.35, 3);
+    await pause(a);
+    await bothSettled(a);
+    const box = a.page.locator('.lil-gui .lil-controller', { hasText: 'mode-change previews' }).locator('input');
+    await box.click();
+    const off = await until(a, (x) => x.alternates === null, 'the previews gone');
+    expect(off.predictions.length).toBe(5);
+    // stored with the other settings
+    expect(await a.page.evaluate(() => localStorage.getItem('glimpse.settings.v1'))).toMatch(/"modePreviews":false/);
+    await box.click();
+    await pause(a);
+    await bothSettled(a);
+  });
+
+  test('on the cat\'s unmirrored mapping the preview is the next mapping, its key the digit', async () => {
+    const a = await suite.open();
+    await a.page.keyboard.press('c');
+    await a.page.keyboard.press('c');
+    await until(a, (s) => s.character === 'cat', 'the cat');
+    await pause(a);
+    const s = await bothSettled(a);
+    expect(s.mapping).toBe('bound');
+    expect(s.alternates).toMatchObject({ key: '2', label: '2: trot', mode: { mapping: 'trot' } });
+    // pressing 2 and holding the centre sample gives that preview
+    const d = (await a.page.evaluate(() => window.glimpse!.debug.alternate(0)))!;
+    await a.page.keyboard.press('2');
+    await a.page.evaluate(([u, v, steps]) => window.glimpse!.debug.holdInput(u!, v!, steps!), [d.u, d.v, d.stepsTaken]);
+    const after = await a.state();
+    expect(after.mapping).toBe('trot');
+    expect(after.hash).toBe(d.hash);
+  });
+});

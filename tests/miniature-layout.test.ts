@@ -43,4 +43,18 @@ describe('miniature layout', () => {
     expect(l.items[0]!.input).toEqual({ x: 300, y: 250 });
     expect(l.items[0]!.anchor).toEqual({ x: 300, y: 160 });
   });
+
+  test('a second set (the mode-change previews) is smaller and stands beside its inputs; not "lifted"', () => {
+    const set = [prediction(0.5, 0.5, 'ordinary')];
+    const main = layoutMiniatures(set, base);
+    const alt = layoutMiniatures(set, { ...base, shrink: 0.55, beside: { dx: 31.5, dy: 0 } });
+    expect(alt.scale).toBeCloseTo(main.scale * 0.55, 12);
+    expect(alt.lifted).toBe(false);
+    expect(alt.items[0]!.input).toEqual({ x: 300, y: 250 });
+    expect(alt.items[0]!.anchor).toEqual({ x: 331.5, y: 250 });
+    // on a touch screen both moves add up, and the set counts as lifted
+    const touch = layoutMiniatures(set, { ...base, offset: { dx: 0, dy: -90 }, shrink: 0.55, beside: { dx: 31.5, dy: 0 } });
+    expect(touch.lifted).toBe(true);
+    expect(touch.items[0]!.anchor).toEqual({ x: 331.5, y: 160 });
+  });
 });

@@ -4,7 +4,8 @@
 // records ~5 s of frames: frame time (rAF interval) p50/p95, prediction age, how often a fresh
 // generation was drawn, the generation round trip, and the §3.4 budget with its headroom.
 // One JSON line per measurement. Set up like a performer would: keys for tempo, character and
-// pattern, the mouse wheel for the look-ahead.
+// pattern, the mouse wheel for the look-ahead. The mode-change previews (on by default; the biped's
+// squat has them, Luxo has nothing to switch to) are measured on and off.
 import { createServer } from 'node:net';
 import os from 'node:os';
 import { fileURLToPath } from 'node:url';
@@ -22,8 +23,10 @@ const LOADS = [
   { load: 'grid9x1s', pattern: 'grid9', lookahead: 1.0 },
 ];
 // inputs each character holds steadily (standing, balanced) so the run measures predictions, not a
-// fall — and far enough from the square's edges that no sample of a 3×3 pattern is dropped
-const HOLD = { luxo: [0.5, 0.5], biped: [0.5, 0.8] };
+// fall — and far enough from the square's edges that no sample of a 3×3 pattern is dropped. The
+// biped held from its start at (0.5, 0.8) tips over backwards in 1.6 s; at (0.6, 0.8) it stands
+// (measured holding each input 8 s from the start)
+const HOLD = { luxo: [0.5, 0.5], biped: [0.6, 0.8] };
 
 function freePort() {
   return new Promise((resolve, reject) => {
@@ -50,10 +53,13 @@ const browser = await chromium.launch({
 });
 const browserVersion = browser.version();
 
-async function measure(character, { load, pattern, lookahead }) {
+async function measure(character, { load, pattern, lookahead }, previews = true) {
   // the machine's 1-minute load when the run starts: other work on a 2-core machine shows in the figures
   const loadavg = round(os.loadavg()[0], 2);
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  // previews off as a stored setting: clicking the panel's checkbox would drag the pointer, and
+  // so the input, across the square
+  if (!previews) await context.addInitScript(() => localStorage.setItem('glimpse.settings.v1', JSON.stringify({ predictions: { modePreviews: false } })));
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
@@ -88,7 +94,7 @@ async function measure(character, { load, pattern, lookahead }) {
       new Promise((resolve) => {
         const g = window.glimpse;
         const intervals = [], ages = [];
-        let last = null, fresh = 0, frames = 0, lastGen = null;
+        let last = null, fresh = 0, frames = 0, lastGen = null, altShown = 0, altFresh = 0, lastAlt = null;
         const t0 = performance.now();
         const tick = (now) => {
           if (last !== null) intervals.push(now - last);
@@ -98,10 +104,14 @@ async function measure(character, { load, pattern, lookahead }) {
           if (s.predictionAge !== null) ages.push(s.predictionAge);
           if (s.generation !== null && s.generation !== lastGen) fresh++;
           lastGen = s.generation;
+          if (s.alternates && s.alternates.predictions.some((p) => p.drawn)) altShown++;
+          const altGen = s.alternates?.generation ?? null;
+          if (altGen !== null && altGen !== lastAlt) altFresh++;
+          lastAlt = altGen;
           if (now - t0 < seconds * 1000) requestAnimationFrame(tick);
           else {
             const answers = g.debug.answers().filter((a) => a.issuedAt >= t0);
-            resolve({ intervals, ages, fresh, frames, answers, end: g.state(), workers: g.debug.workers() });
+            resolve({ intervals, ages, fresh, frames, answers, end: g.state(), workers: g.debug.workers(), altShown, altFresh });
           }
         };
         requestAnimationFrame(tick);
@@ -138,6 +148,9 @@ async function measure(character, { load, pattern, lookahead }) {
     age_p95: q(ages, 0.95),
     age_max: ages[ages.length - 1],
     fresh_set_per_frame: round(rec.fresh / rec.frames, 3),
+    mode_previews: previews,
+    previews_drawn_per_frame: round(rec.altShown / rec.frames, 3),
+    previews_fresh_per_frame: round(rec.altFresh / rec.frames, 3),
     generations: rec.answers.length,
     roundtrip_ms_p50: round(q(trips, 0.5), 2),
     roundtrip_ms_p95: round(q(trips, 0.95), 2),
@@ -157,7 +170,11 @@ async function measure(character, { load, pattern, lookahead }) {
 
 try {
   for (const character of ['luxo', 'biped']) {
-    for (const load of LOADS) console.log(JSON.stringify(await measure(character, load)));
+    for (const load of LOADS) {
+      console.log(JSON.stringify(await measure(character, load)));
+      // what the previews cost: the same run with them off (only the biped has any)
+      if (character === 'biped') console.log(JSON.stringify(await measure(character, load, false)));
+    }
   }
 } finally {
   await browser.close();

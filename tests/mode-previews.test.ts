@@ -1,29 +1,18 @@
 // Mode-change previews (paper §5.2) through the worker's code path: a prediction made with the
 // mode switched is exactly what the main simulation does when the performer switches (Tab, or
 // the next mapping) and holds the input; custom mappings travel to the workers with the job.
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
 import { decodeRollout } from '../web/core/predictions';
-import { createContext, handleRequest, type RolloutContext } from '../web/workers/rollout';
+import { handleRequest } from '../web/workers/rollout';
 import type { Mode, ResultsReply, WireResult } from '../web/workers/protocol';
-import { loadWasm } from './wasm';
+import { rolloutHarness } from './rollout-harness';
 
-let ctx: RolloutContext;
-const sims: Sim[] = [];
-const track = (s: Sim) => (sims.push(s), s);
-beforeAll(async () => {
-  await loadWasm();
-  ctx = createContext();
-  const bytes = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
-  expect((await handleRequest({ id: 1, type: 'init', module: await WebAssembly.compile(bytes) }, ctx)).reply.type).toBe('ready');
-});
-afterEach(() => sims.splice(0).forEach((s) => s.free()));
+const { ctx, track } = rolloutHarness();
 
 let id = 100;
 async function predict(character: string, snapshot: Uint8Array, u: number, v: number, mode?: Mode, customMappings?: string[]) {
-  const out = await handleRequest({ id: id++, type: 'rollout', generation: 1, character, snapshot, seconds: 0.4, strobeEvery: 0, samples: [{ index: 0, u, v }], mode, customMappings }, ctx);
+  const out = await handleRequest({ id: id++, type: 'rollout', generation: 1, character, snapshot, seconds: 0.4, strobeEvery: 0, samples: [{ index: 0, u, v }], mode, customMappings }, ctx());
   expect(out.reply.type).toBe('results');
   const r = (out.reply as ResultsReply).results[0] as Extract<WireResult, { raw: Float64Array }>;
   expect('raw' in r).toBe(true);
@@ -65,7 +54,7 @@ describe('mode-change previews', () => {
     main.setMapping('nod');
     main.step(30);
     const snap = main.snapshot();
-    const out = await handleRequest({ id: id++, type: 'rollout', generation: 2, character: 'luxo', snapshot: snap, seconds: 0.3, strobeEvery: 0, samples: [{ index: 0, u: 1, v: 0 }] }, ctx);
+    const out = await handleRequest({ id: id++, type: 'rollout', generation: 2, character: 'luxo', snapshot: snap, seconds: 0.3, strobeEvery: 0, samples: [{ index: 0, u: 1, v: 0 }] }, ctx());
     expect(out.reply.type, 'without the mapping the worker refuses the snapshot').toBe('error');
     const p = await predict('luxo', snap, 1, 0, undefined, [nod]);
     main.setInput(1, 0);

@@ -1,38 +1,22 @@
 // The perfect oracle (paper §3.4), through the code the worker runs: a prediction for a sample is
 // exactly what the main simulation does when the performer then holds that input.
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
 import { decodeRollout } from '../web/core/predictions';
-import { createContext, handleRequest, type RolloutContext } from '../web/workers/rollout';
+import { handleRequest } from '../web/workers/rollout';
 import type { ResultsReply, WireResult } from '../web/workers/protocol';
-import { loadWasm } from './wasm';
+import { rolloutHarness } from './rollout-harness';
 
 // steps per display frame, as the main loop takes them (the exact number does not matter: the input is held)
 const STEPS_PER_FRAME = 4;
 
-let ctx: RolloutContext;
-const sims: Sim[] = [];
-const track = (s: Sim) => (sims.push(s), s);
-
-beforeAll(async () => {
-  await loadWasm();
-  ctx = createContext();
-  const bytes = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
-  const ready = await handleRequest({ id: 1, type: 'init', module: await WebAssembly.compile(bytes) }, ctx);
-  expect(ready.reply.type).toBe('ready');
-});
-
-afterEach(() => {
-  for (const s of sims.splice(0)) s.free();
-});
+const { ctx, track } = rolloutHarness();
 
 let nextId = 10;
 async function predict(character: string, snapshot: Uint8Array, samples: [number, number][], seconds: number, strobeEvery = 12): Promise<WireResult[]> {
   const out = await handleRequest(
     { id: nextId++, type: 'rollout', generation: 7, character, snapshot, seconds, strobeEvery, samples: samples.map(([u, v], index) => ({ index, u, v })) },
-    ctx,
+    ctx(),
   );
   expect(out.reply.type).toBe('results');
   const reply = out.reply as ResultsReply;

@@ -33,7 +33,7 @@ import { TimelineBar } from './ui/timeline-bar';
 import { fit, surface } from './ui/canvas';
 import { CursorLabel } from './ui/cursor-label';
 import { Help } from './ui/help';
-import { Hud, type AutoHud, type PredictionHud, type ReplayHud } from './ui/hud';
+import { Hud, type AutoHud, type HudInfo, type PredictionHud, type ReplayHud } from './ui/hud';
 import { bindKeys, type Action } from './ui/keys';
 import { drawAltLabel, drawMiniatures, type DrawnMiniature } from './ui/miniatures';
 import { Panel } from './ui/panel';
@@ -495,6 +495,25 @@ async function start(): Promise<void> {
     recordingBench: (frames) => benchRecording(simPhysics, session.character, frames),
   });
 
+  // the HUD's lines; the player and the live frame differ only in what `own` says
+  const showHud = (now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take'>) =>
+    hud.update(
+      {
+        visible: session.settings.display.hud,
+        fps: meter.fps,
+        workMs: meter.workMs,
+        time: session.time(),
+        tempo: session.tempo,
+        character: session.character,
+        mapping: session.mapping,
+        mirror: session.mirror,
+        paused: session.paused,
+        predictions: predictionHud(),
+        ...own,
+      },
+      now,
+    );
+
   // the player's frame: the replay on the stage; the live take waits where it was
   let playerWasActive = false;
   let lastNow: number | null = null;
@@ -511,27 +530,7 @@ async function start(): Promise<void> {
     const display = session.settings.display;
     player.frame(surf.ctx, surf.width, surf.height, realSeconds, display);
     meter.add(realSeconds, performance.now() - began);
-    hud.update(
-      {
-        visible: display.hud,
-        fps: meter.fps,
-        workMs: meter.workMs,
-        time: session.time(),
-        tempo: session.tempo,
-        character: session.character,
-        mapping: session.mapping,
-        mirror: session.mirror,
-        hash: display.hash && player.player ? player.player.sim.stateHash() : null,
-        paused: session.paused,
-        failed: false,
-        error: null,
-        predictions: predictionHud(),
-        auto: null,
-        replay: replayHud(),
-        take: null,
-      },
-      now,
-    );
+    showHud(now, { hash: display.hash && player.player ? player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay: replayHud(), take: null });
   };
 
   const frame = (now: number) => {
@@ -644,27 +643,7 @@ async function start(): Promise<void> {
       drawOverlays(surf.ctx, overlays, { camera, square, cursor: cursor(), predictions: shown });
 
       meter.add(tick.realSeconds, performance.now() - began);
-      hud.update(
-        {
-          visible: display.hud,
-          fps: meter.fps,
-          workMs: meter.workMs,
-          time: session.time(),
-          tempo: session.tempo,
-          character: session.character,
-          mapping: session.mapping,
-          mirror: session.mirror,
-          hash: display.hash ? session.hash() : null,
-          paused: session.paused,
-          failed: session.failed(),
-          error: session.error,
-          predictions: predictionHud(),
-          auto: autoHud(),
-          replay: null,
-          take: takeHud(),
-        },
-        now,
-      );
+      showHud(now, { hash: display.hash ? session.hash() : null, failed: session.failed(), error: session.error, auto: autoHud(), replay: null, take: takeHud() });
       timeline.update(session.recordingState(), session.dt, now);
   };
   requestAnimationFrame(frame);

@@ -519,6 +519,8 @@ async function start(): Promise<void> {
   let lastNow: number | null = null;
   const playerFrame = (now: number, began: number, realSeconds: number) => {
     if (!playerWasActive) {
+      // a link opened while editing: the editor cancels (it edits the live Sim, not a replay)
+      if (editor.isOpen) editor.close();
       // nothing computed for the live state is drawn over a replay, or after it
       ghostDrawn = false;
       predictions.invalidate();

@@ -394,7 +394,8 @@ async function start(): Promise<void> {
     const R = session.paused ? 0 : session.tempo;
     const b = predictions.budget(frameSeconds(), R);
     return {
-      on: p.on,
+      // while the editor holds the Sim no predictions run: the HUD says they are off
+      on: p.on && !session.editing,
       pattern: predictions.pattern ?? p.pattern,
       n: predictions.samples.length,
       l: p.lookahead,

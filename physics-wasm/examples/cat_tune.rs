@@ -9,6 +9,9 @@
 //   cargo run --release --example cat_tune -- objectives   the control objectives' measures
 //   cargo run --release --example cat_tune -- search | random | refine   searches over the circle
 //                                                      and the parameters (worst case of 5 circles)
+//   cargo run --release --example cat_tune -- check    tests/cat.rs's checks on the generated cat
+//   cargo run --release --example cat_tune -- fit      random search then hill climbing on them
+//                                                      (the circle is the tests': R 0.5, 3 Hz)
 // Parameters come from env vars (see `Params::from_env`; STAGGER and LEAD shape the far legs,
 // TROT=1 runs the trot grid in the first mapping's place, V=1 traces the run).
 use physics_wasm::sim::Sim;
@@ -43,13 +46,13 @@ fn env(k: &str, d: f64) -> f64 {
 impl Params {
     fn from_env() -> Params {
         Params {
-            h0: env("H0", 0.215),
-            reach_f: env("RF", 0.054),
-            reach_h: env("RH", 0.06),
-            lift: env("LIFT", 0.035),
-            push: env("PUSH", 0.0026),
-            ks: env("KS", 17.5),
-            kd: env("KD", 0.57),
+            h0: env("H0", 0.19),
+            reach_f: env("RF", 0.02),
+            reach_h: env("RH", 0.0503),
+            lift: env("LIFT", 0.0324),
+            push: env("PUSH", 0.0032),
+            ks: env("KS", 28.5),
+            kd: env("KD", 0.634),
             tl: env("TL", 6.0),
             r: env("R", 0.5),
             f: env("F", 3.0),
@@ -207,10 +210,146 @@ fn bound(p: &Params, verbose: bool) -> (f64, f64, bool, f64, f64) {
     (sim.com().x - x0, p.secs, false, tilt, f64::from(flight) / f64::from(n))
 }
 
+
+/// The generated cat with both mappings from `p`, as `json` would write it into cat.json.
+fn full_spec(p: &Params) -> String {
+    let mut s: Value = serde_json::from_str(&spec(p)).unwrap();
+    s["mappings"][0]["posesDeg"] = json!(bound_grid(p));
+    s["mappings"][1]["posesDeg"] = json!(trot_grid(p));
+    s.to_string()
+}
+
+/// tests/cat.rs's scripted circle: 0.5 s at neutral, then `secs` of the circle (R 0.5). Returns
+/// (travel, first time one body length was covered, failed, tilt °, flight, fore-only, hind-only).
+fn test_circle(spec: &str, mapping: &str, hz: f64, clockwise: bool, secs: f64) -> (f64, Option<f64>, bool, f64, f64, f64, f64) {
+    let mut sim = Sim::from_json(spec).unwrap();
+    sim.set_mapping(mapping).unwrap();
+    sim.step(90).unwrap();
+    let x0 = sim.com().x;
+    let n = (secs / sim.dt()).round() as u32;
+    let paws: Vec<usize> = ["pawFL", "pawFR", "pawHL", "pawHR"].iter().map(|n| sim.model.contacts.iter().position(|c| &c.name == n).unwrap()).collect();
+    let (mut at, mut tilt, mut fl, mut fo, mut ho) = (None, 0f64, 0.0, 0.0, 0.0);
+    let turn = if clockwise { -1.0 } else { 1.0 };
+    for k in 0..n {
+        let ph = std::f64::consts::TAU * hz * f64::from(k) * sim.dt();
+        sim.set_input(0.5 + 0.5 * libm::cos(ph), 0.5 + turn * 0.5 * libm::sin(ph)).unwrap();
+        if sim.step(1).is_err() {
+            return (sim.com().x - x0, at, true, tilt, fl, fo, ho);
+        }
+        let dx = sim.com().x - x0;
+        if at.is_none() && dx.abs() >= 0.4 {
+            at = Some(f64::from(k + 1) * sim.dt());
+        }
+        tilt = tilt.max(sim.link_poses()[2].to_degrees().abs());
+        let down: Vec<bool> = paws.iter().map(|&c| sim.state.contact_active[c] != 0.0).collect();
+        let share = 1.0 / f64::from(n);
+        match (down[0] || down[1], down[2] || down[3]) {
+            (false, false) => fl += share,
+            (true, false) => fo += share,
+            (false, true) => ho += share,
+            _ => {}
+        }
+        if sim.failed() {
+            return (dx, at, true, tilt, fl, fo, ho);
+        }
+    }
+    (sim.com().x - x0, at, false, tilt, fl, fo, ho)
+}
+
+/// The margins of tests/cat.rs's checks (each ≥ 0 passes) and their minimum, the score.
+fn test_margins(p: &Params) -> (f64, Vec<(&'static str, f64)>) {
+    let spec = full_spec(p);
+    let mut m = Vec::new();
+    let (dx, at, failed, tilt, fl, fo, ho) = test_circle(&spec, "bound", 3.0, true, 3.0);
+    m.push(("bound cw: not failed", if failed { -1.0 } else { 1.0 }));
+    m.push(("bound cw: travel - 0.4 m", dx - 0.4));
+    m.push(("bound cw: (1.5 s - body length at) / 4", (1.5 - at.unwrap_or(3.0)) / 4.0));
+    m.push(("bound cw: (20° - tilt) / 100", (20.0 - tilt) / 100.0));
+    m.push(("bound cw: flight - 0.1", fl - 0.1));
+    m.push(("bound cw: fore only - 0.05", fo - 0.05));
+    m.push(("bound cw: hind only - 0.05", ho - 0.05));
+    let (dx, _, failed, _, _, _, _) = test_circle(&spec, "bound", 3.0, false, 3.0);
+    m.push(("bound ccw: not failed", if failed { -1.0 } else { 1.0 }));
+    m.push(("bound ccw: -travel - 0.4 m", -dx - 0.4));
+    let (dx, _, failed, tilt, _, _, _) = test_circle(&spec, "trot", 2.0, true, 3.0);
+    m.push(("trot: not failed", if failed { -1.0 } else { 1.0 }));
+    m.push(("trot: travel - 0.4 m", dx - 0.4));
+    m.push(("trot: (5° - tilt) / 100", (5.0 - tilt) / 100.0));
+    // standing 10 s, and standing again 2 s after 2 s of bounding
+    let mut sim = Sim::from_json(&spec).unwrap();
+    sim.step(180).unwrap();
+    let a = paws_x(&mut sim);
+    let mut failed = false;
+    for _ in 0..1620 {
+        sim.step(1).unwrap();
+        failed |= sim.failed();
+    }
+    let b = paws_x(&mut sim);
+    let creep = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    m.push(("stand: not failed and good", if failed || !sim.good() { -1.0 } else { 1.0 }));
+    m.push(("stand: creep under half the 1e-4 m allowed", if creep < 0.5e-4 { 1.0 } else { -1.0 }));
+    let mut sim = Sim::from_json(&spec).unwrap();
+    sim.step(90).unwrap();
+    let mut failed = false;
+    for k in 0..360u32 {
+        let ph = std::f64::consts::TAU * 3.0 * f64::from(k) * sim.dt();
+        sim.set_input(0.5 + 0.5 * libm::cos(ph), 0.5 - 0.5 * libm::sin(ph)).unwrap();
+        failed |= sim.step(1).is_err() || sim.failed();
+    }
+    sim.set_input(0.5, 0.5).unwrap();
+    for _ in 0..360 {
+        failed |= sim.step(1).is_err() || sim.failed();
+    }
+    m.push(("stop: not failed and good", if failed || !sim.good() { -1.0 } else { 1.0 }));
+    let score = m.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+    (score, m)
+}
+
 fn main() {
     let mode = std::env::args().nth(1).unwrap_or_else(|| "run".into());
     let p = Params::from_env();
     match mode.as_str() {
+        "check" => {
+            let (score, m) = test_margins(&p);
+            for (name, v) in m {
+                println!("{:>8.4}  {name}", v);
+            }
+            println!("score {score:.4}");
+        }
+        "fit" => {
+            // random search over the gait (the circle is the tests'), then hill climbing, on the
+            // smallest margin of tests/cat.rs's checks
+            let mut seed: u64 = env("SEED", 1.0) as u64;
+            let mut rnd = move || {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let mut cur = p;
+            let mut best = test_margins(&cur).0;
+            println!("start {best:.4}");
+            for t in 0..env("TRIES", 300.0) as usize {
+                let climb = t >= env("RANDOM", 150.0) as usize;
+                let j = |x: f64, lo: f64, hi: f64, r: f64| if climb { (x * (1.0 + 0.2 * (r - 0.5))).clamp(lo, hi) } else { lo + (hi - lo) * r };
+                let q = Params {
+                    h0: j(cur.h0, 0.19, 0.225, rnd()),
+                    reach_f: j(cur.reach_f, 0.02, 0.08, rnd()),
+                    reach_h: j(cur.reach_h, 0.02, 0.08, rnd()),
+                    lift: j(cur.lift, 0.01, 0.07, rnd()),
+                    push: j(cur.push, 0.0, 0.03, rnd()),
+                    ks: j(cur.ks, 10.0, 40.0, rnd()),
+                    kd: j(cur.kd, 0.1, 0.8, rnd()),
+                    ..cur
+                };
+                let s = test_margins(&q).0;
+                if s > best {
+                    best = s;
+                    cur = q;
+                    println!("{t}: score {s:.4} H0={:.4} RF={:.4} RH={:.4} LIFT={:.4} PUSH={:.4} KS={:.2} KD={:.3}", q.h0, q.reach_f, q.reach_h, q.lift, q.push, q.ks, q.kd);
+                }
+            }
+        }
         "json" => {
             // the generated data as one JSON object, for characters/cat.json
             println!("{}", json!({ "initialDeg": bound_grid(&p)[1][1], "bound": bound_grid(&p), "trot": trot_grid(&p), "ks": p.ks, "kd": p.kd, "torqueLimit": p.tl }));

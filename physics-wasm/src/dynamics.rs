@@ -117,3 +117,43 @@ pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
         b[i] = s / l[i][i];
     }
 }
+
+/// Solves A x = b in place by LU factorisation with partial pivoting (A is overwritten), for the
+/// unsymmetric velocity solve. The pivot is the first row of largest magnitude, so equal inputs
+/// take equal paths. Fails when A is singular, which it is not unless the state has gone bad.
+pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
+    for j in 0..n {
+        let mut p = j;
+        for i in (j + 1)..n {
+            if a[i][j].abs() > a[p][j].abs() {
+                p = i;
+            }
+        }
+        if !(a[p][j].abs() > 0.0) || !a[p][j].is_finite() {
+            return Err(format!("the velocity matrix is singular (column {j})"));
+        }
+        if p != j {
+            a.swap(p, j);
+            b.swap(p, j);
+        }
+        let d = a[j][j];
+        for i in (j + 1)..n {
+            let m = a[i][j] / d;
+            if m == 0.0 {
+                continue;
+            }
+            for k in (j + 1)..n {
+                a[i][k] -= m * a[j][k];
+            }
+            b[i] -= m * b[j];
+        }
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..n {
+            s -= a[i][k] * b[k];
+        }
+        b[i] = s / a[i][i];
+    }
+    Ok(())
+}

@@ -41,6 +41,9 @@ pub struct Row {
     pub contact: usize,
     /// normal rows never pull; tangential rows are clamped to the cone of their contact's normal
     pub normal: bool,
+    /// the velocity solve's first guess: the normal force pushed at the step's start (explicitly),
+    /// so the row starts in the solve (a tangential row copies its normal's)
+    pub pushing: bool,
 }
 
 impl Forces {
@@ -54,7 +57,7 @@ pub struct ContactRows(pub [Row; MAX_ROWS]);
 
 impl ContactRows {
     pub fn new() -> ContactRows {
-        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, normal: true }; MAX_ROWS])
+        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, normal: true, pushing: false }; MAX_ROWS])
     }
 }
 

@@ -10,6 +10,7 @@ import { CameraRig, framePpm, GROUND_AT, worldToScreen, type Camera } from './co
 import { parseCharacterDrawing, type CharacterDrawing } from './core/character';
 import { Ghost, type GhostPose } from './core/ghost';
 import { CustomMappings } from './core/mapping-editor';
+import type { Recording } from './core/recording';
 import { alternateMode, mirroredMappings, type ModeSwitch } from './core/mode-previews';
 import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
@@ -163,10 +164,16 @@ async function start(): Promise<void> {
     backToNow: () => session.endScrub(),
     switchTake: (id) => session.switchTake(id),
   });
-  const player = new PlayerMode(simPhysics, byId('player'), notice, () => {
-    // back to performing: a reload should not reopen the link
-    if (/(^#|&)r=/.test(location.hash)) history.replaceState(null, '', location.href.split('#')[0]);
-  });
+  const player = new PlayerMode(
+    simPhysics,
+    byId('player'),
+    notice,
+    () => {
+      // back to performing: a reload should not reopen the link
+      if (/(^#|&)r=/.test(location.hash)) history.replaceState(null, '', location.href.split('#')[0]);
+    },
+    (rec) => keepMappings(rec),
+  );
   // the ghost of an earlier take: the one chosen (a take id) and its replay, built when first drawn
   let ghostChoice: number | null = null;
   let ghost: Ghost | null = null;
@@ -230,6 +237,29 @@ async function start(): Promise<void> {
   };
 
   const desk = new RecordingDesk({ session, physics: simPhysics, player, share: shareBox, notice, wireframe: () => session.settings.display.wireframe });
+  // a recording's custom mappings saved as the viewer's own: the same validation as the editor's,
+  // and one already saved with the same definition counts as kept
+  const keepMappings = (rec: Recording) => {
+    const kept: string[] = [];
+    const refused: string[] = [];
+    for (const m of rec.mappings) {
+      if (m.custom === undefined) continue;
+      if (mappingStore.json(rec.character, m.name) === m.custom) {
+        kept.push(m.name);
+        continue;
+      }
+      try {
+        kept.push(mappingStore.save({ character: rec.character, json: m.custom }));
+      } catch (e) {
+        refused.push(`“${m.name}”: ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+    const names = kept.map((n) => `“${n}”`).join(', ');
+    if (refused.length > 0) notice.show('error', `${kept.length > 0 ? `Kept ${names}. ` : ''}Not kept: ${refused.join(' ')}`);
+    else notice.show('info', `Kept ${names} for ${rec.character}: on the number keys from the next take (R) when you go back to performing.`);
+    panel.sync();
+  };
+
   // the mapping editor (paper §3.5): it previews its draft on the live Sim; closing reinstalls it
   let lastCamera: Camera | null = null;
   const editor = mountMappingEditor(byId('mapping-editor'), {

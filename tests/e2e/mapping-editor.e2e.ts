@@ -77,6 +77,22 @@ describe('mapping editor', () => {
       const end = await playToEnd(b);
       expect(end.player!.verdict).toBe('exact');
       expect(end.player!.endHash).toBe(live.hash);
+      // the viewer keeps the mapping the take was performed with, and performs with it
+      expect(await b.page.textContent('#player-keep')).toBe('Keep its mapping “nod”');
+      await b.page.click('#player-keep');
+      const kept = await until(b, (s) => s.notice !== null, 'the notice');
+      expect(kept.notice).toMatchObject({ kind: 'info', text: expect.stringContaining('Kept “nod” for luxo') });
+      expect(JSON.parse((await b.page.evaluate(() => localStorage.getItem('glimpse.mappings.v1.luxo')))!)).toEqual(JSON.parse(stored!));
+      await b.page.click('#player-close');
+      await until(b, (s) => s.mode === 'live', 'live mode');
+      await b.page.keyboard.press('r');
+      const viewer = await until(b, (s) => s.mappings.length === 2, 'the kept mapping on the number keys');
+      expect(viewer.mappings).toEqual(['hop', 'nod']);
+      // a second keep changes nothing and says so kindly
+      await b.page.evaluate((h) => (location.hash = h), new URL(url).hash);
+      await until(b, (s) => s.player !== null, 'the player again');
+      await b.page.click('#player-keep');
+      await until(b, (s) => s.notice?.kind === 'info' && /Kept “nod”/.test(s.notice.text), 'the notice again');
     } finally {
       await b.close();
     }

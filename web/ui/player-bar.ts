@@ -9,6 +9,8 @@ export interface PlayerControls {
   seek(step: number): void;
   setSpeed(speed: number): void;
   setLoop(on: boolean): void;
+  /** saves the recording's custom mappings as the viewer's own */
+  keepMappings(): void;
   close(): void;
 }
 
@@ -26,6 +28,7 @@ export class PlayerBar {
   private readonly time: HTMLElement;
   private readonly loop: HTMLInputElement;
   private readonly verdict: HTMLElement;
+  private readonly keep: HTMLButtonElement;
   private shown = '';
 
   constructor(root: HTMLElement, controls: PlayerControls) {
@@ -73,6 +76,16 @@ export class PlayerBar {
     loopLabel.append(this.loop, ' loop');
     this.verdict = el('span', 'player-verdict');
     this.verdict.setAttribute('role', 'status');
+    // a recording performed with someone's own mappings carries them: the viewer can keep them
+    this.keep = el('button', 'player-keep');
+    this.keep.type = 'button';
+    this.keep.textContent = 'Keep its mappings';
+    this.keep.title = 'Save the mappings this recording was performed with, to perform with them yourself';
+    this.keep.hidden = true;
+    this.keep.addEventListener('click', (e) => {
+      release(e);
+      controls.keepMappings();
+    });
     const close = el('button', 'player-close');
     close.type = 'button';
     close.textContent = 'Back to performing';
@@ -81,18 +94,18 @@ export class PlayerBar {
       release(e);
       controls.close();
     });
-    root.append(this.title, this.play, this.speed, this.scrub, this.time, loopLabel, this.verdict, close);
+    root.append(this.title, this.play, this.speed, this.scrub, this.time, loopLabel, this.verdict, this.keep, close);
     root.hidden = true;
   }
 
-  /** Shows the bar for a state, or hides it (null). */
-  update(s: PlayerState | null): void {
+  /** Shows the bar for a state, or hides it (null); `custom` names the recording's own mappings. */
+  update(s: PlayerState | null, custom: readonly string[] = []): void {
     if (!s) {
       this.root.hidden = true;
       this.shown = '';
       return;
     }
-    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error].join('|');
+    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error, custom.join(',')].join('|');
     if (key === this.shown) return;
     this.shown = key;
     this.root.hidden = false;
@@ -119,5 +132,7 @@ export class PlayerBar {
     }
     this.verdict.textContent = verdict;
     this.verdict.dataset.kind = kind;
+    this.keep.hidden = custom.length === 0;
+    this.keep.textContent = custom.length === 1 ? `Keep its mapping “${custom[0]}”` : 'Keep its mappings';
   }
 }

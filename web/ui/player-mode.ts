@@ -20,8 +20,12 @@ export class PlayerMode {
   private readonly physics: Physics;
   private readonly notice: Notice;
   private readonly onClose: () => void;
+  /** the custom mappings of the recording playing, by name (none when they cannot be kept) */
+  private custom: string[] = [];
+  private readonly canKeep: boolean;
 
-  constructor(physics: Physics, barRoot: HTMLElement, notice: Notice, onClose: () => void) {
+  /** `keep` saves a recording's custom mappings as the viewer's own (main.ts, through the mapping store). */
+  constructor(physics: Physics, barRoot: HTMLElement, notice: Notice, onClose: () => void, keep?: (rec: Recording) => void) {
     this.physics = physics;
     this.notice = notice;
     this.onClose = onClose;
@@ -32,8 +36,12 @@ export class PlayerMode {
       setLoop: (on) => {
         if (this.current) this.current.loop = on;
       },
+      keepMappings: () => {
+        if (this.current && keep) keep(this.current.recording);
+      },
       close: () => this.close(),
     });
+    this.canKeep = keep !== undefined;
   }
 
   get active(): boolean {
@@ -101,6 +109,7 @@ export class PlayerMode {
     this.current?.dispose();
     this.current = player;
     this.look = look;
+    this.custom = this.canKeep ? rec.mappings.filter((m) => m.custom !== undefined).map((m) => m.name) : [];
     this.painter.cut();
     this.notice.clear();
     return true;
@@ -125,7 +134,7 @@ export class PlayerMode {
     // keeps up at 4× as it does at 1×
     if (p.step < wasAt) this.painter.cut();
     this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
-    this.bar.update(p.state());
+    this.bar.update(p.state(), this.custom);
   }
 
   private fail(what: string, e: unknown): void {

@@ -28,7 +28,7 @@ import {
   type EditorSpec,
 } from '../web/core/mapping-editor';
 import type { KeyValueStore } from '../web/core/settings';
-import { BLANK, mountMappingEditor, screenToWorld } from '../web/ui/mapping-editor-panel';
+import { BLANK, KEY_POSE_PX, keyPoseAt, mountMappingEditor, screenToWorld } from '../web/ui/mapping-editor-panel';
 import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';
 import { replay } from '../web/core/recording/replay';
@@ -836,6 +836,30 @@ describe('the panel', () => {
     container.one('delete').click();
     expect(editor.isOpen).toBe(false);
     expect(store.names('luxo')).toEqual(['nod']);
+  });
+
+  test('a press on a key pose\'s ring in the input square picks it, as its button does', () => {
+    const { container, editor, live } = setup();
+    editor.open(BLANK);
+    editor.draft!.addColumn(1);
+    const square = { x: 100, y: 50, size: 400 };
+    const o = editor.overlay()!;
+    // the ring of (1, 1): u 0.5, v 1, on screen at (300, 50); a press 8 px off still picks it
+    expect(keyPoseAt(o, square, 306, 55)).toEqual({ col: 1, row: 1 });
+    expect(keyPoseAt(o, square, 300 + KEY_POSE_PX + 1, 50)).toBeNull();
+    // between two rings the nearer wins
+    expect(keyPoseAt(o, square, 100 + 0.7 * 400, 450, 200)).toEqual({ col: 1, row: 0 });
+    expect(keyPoseAt(o, square, 100 + 0.8 * 400, 450, 200)).toEqual({ col: 2, row: 0 });
+    editor.selectKeyPose(1, 1);
+    expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
+    expect(Array.from(live().input())).toEqual([0.5, 1]);
+    const pressed = container.all('grid-point').filter((b) => b.getAttribute('aria-pressed') === 'true');
+    expect(pressed.map((b) => [b.getAttribute('data-col'), b.getAttribute('data-row')])).toEqual([['1', '1']]);
+    // off the grid: nothing changes
+    editor.selectKeyPose(3, 0);
+    editor.selectKeyPose(-1, 0);
+    editor.selectKeyPose(0.5, 0);
+    expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
   });
 
   test('a Sim replaced under the editor (a reset) is given the preview again; a character switch cancels', () => {

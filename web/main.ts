@@ -26,7 +26,7 @@ import { autoDotLayer } from './ui/auto-dot';
 import { installHandle, type DrawnRecord, type GlimpseState, type PredictionDetail, type PredictionState } from './ui/automation';
 import { loadGallery, loadPiece, type GalleryEntry } from './ui/gallery';
 import { Notice } from './ui/notice';
-import { drawMappingEditorOverlay, mountMappingEditor, screenToWorld, type EditorOverlay } from './ui/mapping-editor-panel';
+import { drawMappingEditorOverlay, keyPoseAt, mountMappingEditor, screenToWorld, type EditorOverlay } from './ui/mapping-editor-panel';
 import { PlayerMode } from './ui/player-mode';
 import { RecordingDesk } from './ui/recording-desk';
 import { ShareBox } from './ui/share-box';
@@ -335,8 +335,17 @@ async function start(): Promise<void> {
     return [e.clientX - r.left, e.clientY - r.top] as const;
   };
   canvas.addEventListener('pointerdown', (e) => {
-    if (editor.isOpen && editor.pointerDown(...local(e))) {
+    if (!editor.isOpen) return;
+    const [x, y] = local(e);
+    if (editor.pointerDown(x, y)) {
       canvas.setPointerCapture(e.pointerId);
+      e.stopImmediatePropagation();
+      return;
+    }
+    // a press on a key pose's ring in the input square picks it
+    const at = editorDrawn ? keyPoseAt(editorDrawn, square, x, y) : null;
+    if (at) {
+      editor.selectKeyPose(at.col, at.row);
       e.stopImmediatePropagation();
     }
   });

@@ -148,6 +148,11 @@ describe('mapping editor', () => {
     const held = await a.state();
     expect(held.input).toEqual({ u: 0, v: 0 });
     await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('mapping editor · not recording'), undefined, { timeout: 3000 });
+    // a press on a key pose's ring in the input square picks it: the top-right corner is (1, 1)
+    const sq = held.inputSquare;
+    await a.page.mouse.click(sq.x + sq.size - 3, sq.y + 4);
+    await until(a, (x) => x.input.u === 1 && x.input.v === 1, 'the input held at (1, 1)');
+    expect(await a.page.getAttribute('[data-role=grid-point][data-col="1"][data-row="1"]', 'aria-pressed')).toBe('true');
     // Esc cancels: nothing saved, the Sim reinstalled with its own mappings, a new take
     await a.page.keyboard.press('Escape');
     const closed = await until(a, (x) => !x.editor.open && !x.editing, 'the editor closed');

@@ -102,6 +102,8 @@ export interface MappingEditor {
   pointerUp(px: number, py: number): boolean;
   /** What to draw this frame, or null when closed. Also re-asserts the preview on the Sim. */
   overlay(): EditorOverlay | null;
+  /** Picks the key pose at grid point (col, row), as its button does (ignored if there is none). */
+  selectKeyPose(col: number, row: number): void;
   /** The draft being edited (for tests and automation), null when closed. */
   readonly draft: MappingDraft | null;
   /** The Save button: the saved name, or null with the reason on the error line. */
@@ -123,6 +125,27 @@ export const EDIT_WIRE: WireStyle = { color: '#ffb454', widthPx: 2, alpha: 0.95 
 /** The inverse of core/camera.ts worldToScreen: canvas CSS px → world metres. */
 export function screenToWorld(cam: Camera, px: number, py: number): [number, number] {
   return [cam.x + (px - cam.width / 2) / cam.ppm, (cam.groundY - py) / cam.ppm];
+}
+
+/** How close (CSS px) to a key pose's ring in the input square a press must be to pick it. */
+export const KEY_POSE_PX = 12;
+
+/**
+ * The grid point whose ring in the input square is under (px, py), within `maxPx`, nearest first;
+ * null if none. A press there picks that key pose, as its button in the panel does.
+ */
+export function keyPoseAt(o: EditorOverlay, square: Square, px: number, py: number, maxPx = KEY_POSE_PX): { col: number; row: number } | null {
+  let best: { col: number; row: number } | null = null;
+  let bestD = maxPx;
+  for (const p of o.grid.points) {
+    const at = inputToPoint({ u: p.u, v: p.v }, square);
+    const d = Math.hypot(at.x - px, at.y - py);
+    if (d <= bestD) {
+      bestD = d;
+      best = { col: p.col, row: p.row };
+    }
+  }
+  return best;
 }
 
 /** Draws an overlay: the edited pose as a wireframe with its hinges, and the grid points in the input square. */
@@ -686,6 +709,11 @@ export function mountMappingEditor(container: HTMLElement, deps: MappingEditorDe
     pointerMove,
     pointerUp,
     overlay,
+    selectKeyPose(col: number, row: number) {
+      if (!draft || !Number.isInteger(col) || !Number.isInteger(row) || col < 0 || row < 0 || col >= draft.nu || row >= draft.nv) return;
+      draft.select(col, row);
+      changed();
+    },
     get draft() {
       return draft;
     },

@@ -10,6 +10,7 @@ import { CameraRig, framePpm, GROUND_AT, worldToScreen, type Camera } from './co
 import { parseCharacterDrawing, type CharacterDrawing } from './core/character';
 import { Ghost, type GhostPose } from './core/ghost';
 import { CustomMappings } from './core/mapping-editor';
+import { loadTakes, TakeArchive } from './core/take-archive';
 import type { Recording } from './core/recording';
 import { alternateMode, mirroredMappings, type ModeSwitch } from './core/mode-previews';
 import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
@@ -124,7 +125,10 @@ async function start(): Promise<void> {
   // the performer's own mappings (the mapping editor's): every main Sim gets them after its
   // built-in ones, so they are on 1–9 and in every take
   const mappingStore = new CustomMappings(store, (c) => Sim.characterSpec(c));
+  // the takes from before a reload: the session starts with them in its take list
+  const kept = await loadTakes(store, Sim.characters());
   const session = new Session(simPhysics, loadSettings(store), {
+    takes: kept.takes,
     customMappings: (sim) => {
       const held = mappingStore.applyTo(sim as unknown as Sim);
       return new Map(held.map((n) => [n, mappingStore.json(sim.character, n)!]));
@@ -158,6 +162,8 @@ async function start(): Promise<void> {
     (e.currentTarget as HTMLElement).blur();
   });
   const notice = new Notice(byId('notice'));
+  if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
+  const archive = new TakeArchive(store, (m) => notice.show('error', m));
   const shareBox = new ShareBox(byId('share'));
   const timeline = new TimelineBar(byId('timeline'), {
     scrubTo: (step) => session.scrubTo(step),
@@ -687,6 +693,7 @@ async function start(): Promise<void> {
       meter.add(tick.realSeconds, performance.now() - began);
       showHud(now, { hash: display.hash ? session.hash() : null, failed: session.failed(), error: session.error, auto: autoHud(), replay: null, take: takeHud() });
       timeline.update(session.recordingState(), session.dt, now);
+      archive.update(session.takes.finished(), () => session.liveTake(), now);
   };
   requestAnimationFrame(frame);
 }

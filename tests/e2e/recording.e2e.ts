@@ -369,4 +369,32 @@ describe('recording and sharing', () => {
     s = await until(a, (x) => x.ghost === null, 'the ghost gone');
     await a.page.waitForFunction(() => !document.getElementById('hud')!.textContent!.includes('ghost'), undefined, { timeout: 3000 });
   });
+
+  test('takes are kept across a reload: listed again, taken up exactly where they ended', async () => {
+    const a = await suite.open();
+    await a.page.keyboard.press('Space');
+    await until(a, (s) => s.paused, 'paused');
+    await a.page.keyboard.press('r');
+    await until(a, (s) => s.steps === 0, 'a fresh take');
+    const hold = (u: number, v: number, steps: number) => a.page.evaluate(([u, v, n]) => window.glimpse!.debug.holdInput(u!, v!, n!), [u, v, steps]);
+    await hold(0.3, 0.1, 120);
+    await hold(0.7, 0.9, 120);
+    const first = await a.state();
+    await a.page.keyboard.press('r');
+    await until(a, (s) => s.recording.take !== first.recording.take, 'the next take');
+    // written asynchronously (encoding compresses)
+    await a.page.waitForFunction((id) => (JSON.parse(localStorage.getItem('glimpse.takes.v1') ?? '{"takes":[]}') as { takes: { id: number }[] }).takes.some((t) => t.id === id), first.recording.take, { timeout: 5000 });
+    await a.page.reload();
+    await a.page.waitForFunction(() => (window.glimpse?.state().time ?? 0) > 0);
+    const back = await a.state();
+    expect(back.notice).toBeNull();
+    expect(back.recording.takes.find((t) => t.id === first.recording.take)).toMatchObject({ live: false, steps: 240, name: first.recording.name });
+    expect(back.recording.take).toBeGreaterThan(first.recording.take);
+    // the take list offers it; choosing it replays it into the page and continues from its end
+    await a.page.selectOption('#take-select', String(first.recording.take));
+    const resumed = await until(a, (s) => s.recording.take === first.recording.take, 'the kept take taken up again');
+    expect(resumed.error).toBeNull();
+    expect(resumed.steps).toBe(240);
+    expect(resumed.hash).toBe(first.hash);
+  });
 });

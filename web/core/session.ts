@@ -20,7 +20,7 @@ import { startRecording } from './mapping-editor';
 import { LIMITS, Recorder, RecordingError, trimToOut, type Recording } from './recording';
 import { redrive, showPast } from './rewind';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
-import { Takes, type Marks, type TakeInfo } from './takes';
+import { Takes, type FinishedTake, type Marks, type TakeInfo } from './takes';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
 
 /** The part of physics.ts's Sim a session uses (a fake can stand in for it in tests). */
@@ -68,6 +68,8 @@ export interface SessionOptions {
    * taking up an earlier take) use a plain Sim instead: a recording carries its own.
    */
   customMappings?: (sim: PhysicsSim) => ReadonlyMap<string, string>;
+  /** finished takes kept from before a reload (core/take-archive.ts), oldest first */
+  takes?: readonly FinishedTake[];
 }
 
 /** What `window.glimpse.state()` reports about the session (plain data, a fresh copy each call). */
@@ -171,7 +173,7 @@ export class Session {
    * re-sync (the camera snaps, predictions from before are dropped).
    */
   generation = 0;
-  readonly takes = new Takes();
+  readonly takes: Takes;
 
   private sim!: PhysicsSim;
   private recorder!: Recorder;
@@ -196,6 +198,7 @@ export class Session {
   constructor(physics: Physics, settings: Settings, options: SessionOptions = {}) {
     this.physics = physics;
     this.options = options;
+    this.takes = new Takes(options.takes);
     this.settings = structuredClone(settings);
     const names = physics.characters();
     if (!names.includes(this.settings.character)) this.settings.character = names.includes('luxo') ? 'luxo' : names[0];
@@ -652,6 +655,16 @@ export class Session {
     this.guard(() => this.install(this.character));
     this.editingNow = false;
     this.changed();
+  }
+
+  /**
+   * The live take as it stands, with its name and marks, for keeping across a reload; null while
+   * the editor holds the Sim or when it cannot be a recording (over the limit).
+   */
+  liveTake(): FinishedTake | null {
+    if (this.editingNow) return null;
+    const rec = this.liveTakeOrNull();
+    return rec ? this.takes.liveAs(rec) : null;
   }
 
   /** Frees the simulation; the session is unusable afterwards. */

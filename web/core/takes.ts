@@ -25,6 +25,17 @@ export interface TakeInfo {
   from: number | null;
 }
 
+/** A finished take with everything needed to keep it across a reload (core/take-archive.ts). */
+export interface FinishedTake {
+  id: number;
+  name: string;
+  character: string;
+  marks: Marks;
+  parent: number | null;
+  from: number | null;
+  recording: Recording;
+}
+
 interface Take {
   id: number;
   name: string;
@@ -51,6 +62,15 @@ export class Takes {
   private list: Take[] = [];
   private liveId = 0;
   private nextId = 1;
+
+  /** Starts with `earlier` finished takes (kept from before a reload), oldest first; ids are theirs. */
+  constructor(earlier: readonly FinishedTake[] = []) {
+    for (const t of earlier.slice(-KEEP_TAKES)) {
+      if (this.find(t.id)) continue;
+      this.list.push({ id: t.id, name: cleanTakeName(t.name), character: t.character, marks: { ...t.marks }, parent: t.parent, from: t.from, recording: t.recording });
+      this.nextId = Math.max(this.nextId, t.id + 1);
+    }
+  }
 
   /** Starts a new live take (after a reset or a character switch); returns its id. */
   startLive(character: string, parent: number | null = null, from: number | null = null): number {
@@ -138,6 +158,19 @@ export class Takes {
 
   clearMarks(): void {
     this.liveTake().marks = { in: null, out: null };
+  }
+
+  /** The finished takes, oldest first (what a reload keeps). */
+  finished(): FinishedTake[] {
+    return this.list
+      .filter((t) => t.id !== this.liveId && t.recording !== null)
+      .map((t) => ({ id: t.id, name: t.name, character: t.character, marks: { ...t.marks }, parent: t.parent, from: t.from, recording: t.recording! }));
+  }
+
+  /** The live take's id, name and lineage, with `recording` (what it is so far) as its recording. */
+  liveAs(recording: Recording): FinishedTake | null {
+    const t = this.find(this.liveId);
+    return t ? { id: t.id, name: t.name, character: t.character, marks: { ...t.marks }, parent: t.parent, from: t.from, recording } : null;
   }
 
   /** Every take, oldest first; `liveSteps` is the live take's length so far. */

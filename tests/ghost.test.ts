@@ -84,4 +84,12 @@ describe('Ghost', () => {
     expect(() => new Ghost(1, rec, spy)).toThrow(RecordingError);
     expect(freed).toBe(1);
   });
+
+  test('a take that does not replay to its recorded end (another physics) is refused there, in words', () => {
+    const other = { ...rec, finalHash: '0123456789abcdef' };
+    const g = new Ghost(2, other, new Sim(other.character));
+    ghosts.push(g);
+    expect(g.at(300).step).toBe(300);
+    expect(() => g.at(other.endStep)).toThrow(/not the recorded 0123456789abcdef.*another version/);
+  });
 });

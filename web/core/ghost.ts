@@ -4,7 +4,7 @@
 // and a re-take continues the step count of the take it branched from. The replay is the
 // reference Replayer on a Sim of its own, so the ghost is exactly the take (its final hash is the
 // take's). No DOM.
-import { Replayer, type Recording, type SimLike } from './recording';
+import { RecordingError, Replayer, type Recording, type SimLike } from './recording';
 
 /** What the ghost looks like now. */
 export interface GhostPose {
@@ -50,12 +50,17 @@ export class Ghost {
   /**
    * The ghost at the live take's step `liveStep`. Forward is a few steps per frame; back (the
    * performer scrubbed, or took up another take) restores a keyframe. Throws the Replayer's
-   * RecordingError if the physics refuses the replay.
+   * RecordingError if the physics refuses the replay, and a RecordingError at the take's end if
+   * the replay did not reproduce it (a take kept from another version of the physics): what was
+   * shown until then was not that take.
    */
   at(liveStep: number): GhostPose {
     const step = Math.min(Math.max(0, Math.floor(liveStep)), this.recording.endStep);
     if (this.shown && this.shown.step === step) return { ...this.shown, ended: liveStep > this.recording.endStep };
     this.replayer.seek(step);
+    if (step === this.recording.endStep && this.replayer.hash() !== this.recording.finalHash) {
+      throw new RecordingError('replay', `Replayed here it ends in state ${this.replayer.hash()}, not the recorded ${this.recording.finalHash}: it was recorded by another version of Glimpse's physics.`);
+    }
     this.shown = { step, poses: this.sim.linkPoses(), ended: liveStep > this.recording.endStep };
     return this.shown;
   }

@@ -211,7 +211,9 @@ async function start(): Promise<void> {
       .takes.filter((t) => !t.live && t.steps > 0)
       .map((t) => ({ id: t.id, label: `${t.name} (${t.character}, ${(t.steps * session.dt).toFixed(1)} s)` }));
   let panelSync = () => {};
+  const NO_GHOST = 'There is no finished take to ghost yet: perform, press R to start a new take, then G.';
   const chooseGhost = (id: number | null) => {
+    if (id !== null) notice.withdraw(NO_GHOST);
     ghost?.free();
     ghost = null;
     ghostNow = null;
@@ -222,7 +224,7 @@ async function start(): Promise<void> {
     if (ghostChoice !== null) return chooseGhost(null);
     const last = ghostTakes().at(-1);
     if (last) chooseGhost(last.id);
-    else notice.show('info', 'There is no finished take to ghost yet: perform, press R to start a new take, then G.');
+    else notice.show('info', NO_GHOST);
   };
   // the ghost at the live take's step; null when off. A take that is gone or live now turns it off
   const ghostFrame = (): GhostPose | null => {

@@ -4,7 +4,7 @@
 // character then follows it under the pointer; a reload keeps it, and a take performed with it
 // shared as a link replays exactly in a page that never saw the mapping.
 import { describe, expect, test } from 'vitest';
-import { browserSuite, moveToInput, open, playToEnd, sleep, tempoOne, until, type App } from './browser';
+import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DEG = Math.PI / 180;
@@ -148,6 +148,7 @@ describe('mapping editor', () => {
     const held = await a.state();
     expect(held.input).toEqual({ u: 0, v: 0 });
     await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('mapping editor · not recording'), undefined, { timeout: 3000 });
+    await a.page.screenshot({ path: screenshotPath('glimpse-mapping-editor.png') });
     // a press on a key pose's ring in the input square picks it: the top-right corner is (1, 1)
     const sq = held.inputSquare;
     await a.page.mouse.click(sq.x + sq.size - 3, sq.y + 4);

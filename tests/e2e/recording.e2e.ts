@@ -337,6 +337,8 @@ describe('recording and sharing', () => {
     await a.page.keyboard.press('g');
     let s = await until(a, (x) => x.ghost !== null, 'the ghost');
     expect(s.ghost).toMatchObject({ take: take1, character: 'luxo', step: 0, endStep: 360, ended: false, drawn: true });
+    // the notice that there was nothing to ghost no longer holds, so it is gone
+    expect(s.notice).toBeNull();
     // the HUD says so (it redraws a few times a second)
     await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('· ghost take'), undefined, { timeout: 3000 });
     // the same performance again: at every moment the ghost is where the first take was then
@@ -359,6 +361,12 @@ describe('recording and sharing', () => {
     // first performance's log was read just before; at 60 and at the end there is none)
     expect(ghostAt[0]).toEqual(first[0]);
     expect(ghostAt.at(-1)).toEqual(first.at(-1));
+    // the HUD's and the timeline's running numbers redraw a few times a second: the picture waits for them
+    await a.page.waitForFunction(
+      () => document.getElementById('hud')!.textContent!.includes('t 2.00 s') && document.getElementById('timeline')!.textContent!.includes('2.00 / 2.00 s'),
+      undefined,
+      { timeout: 3000 },
+    );
     await a.page.screenshot({ path: screenshotPath('glimpse-ghost.png') });
     // past the end of its take the ghost stands at its last pose
     await hold(0.5, 0.5, 30);

@@ -34,6 +34,11 @@ export class Notice {
     this.root.hidden = true;
   }
 
+  /** Takes back this message if it is still the one shown: it described a state that has since changed. */
+  withdraw(text: string): void {
+    if (this.current?.text === text) this.clear();
+  }
+
   get shown(): { kind: NoticeKind; text: string } | null {
     return this.current ? { ...this.current } : null;
   }

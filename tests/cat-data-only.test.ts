@@ -35,7 +35,10 @@ const quoted = (word: string) => new RegExp(`["'\`]${word}["'\`]`);
 
 describe('the cat is data only', () => {
   test('the simulator lists it, from its JSON under physics-wasm/characters', () => {
-    expect(Sim.characters()).toContain('cat');
+    // the simulator's characters are exactly the JSON files there: a file is a character
+    const files = readdirSync(join(root, 'physics-wasm/characters')).filter((f) => f.endsWith('.json'));
+    expect(files).toContain('cat.json');
+    expect([...Sim.characters()].sort()).toEqual(files.map((f) => f.replace(/\.json$/, '')).sort());
     const onDisk = JSON.parse(readFileSync(join(root, 'physics-wasm/characters/cat.json'), 'utf8')) as unknown;
     expect(JSON.parse(Sim.characterSpec('cat'))).toStrictEqual(onDisk);
     const sim = new Sim('cat');

@@ -91,12 +91,14 @@ describe('the session records what the Sim receives', () => {
   test('automatic input is recorded as automatic, and the performer\'s input takes over when it stops', () => {
     const { s, perform } = bipedSession();
     perform(10);
-    s.setAuto({ u: 0.42, v: 0.8 });
+    // a gate that controls: its input applies at the control points instead of the performer's
+    s.setGate({ controls: true, at: () => ({ u: 0.42, v: 0.8 }), limit: () => Infinity, restart: () => {} });
     perform(10);
     const auto = s.take().events.filter((e) => e.kind === 'input' && e.auto);
     expect(auto.length).toBeGreaterThan(0);
+    expect(s.input().u).toBeCloseTo(0.42, 4);
     expect(s.performerInput().u).not.toBeCloseTo(0.42, 3);
-    s.setAuto(null);
+    s.setGate(null);
     s.frame(1e9);
     const last = s.take().events.at(-1)!;
     expect(last).toMatchObject({ kind: 'input', auto: false });

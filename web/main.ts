@@ -13,13 +13,14 @@ import { CustomMappings } from './core/mapping-editor';
 import { loadTakes, TakeArchive } from './core/take-archive';
 import type { Recording } from './core/recording';
 import { alternateMode, mirroredMappings, type ModeSwitch } from './core/mode-previews';
-import { inputSquare, inputToPoint, pointToInput, type Square } from './core/input';
+import { inputSquare, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
 import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from './core/miniature-layout';
+import { LiveLoop, type Lag } from './core/live';
 import { PredictionDriver, type DisplayedSet } from './core/prediction-driver';
 import type { Prediction } from './core/predictions';
 import type { Point } from './core/sampling';
-import { Session } from './core/session';
+import { Session, type SessionTick } from './core/session';
 import { simPhysics } from './core/sim-physics';
 import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
 import { compilePhysics, initPhysics, Sim } from './physics';
@@ -46,6 +47,17 @@ import { TrackedWorkers } from './workers/tracked-workers';
 import './ui/style.css';
 
 let compiled: WebAssembly.Module | null = null;
+
+// one task's pause, without setTimeout's 4 ms clamp: the workers' answers arrive meanwhile
+const yieldChannel = new MessageChannel();
+const yieldWaiters: (() => void)[] = [];
+yieldChannel.port1.onmessage = () => yieldWaiters.shift()?.();
+function yieldToEvents(): Promise<void> {
+  return new Promise((resolve) => {
+    yieldWaiters.push(resolve);
+    yieldChannel.port2.postMessage(0);
+  });
+}
 
 /** The compiled physics module, for the prediction workers (they receive it by postMessage). */
 export function physicsModule(): WebAssembly.Module | null {
@@ -149,6 +161,19 @@ async function start(): Promise<void> {
   // automatic control: the objective on, and the input it chose this frame (null while off)
   const autopilot = new AutoPilot((name) => simPhysics.characterSpec(name));
   let autoNow: AutoInput | null = null;
+  // the simulation side of the live frame: the gate (automatic control at its control points,
+  // adaptive tempo's limit), adaptive tempo and the tests' manual clock
+  const live = new LiveLoop({
+    session,
+    predictions,
+    autopilot,
+    onControlStopped: (m) => {
+      notice.show('error', m);
+      panel.sync();
+    },
+    now: () => performance.now(),
+    yieldToEvents,
+  });
   // layers drawn over the scene and the miniatures, in order: automatic control's red dot
   const overlays: OverlayLayer[] = [autoDotLayer(() => autoNow)];
 
@@ -374,8 +399,9 @@ async function start(): Promise<void> {
   // state last jumped, else the input the character holds (after a reset or a character switch the
   // old pointer position is not applied until it moves). Never automatic control's input: the
   // samples stay where the performer put them.
-  const cursor = (): Point =>
-    pointer && pointer.generation === session.generation ? { x: pointer.x, y: pointer.y } : inputToPoint(session.performerInput(), square);
+  // While automatic control is on the samples centre on the performer's input exactly as the
+  // control points see it, so its questions and the frame's are the same question.
+  const cursor = (): Point => live.cursor(pointer && pointer.generation === session.generation ? { x: pointer.x, y: pointer.y } : null);
   trackWheel(canvas, (notches) => {
     session.stepLookahead(notches);
     const at = cursor();
@@ -412,6 +438,7 @@ async function start(): Promise<void> {
       case 'spacing': return session.stepSpacing(a.step);
       case 'auto':
         autopilot.toggle(session.character);
+        live.gate.reset();
         return panel.sync();
       case 'markIn': return session.mark('in');
       case 'markOut': return session.mark('out');
@@ -433,12 +460,14 @@ async function start(): Promise<void> {
   let onScreen: { shown: DisplayedSet | null; drawn: Map<Prediction, DrawnMiniature> } = { shown: null, drawn: new Map() };
   let altOnScreen: { shown: DisplayedSet | null; drawn: Map<Prediction, DrawnMiniature> } = { shown: null, drawn: new Map() };
   const drawnLog: DrawnRecord[] = [];
+  // how far the state on screen has moved on since the drawn set's state
+  let lagNow: Lag | null = null;
 
   const frameSeconds = () => (meter.fps > 0 ? 1 / meter.fps : 1 / 60);
   const predictionHud = (): PredictionHud => {
     const p = session.settings.predictions;
     const { shown } = onScreen;
-    const R = session.paused ? 0 : session.tempo;
+    const R = session.paused ? 0 : session.runningTempo;
     const b = predictions.budget(frameSeconds(), R);
     return {
       // while the editor holds the Sim no predictions run: the HUD says they are off
@@ -482,6 +511,7 @@ async function start(): Promise<void> {
       generation: shown?.generation ?? null,
       issuedGeneration: predictions.issuedGeneration,
       predictionAge: shown?.age ?? null,
+      predictionLag: lagNow,
       predictionsCurrent: shown?.current ?? false,
       refreshFrames: predictions.refreshFrames,
       budget: b ? { ...b, A: hudInfo.A!, n: hudInfo.n, l: hudInfo.l, K: hudInfo.K, R: hudInfo.R, workers: hudInfo.workers } : null,
@@ -489,6 +519,8 @@ async function start(): Promise<void> {
       pointerType: pointer?.type ?? null,
       frame: { fps: meter.fps, workMs: meter.workMs },
       auto: autoNow ? { ...autoNow } : null,
+      adaptiveTempo: { on: session.settings.adaptiveTempo, running: session.runningTempo, behind: live.adaptive.reason },
+      clock: live.manual.on ? 'manual' : 'real',
       mode: player.active ? 'player' : 'live',
       player: player.state(),
       notice: notice.shown,
@@ -541,6 +573,21 @@ async function start(): Promise<void> {
     answers: () => predictions.answers().map((a) => ({ ...a })),
     recordingCost: () => session.recordingCost(),
     recordingBench: (frames) => benchRecording(simPhysics, session.character, frames),
+    clock: (mode) => {
+      if (mode !== 'manual' && mode !== 'real') throw new Error(`clock: "manual" or "real", not ${JSON.stringify(mode)}`);
+      live.setClock(mode);
+    },
+    advance: (req) =>
+      live.advance(
+        req,
+        (held) => {
+          const t = performance.now();
+          present({ steps: 0, heldSteps: 0, held, realSeconds: 1 / 60 }, t, t);
+        },
+        () => (player.active ? 'the player is showing a recording' : null),
+      ),
+    perform: (script) => session.perform(script),
+    pauseAt: (step) => session.pauseAtStep(step),
   });
 
   // the HUD's lines; the player and the live frame differ only in what `own` says
@@ -552,6 +599,8 @@ async function start(): Promise<void> {
         workMs: meter.workMs,
         time: session.time(),
         tempo: session.tempo,
+        runningTempo: player.active ? session.tempo : session.runningTempo,
+        behind: live.adaptive.reason,
         character: session.character,
         mapping: session.mapping,
         mirror: session.mirror,
@@ -590,6 +639,7 @@ async function start(): Promise<void> {
       lastNow = now;
       fit(canvas, surf);
       square = inputSquare(surf.width, surf.height);
+      live.square = square;
       timeline.visible = !player.active;
       if (player.active) {
         playerFrame(now, began, realSeconds);
@@ -607,38 +657,18 @@ async function start(): Promise<void> {
   };
 
   const liveFrame = (now: number, began: number) => {
-      // automatic control reads the newest set (it may have arrived since the last frame) and its
-      // input is what the main simulation receives, and records, in this frame's steps
-      autoNow = session.editing ? null : autopilot.solve(session.character, predictions.displayed(), session.performerInput());
-      session.setAuto(autoNow);
-      const tick = session.frame(now);
+      const tick = live.step(now);
+      present(tick, began, now);
+  };
+  const present = (tick: SessionTick, began: number, now: number) => {
       const p = session.settings.predictions;
-      // while an objective is on, it picks the pattern (three samples along its axis), and the
-      // predictions run even when the performer has hidden them
-      predictions.patternOverride = autopilot.pattern(session.character);
+      autoNow = live.autoNow;
       // after the main simulation stepped: this frame's state is what the next generation predicts from
-      // while the editor is open the live Sim holds its preview mapping, which no worker has
-      const question = {
-        on: (p.on || predictions.patternOverride !== null) && !session.editing,
-        // a reset, another character, mapping or mirror makes every earlier prediction wrong
-        epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
-        character: session.character,
-        stateHash: session.hash(),
-        steps: session.stepCount(),
-        snapshot: () => session.snapshot(),
-        cursor: cursor(),
-        square,
-        pattern: p.pattern,
-        spacing: p.spacing,
-        lookahead: p.lookahead,
-        fixedSize: p.fixedSize,
-        customMappings: session.customMappings,
-      };
-      predictions.frame(question, began);
+      const question = live.ask(cursor(), began);
       // the mode-change previews: the same question with the switch one key away made first
       altSwitch = p.on && p.modePreviews && !session.editing ? alternateMode(session.mappings, session.mapping, session.mirror, mirroredNow()) : null;
       alternates.patternOverride = predictions.patternOverride;
-      alternates.frame({ ...question, on: question.on && altSwitch !== null, epoch: `${question.epoch}|${altSwitch?.key}`, mode: altSwitch?.mode }, began);
+      alternates.frame({ ...question, clocked: false, on: question.on && altSwitch !== null, epoch: `${question.epoch}|${altSwitch?.key}`, mode: altSwitch?.mode }, began);
       const { poses, target, com } = session.poses();
       const display = session.settings.display;
       const camera = {
@@ -688,6 +718,7 @@ async function start(): Promise<void> {
         drawnNow = drawnOf(layout, drawMiniatures(surf.ctx, session.drawing, layout, { trails: p.trails }));
       }
       onScreen = { shown, drawn: drawnNow };
+      lagNow = shown ? live.lag() : null;
       drawnLog.push({ at: began, generation: shown?.generation ?? null, generations: [...drawnNow.values()].map((d) => d.generation) });
       if (drawnLog.length > DRAWN_LOG) drawnLog.shift();
       drawOverlays(surf.ctx, overlays, { camera, square, cursor: cursor(), predictions: shown });

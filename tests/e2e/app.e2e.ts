@@ -1,7 +1,7 @@
 // The main screen in headless Chromium, against the production build: what a performer sees and
 // what every control does, read back through window.glimpse and the canvas pixels.
 import { describe, expect, test } from 'vitest';
-import { browserSuite, inputReaches, moveToInput, open, screenshotPath, sleep, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, screenshotPath, until, type App } from './browser';
 
 // every test also insists the page logged no error and loaded every resource (see browserSuite)
 const suite = browserSuite();
@@ -40,21 +40,16 @@ describe('the main screen', () => {
     expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
     // served without COOP/COEP headers: no SharedArrayBuffer, and none needed
     expect(await a.page.evaluate(() => crossOriginIsolated)).toBe(false);
-    // simulated over wall time, both read inside the page so that round trips don't count:
-    // ⅓ at tempo ⅓; long frames are clamped, never caught up, so a busy machine only lowers it
-    const read = () => a.page.evaluate(() => ({ sim: window.glimpse!.state().time, wall: performance.now() / 1000 }));
-    const r0 = await read();
-    await sleep(600);
-    const r1 = await read();
-    const rate = (r1.sim - r0.sim) / (r1.wall - r0.wall);
-    expect(rate).toBeGreaterThan(0.1);
-    expect(rate).toBeLessThan(1 / 3 + 0.05);
-    expect(await a.page.textContent('#hud')).toContain('tempo 1/3×');
+    // it runs (how fast in wall time is the browser bench's figure, not a test's)
+    await until(a, (x) => x.time > s.time, 'simulated time to move on');
+    expect(s.runningTempo).toBeLessThanOrEqual(s.tempo);
+    // "tempo 1/3×", or on a machine too busy for the predictions "tempo 1/3 → 1/4: predictions behind"
+    expect(await a.page.textContent('#hud')).toContain('tempo 1/3');
   });
 
   test('the canvas fills the window at device resolution and shows the lamp', async () => {
     const a = await start({ width: 1000, height: 640, deviceScaleFactor: 2 });
-    await sleep(200);
+    await frames(a, 3);
     const c = await inspectCanvas(a);
     expect([c.cssWidth, c.cssHeight]).toEqual([1000, 640]);
     expect([c.width, c.height]).toEqual([2000, 1280]);
@@ -62,24 +57,23 @@ describe('the main screen', () => {
     expect(c.drawn).toBeGreaterThan(20_000);
     expect(c.light).toBeGreaterThan(10_000);
     await a.page.setViewportSize({ width: 700, height: 500 });
-    await sleep(200);
+    await frames(a, 3);
     const d = await inspectCanvas(a);
     expect([d.width, d.height]).toEqual([1400, 1000]);
   });
 
   test('the pointer over the play area sets (u, v), and the joints follow over time', async () => {
     const a = await start();
+    await manualClock(a);
     const before = await a.state();
     await moveToInput(a, 0.1, 0.9, 5);
     await inputReaches(a, 0.1, 0.9);
-    await sleep(800);
-    const later = await a.state();
+    const later = await advance(a, { seconds: 0.3 });
     expect(maxDiff(later.jointAngles, before.jointAngles)).toBeGreaterThan(0.2);
 
     await moveToInput(a, 0.85, 0.15, 5);
     await inputReaches(a, 0.85, 0.15);
-    await sleep(800);
-    expect(maxDiff((await a.state()).jointAngles, later.jointAngles)).toBeGreaterThan(0.2);
+    expect(maxDiff((await advance(a, { seconds: 0.3 })).jointAngles, later.jointAngles)).toBeGreaterThan(0.2);
 
     // outside the square the input holds at its edge
     await a.page.mouse.move(3, 3);
@@ -96,14 +90,13 @@ describe('the main screen', () => {
 
   test('Space pauses (time stops), . steps one frame, Space resumes', async () => {
     const a = await start();
-    await sleep(200);
     await a.page.keyboard.press('Space');
     const paused = await a.state();
     expect(paused.paused).toBe(true);
     expect(await a.page.isVisible('#banner')).toBe(true);
     expect(await a.page.textContent('#banner')).toContain('Paused');
-    await sleep(400);
-    expect((await a.state()).time).toBe(paused.time);
+    // frames go on, time does not
+    expect((await frames(a, 20)).time).toBe(paused.time);
 
     await a.page.keyboard.press('.');
     const stepped = await a.state();
@@ -111,10 +104,8 @@ describe('the main screen', () => {
     expect(stepped.time - paused.time).toBeCloseTo(1 / 60, 3);
 
     await a.page.keyboard.press('Space');
-    await sleep(400);
-    const resumed = await a.state();
+    const resumed = await until(a, (x) => x.time > stepped.time + 0.03, 'time to move on again');
     expect(resumed.paused).toBe(false);
-    expect(resumed.time).toBeGreaterThan(stepped.time + 0.03);
     expect(await a.page.isVisible('#banner')).toBe(false);
   });
 
@@ -195,16 +186,13 @@ describe('the main screen', () => {
     const a = await start();
     await a.page.keyboard.press(']');
     expect((await a.state()).tempo).toBeCloseTo(1 / 2, 9);
-    await sleep(50);
-    expect(await a.page.textContent('#hud')).toContain('tempo 1/2×');
+    await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('tempo 1/2'), undefined, { timeout: 5000 });
     for (let k = 0; k < 10; k++) await a.page.keyboard.press('[');
     expect((await a.state()).tempo).toBeCloseTo(1 / 8, 9);
     for (let k = 0; k < 10; k++) await a.page.keyboard.press(']');
     expect((await a.state()).tempo).toBe(1);
 
-    await sleep(500);
-    const before = await a.state();
-    expect(before.time).toBeGreaterThan(0.3);
+    await until(a, (x) => x.time > 0.3, 'a third of a second simulated');
     await a.page.keyboard.press('r');
     const after = await a.state();
     expect(after.time).toBeLessThan(0.1);
@@ -232,16 +220,22 @@ describe('the main screen', () => {
 
   test('screenshots: the lamp and the figure with their desired-pose wireframes', async () => {
     const a = await start();
+    await manualClock(a);
     // settle, then ask for another pose: caught on its way there, wireframe and body differ
     await moveToInput(a, 0.55, 0.65, 8);
-    await sleep(1200);
+    await inputReaches(a, 0.55, 0.65);
+    await advance(a, { seconds: 0.4 });
     await moveToInput(a, 0.3, 0.3, 4);
-    await sleep(200);
+    await inputReaches(a, 0.3, 0.3);
+    await advance(a, { seconds: 0.07 });
+    await frames(a, 2);
     await a.page.screenshot({ path: screenshotPath('glimpse-luxo.png') });
     await a.page.keyboard.press('c');
-    await sleep(300);
+    await advance(a, { seconds: 0.1 });
     await moveToInput(a, 0.6, 0.35, 4);
-    await sleep(450);
+    await inputReaches(a, 0.6, 0.35);
+    await advance(a, { seconds: 0.15 });
+    await frames(a, 2);
     await a.page.screenshot({ path: screenshotPath('glimpse-biped.png') });
     const c = await inspectCanvas(a);
     expect(c.drawn).toBeGreaterThan(5_000);

@@ -4,6 +4,7 @@ import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
+import type { AdvanceRequest } from '../../web/core/manual-clock';
 import type { GlimpseState } from '../../web/ui/automation';
 
 export const RESULTS_DIR = fileURLToPath(new URL('../../test-results/', import.meta.url));
@@ -133,8 +134,37 @@ export function browserSuite(): { browser(): Browser; open(opts?: OpenOptions): 
   };
 }
 
-/** Real-time wait (the tests watch motion that takes real time to happen). */
+/**
+ * Real-time wait, for what takes real time and asserts nothing about it (a gesture's pace, a
+ * screenshot's moment). Outcomes are asserted under the manual clock instead.
+ */
 export const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
+
+/** From now on simulated time moves only through advance(): the same steps on any machine. */
+export async function manualClock(a: App): Promise<void> {
+  await a.page.evaluate(() => window.glimpse!.debug.clock('manual'));
+}
+
+/** Under the manual clock: advances simulated time (waiting for automatic control's predictions); the state after. */
+export function advance(a: App, req: AdvanceRequest): Promise<GlimpseState> {
+  return a.page.evaluate(async (r) => {
+    await window.glimpse!.debug.advance(r);
+    return window.glimpse!.state();
+  }, req);
+}
+
+/** Waits for `n` animation frames of the page (so what was just done is drawn); the state then. */
+export function frames(a: App, n = 2): Promise<GlimpseState> {
+  return a.page.evaluate(
+    (n) =>
+      new Promise<GlimpseState>((resolve) => {
+        let left = n;
+        const tick = () => (--left <= 0 ? resolve(window.glimpse!.state()) : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    n,
+  );
+}
 
 export function screenshotPath(name: string): string {
   mkdirSync(RESULTS_DIR, { recursive: true });

@@ -1,46 +1,54 @@
 // Performing with the real mouse in the real page: Luxo hops from a crouch-then-extend flick,
-// the biped squats and stands up again. A sampler in the page records every frame, so nothing
-// between two test polls is missed.
+// the biped squats and stands up again. Simulated time moves under the manual clock, a frame at a
+// time, and every frame is sampled, so the outcome is the same on a quiet machine and a busy one.
 import { describe, expect, test } from 'vitest';
-import { browserSuite, moveToInput, sleep, type App } from './browser';
+import { advance, browserSuite, inputReaches, manualClock, moveToInput, type App } from './browser';
 
 const suite = browserSuite();
 
-/** Starts recording the lowest point and the root height on every animation frame. */
-async function sample(a: App): Promise<() => Promise<{ maxLowest: number; minRootY: number; maxRootY: number; frames: number }>> {
-  await a.page.evaluate(() => {
-    const rec = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0, on: true };
-    (window as unknown as { __rec: typeof rec }).__rec = rec;
-    const tick = () => {
-      const s = window.glimpse!.state();
+interface Sampled {
+  maxLowest: number;
+  minRootY: number;
+  maxRootY: number;
+  frames: number;
+}
+
+/** Advances `frames` frames of 1/60 s (at the tempo chosen), sampling the lowest point and the root height after each. */
+function sampled(a: App, frames: number): Promise<Sampled> {
+  return a.page.evaluate(async (n) => {
+    const g = window.glimpse!;
+    const rec = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0 };
+    for (let k = 0; k < n; k++) {
+      await g.debug.advance({ frames: 1 });
+      const s = g.state();
       rec.maxLowest = Math.max(rec.maxLowest, s.lowest);
       rec.minRootY = Math.min(rec.minRootY, s.root.y);
       rec.maxRootY = Math.max(rec.maxRootY, s.root.y);
       rec.frames++;
-      if (rec.on) requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  });
-  return () =>
-    a.page.evaluate(() => {
-      const rec = (window as unknown as { __rec: { maxLowest: number; minRootY: number; maxRootY: number; frames: number; on: boolean } }).__rec;
-      rec.on = false;
-      return { maxLowest: rec.maxLowest, minRootY: rec.minRootY, maxRootY: rec.maxRootY, frames: rec.frames };
-    });
+    }
+    return rec;
+  }, frames);
 }
+
+const merge = (a: Sampled, b: Sampled): Sampled => ({
+  maxLowest: Math.max(a.maxLowest, b.maxLowest),
+  minRootY: Math.min(a.minRootY, b.minRootY),
+  maxRootY: Math.max(a.maxRootY, b.maxRootY),
+  frames: a.frames + b.frames,
+});
 
 describe('performing with the mouse', () => {
   test('Luxo hops: crouch at the bottom of the square, flick to the top', async () => {
     const a = await suite.open();
+    await manualClock(a);
     await moveToInput(a, 0.5, 0, 4);
-    await sleep(1500); // 0.5 s simulated at tempo 1/3: settled in the crouch
-    const crouched = await a.state();
+    await inputReaches(a, 0.5, 0);
+    const crouched = await advance(a, { seconds: 0.5 }); // settled in the crouch
     expect(crouched.lowest).toBeLessThan(0.005);
-    const stop = await sample(a);
     await moveToInput(a, 0.5, 1, 2);
-    await sleep(1500);
-    const r = await stop();
-    expect(r.frames).toBeGreaterThan(30);
+    await inputReaches(a, 0.5, 1);
+    // 1.5 s at tempo 1/3: half a second simulated
+    const r = await sampled(a, 90);
     expect((await a.state()).error).toBeNull();
     // every part of the lamp was off the ground at once
     expect(r.maxLowest).toBeGreaterThan(0.01);
@@ -48,6 +56,7 @@ describe('performing with the mouse', () => {
 
   test('the biped squats (v = 0) and rises (v = 1) in its squat mapping', async () => {
     const a = await suite.open();
+    await manualClock(a);
     await a.page.keyboard.press('c');
     for (let k = 0; k < 4; k++) await a.page.keyboard.press(']'); // real time: a shorter test
     const s0 = await a.state();
@@ -55,20 +64,21 @@ describe('performing with the mouse', () => {
     expect(s0.mapping).toBe('squat');
     expect(s0.tempo).toBe(1);
     const standing = s0.root.y;
-    const stop = await sample(a);
     // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced
+    let r: Sampled = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0 };
     for (let k = 0; k <= 20; k++) {
       await moveToInput(a, 0.5, 1 - k / 20);
-      await sleep(100);
+      await inputReaches(a, 0.5, 1 - k / 20);
+      r = merge(r, await sampled(a, 6));
     }
-    await sleep(500);
+    r = merge(r, await sampled(a, 30));
     const squat = await a.state();
     for (let k = 0; k <= 20; k++) {
       await moveToInput(a, 0.5, k / 20);
-      await sleep(100);
+      await inputReaches(a, 0.5, k / 20);
+      r = merge(r, await sampled(a, 6));
     }
-    await sleep(1000);
-    const r = await stop();
+    r = merge(r, await sampled(a, 60));
     const risen = await a.state();
     expect(standing - squat.root.y).toBeGreaterThan(0.25);
     expect(standing - r.minRootY).toBeGreaterThan(0.25);

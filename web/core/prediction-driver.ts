@@ -9,6 +9,10 @@
 // look-ahead, the character) changes the question; so does a generation that came back with a
 // sample missing (a worker crashed or timed out), which is asked again. A generation with no
 // answer at all is not shown: the last set stays on screen until a usable one arrives.
+//
+// Automatic control asks differently (ask): at each of its control points the simulation waits
+// for the set answering exactly that point's question, so the question is issued at once, in
+// place of anything in flight, and the per-frame questions stand back (`clocked`) while it runs.
 import { budget, Ema, type Budget } from './budget';
 import type { Square } from './input';
 import { PredictionScheduler, type GenerationAnswer, type Prediction, type PredictionEntry, type RolloutJob } from './predictions';
@@ -52,6 +56,11 @@ export interface FrameQuestion {
   customMappings?: readonly string[];
   /** predict with this mode switched (a mode-change preview, paper §5.2); part of the question */
   mode?: RolloutJob['mode'];
+  /**
+   * automatic control asks its own questions on the simulation's clock (ask): this frame's
+   * question only keeps the books (age, pattern, samples) and issues nothing
+   */
+  clocked?: boolean;
 }
 
 /** What a generation was asked from. */
@@ -66,7 +75,20 @@ export interface GenerationSource {
   /** performance.now() at issue */
   issuedAt: number;
   key: string;
+  /**
+   * every sample was answered by a rollout (ok, or the physics' own error): what any machine gives
+   * for this question. Crashes, timeouts and missing workers leave it false until the answer
+   * arrives and after one that had them.
+   */
+  exact: boolean;
 }
+
+/** What ask() has for a question. */
+export type Asked =
+  | { status: 'ready'; set: DisplayedSet }
+  | { status: 'pending' }
+  /** the last answer to this question was not exact (a worker failed); asked again */
+  | { status: 'retry'; message: string };
 
 /** Every answer the pool gave, for the browser tests' no-stale-draw check. */
 export interface AnswerRecord {
@@ -144,6 +166,8 @@ export class PredictionDriver {
   /** the same without the rests: how long generations take, in frames */
   private readonly rawLatency = new Ema(0.2);
   private seenGeneration: number | null = null;
+  /** why the last answer to the issued question was not exact, null if it was (or none came yet) */
+  private lastFailure: string | null = null;
   private readonly rest: number;
   private frameNo = 0;
   /** no generation is issued before this frame (the rest after an over-budget one) */
@@ -158,6 +182,51 @@ export class PredictionDriver {
 
   /** Once per animation frame, after the main simulation stepped and before drawing. */
   frame(q: FrameQuestion, nowMs: number): void {
+    this.books();
+    if (!q.on) {
+      if (this.on) this.invalidate();
+      this.on = false;
+      this.frameKey = null;
+      this.frameSamples = [];
+      this.framePattern = null;
+      return;
+    }
+    this.on = true;
+    this.enter(q.epoch);
+    const asked = this.prepare(q);
+    this.frameKey = asked.key;
+    this.frameSamples = asked.samples;
+    this.framePattern = asked.pattern;
+    if (q.clocked || asked.samples.length === 0 || !this.scheduler.canIssue || this.frameNo < this.restUntil) return;
+    if (asked.key === this.issuedKey && this.issuedWhole) return;
+    this.issue(q, asked, nowMs, false);
+  }
+
+  /**
+   * The set answering exactly `q`, for automatic control at a control point: ready when it is
+   * here and exact; otherwise it is asked now (replacing whatever is in flight, rests ignored) or
+   * is already out, and the caller waits. Nothing here depends on how fast the workers are, only
+   * on when their answer is ready.
+   */
+  ask(q: FrameQuestion, nowMs: number): Asked {
+    this.on = true;
+    this.enter(q.epoch);
+    const asked = this.prepare(q);
+    const view = this.scheduler.view();
+    const shown = view.generation === null ? undefined : this.sources.get(view.generation);
+    if (shown && shown.key === asked.key && shown.exact) {
+      return { status: 'ready', set: { generation: shown.generation, source: shown, predictions: view.predictions, age: view.age ?? 0, current: shown.key === this.frameKey } };
+    }
+    const out = this.scheduler.inFlightGeneration;
+    if (out !== null && this.issuedKey === asked.key && this.sources.get(out)?.key === asked.key) return { status: 'pending' };
+    const failed = this.issuedKey === asked.key ? this.lastFailure : null;
+    if (asked.samples.length === 0) return { status: 'retry', message: 'no sample of the pattern lies inside the input square' };
+    this.issue(q, asked, nowMs, true);
+    return failed ? { status: 'retry', message: failed } : { status: 'pending' };
+  }
+
+  // the frame count and the refresh period's books, once per animation frame
+  private books(): void {
     this.scheduler.tick();
     this.frameNo++;
     const view = this.scheduler.view();
@@ -171,19 +240,16 @@ export class PredictionDriver {
       this.restUntil = this.frameNo + rest;
     }
     this.seenGeneration = view.generation;
-    if (!q.on) {
-      if (this.on) this.invalidate();
-      this.on = false;
-      this.frameKey = null;
-      this.frameSamples = [];
-      this.framePattern = null;
-      return;
-    }
-    this.on = true;
-    if (q.epoch !== this.epoch) {
-      this.epoch = q.epoch;
-      this.invalidate();
-    }
+  }
+
+  private enter(epoch: string): void {
+    if (epoch === this.epoch) return;
+    this.epoch = epoch;
+    this.invalidate();
+  }
+
+  // the question's samples (in the input grid the simulation receives) and its key
+  private prepare(q: FrameQuestion): { pattern: PatternName; samples: Sample[]; key: string; fixedSize: number } {
     const pattern = this.patternOverride ?? q.pattern;
     const fixedSize = q.fixedSize ?? DEFAULT_FIXED_SIZE;
     // quantised as the main simulation receives inputs (the Recorder's k / 65535): a performer who
@@ -193,16 +259,16 @@ export class PredictionDriver {
       (s): Sample => ({ ...s, u: quantise(s.u), v: quantise(s.v) }),
     );
     const key = `${questionKey(q.character, q.stateHash, pattern, samples, q.lookahead)}|${JSON.stringify(q.mode ?? null)}|${q.customMappings?.length ?? 0}`;
-    this.frameKey = key;
-    this.frameSamples = samples;
-    this.framePattern = pattern;
-    if (samples.length === 0 || !this.scheduler.canIssue || this.frameNo < this.restUntil) return;
-    if (key === this.issuedKey && this.issuedWhole) return;
+    return { pattern, samples, key, fixedSize };
+  }
 
-    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, customMappings: q.customMappings, mode: q.mode });
+  private issue(q: FrameQuestion, asked: ReturnType<PredictionDriver['prepare']>, nowMs: number, replace: boolean): void {
+    const { pattern, samples, key, fixedSize } = asked;
+    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, customMappings: q.customMappings, mode: q.mode }, replace);
     const spacing = pattern === 'fixed' ? q.square.size / (fixedSize - 1) : q.spacing;
-    const source: GenerationSource = { generation: job.generation, pattern, spacing, stateHash: q.stateHash, steps: q.steps, issuedAt: nowMs, key };
+    const source: GenerationSource = { generation: job.generation, pattern, spacing, stateHash: q.stateHash, steps: q.steps, issuedAt: nowMs, key, exact: false };
     this.sources.set(job.generation, source);
+    if (key !== this.issuedKey) this.lastFailure = null;
     this.issuedKey = key;
     this.issuedWhole = false;
     this.lastIssued = job.generation;
@@ -217,6 +283,7 @@ export class PredictionDriver {
     this.sources.clear();
     this.issuedKey = null;
     this.issuedWhole = false;
+    this.lastFailure = null;
   }
 
   /** The set to draw, or null (none completed yet, or predictions off). */
@@ -278,12 +345,21 @@ export class PredictionDriver {
   }
 
   private onAnswer(answer: GenerationAnswer, source: GenerationSource): void {
-    let ok = 0, errors = 0, timeouts = 0;
+    let ok = 0, errors = 0, timeouts = 0, byRollout = 0;
+    let failure: string | null = null;
     for (const a of answer.answers) {
       if (a.status === 'ok') ok++;
-      else if (a.status === 'error') errors++;
-      else timeouts++;
+      else if (a.status === 'error') {
+        errors++;
+        if (a.rollout) byRollout++;
+        else failure ??= a.message;
+      } else {
+        timeouts++;
+        failure ??= 'a rollout worker missed its deadline';
+      }
     }
+    source.exact = !answer.superseded && ok + byRollout === answer.answers.length;
+    if (answer.generation === this.lastIssued && !answer.superseded) this.lastFailure = source.exact ? null : failure;
     // Nothing came back at all (the only worker crashed or hung mid-generation): showing that set
     // would blank every miniature for a frame. Keep the last set on screen instead — it ages, and
     // the same question goes out again at once.

@@ -52,7 +52,12 @@ export interface RolloutResult extends RolloutPoses {
 
 export type SampleAnswer =
   | { status: 'ok'; result: RolloutResult }
-  | { status: 'error'; message: string }
+  /**
+   * `rollout`: the physics itself failed for this sample (a blow-up, a rejected snapshot): the same
+   * question gives the same error on any machine. Without it the machine failed (a crash, a trap, a
+   * reply that could not be read, no workers): asking again may well succeed.
+   */
+  | { status: 'error'; message: string; rollout?: boolean }
   | { status: 'timeout' };
 
 /** The pool's answer to one job: one answer per sample, in the job's order. */
@@ -177,9 +182,18 @@ export class PredictionScheduler {
     return this.inFlight === null || this.frameNo - this.inFlight.frame > this.stallFrames;
   }
 
-  /** A new generation from the main simulation's current snapshot. Throws while one is in flight. */
-  issue(from: { character: string; snapshot: Uint8Array; samples: readonly Sample[]; lookahead: number; customMappings?: readonly string[]; mode?: RolloutJob['mode'] }): RolloutJob {
-    if (!this.canIssue) throw new Error(`issue: generation ${this.inFlight?.generation} is still in flight; check canIssue first`);
+  /** the generation out with the workers, null when none */
+  get inFlightGeneration(): number | null {
+    return this.inFlight?.generation ?? null;
+  }
+
+  /**
+   * A new generation from the main simulation's current snapshot. Throws while one is in flight,
+   * unless `replace`: then the one in flight is given up (the pool supersedes it) and this one is
+   * the question that matters (automatic control's, which the simulation waits for).
+   */
+  issue(from: { character: string; snapshot: Uint8Array; samples: readonly Sample[]; lookahead: number; customMappings?: readonly string[]; mode?: RolloutJob['mode'] }, replace = false): RolloutJob {
+    if (!this.canIssue && !replace) throw new Error(`issue: generation ${this.inFlight?.generation} is still in flight; check canIssue first`);
     const issued: Issued = { generation: this.nextGeneration++, frame: this.frameNo, samples: from.samples.slice(), lookahead: from.lookahead };
     this.inFlight = issued;
     this.outstanding.set(issued.generation, issued);

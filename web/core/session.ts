@@ -11,6 +11,10 @@
 // take starts by switching through them so its recording carries them all (startRecording). While
 // the editor is open it drives the Sim directly: the take so far is kept, nothing more is recorded,
 // and closing the editor reinstalls the Sim.
+//
+// The loop steps in segments that end at control points (step-gate.ts). Automatic control and a
+// scripted performer act only there, and a gate may hold the simulation at one until the
+// predictions it needs are back: what happens at a step never depends on the machine's speed.
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
 import { Keyframes } from './keyframes';
@@ -21,6 +25,7 @@ import { LIMITS, Recorder, RecordingError, trimToOut, type Recording } from './r
 import { redrive, showPast } from './rewind';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
 import { Takes, type FinishedTake, type Marks, type TakeInfo } from './takes';
+import { controlPeriod, type Hold, type StepGate } from './step-gate';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
 
 /** The part of physics.ts's Sim a session uses (a fake can stand in for it in tests). */
@@ -80,8 +85,10 @@ export interface SessionState {
   mappings: string[];
   mirror: boolean;
   paused: boolean;
-  /** simulated seconds per real second */
+  /** simulated seconds per real second: the tempo the performer chose */
   tempo: number;
+  /** the tempo the simulation runs at now: the chosen one, or lower while adaptive tempo holds it back */
+  runningTempo: number;
   /** simulated seconds since the last reset */
   time: number;
   /** fixed steps since the last reset */
@@ -139,9 +146,17 @@ export interface RecordingCost {
 
 /** What one frame of the session took. */
 export interface SessionTick {
+  /** fixed steps taken */
   steps: number;
+  /** steps the frame owed but did not take, because of `held` */
+  heldSteps: number;
+  /** what held the simulation back this frame, null when nothing did */
+  held: Hold | null;
   realSeconds: number;
 }
+
+/** A performer given as a function of simulated time (seconds since the reset) instead of the pointer. */
+export type ScriptedPerformer = (t: number) => Input;
 
 /** `.` advances this much simulated time: one display frame at 60 Hz. */
 export const SINGLE_STEP_SECONDS = 1 / 60;
@@ -182,8 +197,7 @@ export class Session {
   /** the performer's input (the pointer), and whether it changed since it was last applied */
   private performer: Input = { u: 0.5, v: 0.5 };
   private performerDirty = false;
-  /** automatic control's input for this frame, and whether the Sim holds an automatic input */
-  private auto: Input | null = null;
+  /** the Sim holds an automatic input (so the performer's applies again when control lets go) */
   private autoApplied = false;
   private head: Head | null = null;
   private readonly cost: RecordingCost = { frames: 0, recorderMs: 0, recorderCalls: 0, keyframeMs: 0, keyframes: 0 };
@@ -192,6 +206,20 @@ export class Session {
   /** the main Sim's custom mappings, name → JSON, in its order */
   private customs: ReadonlyMap<string, string> = new Map();
   private editingNow = false;
+  /** what may hold the simulation back, and chooses automatic inputs; null: nothing */
+  private gate: StepGate | null = null;
+  /** fixed steps between control points */
+  private period = 1;
+  /** the control point whose input was applied, so a held frame does not apply it twice */
+  private pointDone = -1;
+  /** the control point whose performer input was taken, and that input */
+  private pointAt = -1;
+  private pointPerformer: Input = { u: 0.5, v: 0.5 };
+  /** `.` presses not yet stepped (a gate held them) */
+  private pendingSteps = 0;
+  private script: ScriptedPerformer | null = null;
+  private stopAt: number | null = null;
+  private running = 0;
   private readonly listeners = new Set<() => void>();
   private readonly drawings = new Map<string, CharacterDrawing>();
 
@@ -224,8 +252,24 @@ export class Session {
   get mirror(): boolean {
     return this.sim.mirror();
   }
+  /** The tempo the performer chose. */
   get tempo(): number {
     return this.settings.tempo;
+  }
+  /** The tempo the simulation runs at: the chosen one unless a lower one was asked for (adaptive tempo). */
+  get runningTempo(): number {
+    return Math.min(this.running || this.settings.tempo, this.settings.tempo);
+  }
+  /**
+   * Runs at `t` instead of the chosen tempo (never faster); null runs at the chosen one. Not a
+   * setting: adaptive tempo calls it, frame by frame.
+   */
+  runAt(t: number | null): void {
+    this.running = t === null ? 0 : clampTempoDown(t);
+  }
+  /** Fixed steps between control points. */
+  get controlPeriod(): number {
+    return this.period;
   }
   /**
    * The main simulation itself, for the mapping editor (it previews its draft on it). Everything
@@ -289,6 +333,7 @@ export class Session {
       mirror: this.mirror,
       paused: this.paused,
       tempo: this.tempo,
+      runningTempo: this.runningTempo,
       time: this.sim.time(),
       steps: this.sim.stepCount(),
       hash: this.sim.stateHash(),
@@ -334,25 +379,69 @@ export class Session {
 
   /** The performer's input; it reaches the simulation at the next frame (or single step). */
   setInput(u: number, v: number): void {
+    // a scripted performer has the input; the pointer waits until it is done
+    if (this.script) return;
     this.performer = { u, v };
     this.performerDirty = true;
   }
 
   /**
-   * Automatic control's input for the coming frames, or null to give the performer's back. It is
-   * applied (and recorded, as automatic) at the next frame instead of the performer's.
+   * What may hold the simulation back from now on, and choose its inputs at control points
+   * (automatic control, adaptive tempo); null lets it run freely.
    */
-  setAuto(input: Input | null): void {
-    this.auto = input;
+  setGate(gate: StepGate | null): void {
+    this.gate = gate;
+  }
+
+  /**
+   * A performer as a function of simulated time, applied at every control point instead of the
+   * pointer (the browser tests' performer); null gives the pointer back.
+   */
+  perform(script: ScriptedPerformer | null): void {
+    this.script = script;
+    this.pointAt = -1;
+  }
+
+  /**
+   * Applies the performer's input now, as a frame would before its steps, without stepping (the
+   * frames of a manual clock: a pointer move reaches the simulation before a test advances it).
+   */
+  applyPending(): void {
+    if (!this.gate?.controls && !this.script) this.applyInput();
+  }
+
+  /**
+   * Takes up to `n` steps now, through the gate, whatever the loop's clock says (a manual clock
+   * drives the simulation with it); nothing while paused or showing a past moment.
+   */
+  stepBy(n: number): { taken: number; held: Hold | null } {
+    if (this.paused || this.head || this.error || !(Number.isInteger(n) && n > 0)) return { taken: 0, held: null };
+    if (!this.gate?.controls && !this.script) this.applyInput();
+    return this.advance(n);
+  }
+
+  /** The loop forgets its last timestamp: the next frame steps nothing for the time in between. */
+  resyncClock(): void {
+    this.loop.reset();
+  }
+
+  /** Pauses when the simulation reaches `step` (null: never), exactly there whatever the frames. */
+  pauseAtStep(step: number | null): void {
+    this.stopAt = step;
   }
 
   /** One animation frame at `nowMs`: applies the input, takes the steps the loop allows. */
   frame(nowMs: number): SessionTick {
     this.cost.frames++;
-    this.applyInput();
-    const tick = this.loop.frame(nowMs, this.settings.tempo, this.paused);
-    if (tick.steps > 0) this.step(tick.steps);
-    return tick;
+    // with a gate that controls, inputs are applied at control points only
+    if (!this.gate?.controls && !this.script) this.applyInput();
+    const loop = this.loop.frame(nowMs, this.runningTempo, this.paused);
+    const owed = this.paused ? this.pendingSteps : loop.steps;
+    const { taken, held } = owed > 0 ? this.advance(owed) : { taken: 0, held: null };
+    // what a held frame owed is dropped: the performance slows down rather than catch up later
+    // in a burst the performer never saw
+    if (this.paused) this.pendingSteps = held === null ? 0 : this.pendingSteps - taken;
+    return { steps: taken, heldSteps: owed - taken, held, realSeconds: loop.realSeconds };
   }
 
   // ---- commands
@@ -365,6 +454,8 @@ export class Session {
     // resuming from a past moment re-takes from there
     if (!paused) this.retake();
     this.paused = paused;
+    this.pendingSteps = 0;
+    if (!paused) this.restartPoints();
     this.changed();
   }
 
@@ -372,13 +463,19 @@ export class Session {
     this.setPaused(!this.paused);
   }
 
-  /** Advances one display frame of simulated time; pauses first if running. */
+  /**
+   * Advances one display frame of simulated time; pauses first if running. Through the gate like
+   * any frame: what it holds back is stepped by the next frames, as soon as it lets go.
+   */
   stepOnce(): void {
     if (this.error) return;
     if (!this.paused) this.setPaused(true);
     this.retake();
-    this.applyInput();
-    this.step(Math.max(1, Math.round(SINGLE_STEP_SECONDS / this.sim.dt)));
+    if (this.pendingSteps === 0) this.restartPoints();
+    if (!this.gate?.controls && !this.script) this.applyInput();
+    const n = this.pendingSteps + Math.max(1, Math.round(SINGLE_STEP_SECONDS / this.sim.dt));
+    const { taken, held } = this.advance(n);
+    this.pendingSteps = held === null ? 0 : n - taken;
     this.changed();
   }
 
@@ -449,6 +546,13 @@ export class Session {
     const tempo = clampTempo(t);
     if (tempo === this.settings.tempo) return;
     this.settings.tempo = tempo;
+    this.changed();
+  }
+
+  /** Adaptive tempo on or off (the option; the tempo it runs at is runAt's). */
+  setAdaptiveTempo(on: boolean): void {
+    if (on === this.settings.adaptiveTempo) return;
+    this.settings.adaptiveTempo = on;
     this.changed();
   }
 
@@ -690,6 +794,7 @@ export class Session {
     const head = this.head;
     if (!head) return;
     this.head = null;
+    this.restartPoints();
     if (head.at === head.take.endStep) return;
     this.takes.branch(this.withMarks(head.take, this.takes.name, this.takes.marks), head.at);
     this.guard(() => {
@@ -761,10 +866,70 @@ export class Session {
     const i = sim.input();
     this.performer = { u: i[0], v: i[1] };
     this.performerDirty = false;
-    this.auto = null;
     this.autoApplied = false;
     this.error = null;
+    this.pendingSteps = 0;
+    this.restartPoints();
+    this.period = controlPeriod(sim.dt);
     this.generation++;
+  }
+
+  /**
+   * Takes up to `n` steps in segments that end at control points. At each point a scripted
+   * performer moves, then the gate chooses the input (or holds the simulation there); the gate's
+   * limit holds it anywhere. Returns the steps taken and what held the rest.
+   */
+  private advance(n: number): { taken: number; held: Hold | null } {
+    let taken = 0;
+    while (taken < n && !this.error) {
+      const s = this.sim.stepCount();
+      if (this.stopAt !== null && s >= this.stopAt) {
+        this.stopAt = null;
+        this.paused = true;
+        this.pendingSteps = 0;
+        this.changed();
+        break;
+      }
+      if (s % this.period === 0 && s !== this.pointDone && !this.head && !this.editingNow) {
+        // the performer at this point: taken once, so a point asked again after a wait is the same point
+        if (this.pointAt !== s) {
+          this.pointAt = s;
+          if (this.script) this.performer = scriptAt(this.script, s * this.sim.dt);
+          this.pointPerformer = { ...this.performer };
+          if (this.script) this.performerDirty = true;
+        }
+        const gate = this.gate;
+        if (gate?.controls) {
+          const chosen = gate.at({ step: s, stateHash: this.sim.stateHash(), snapshot: () => this.sim.snapshot(), performer: { ...this.pointPerformer } });
+          if (chosen === 'wait') return { taken, held: 'control' };
+          if (chosen) this.applyAuto(chosen);
+          else this.applyInput();
+        } else this.applyInput();
+        this.pointDone = s;
+      }
+      const limit = this.gate?.limit() ?? Infinity;
+      if (s >= limit) return { taken, held: 'predictions' };
+      const k = Math.min(n - taken, this.period - (s % this.period), limit - s, this.stopAt === null ? Infinity : this.stopAt - s);
+      const before = this.sim.stepCount();
+      this.step(k);
+      const moved = this.sim.stepCount() - before;
+      taken += moved;
+      if (moved < k) break;
+    }
+    return { taken, held: null };
+  }
+
+  // the simulation goes on afresh: control points are taken anew, and the gate starts over
+  private restartPoints(): void {
+    this.pointDone = -1;
+    this.pointAt = -1;
+    this.gate?.restart();
+  }
+
+  private applyAuto(input: Input): void {
+    this.performerDirty = false;
+    this.autoApplied = true;
+    this.guard(() => this.record(() => this.recorder.input(input.u, input.v, true)));
   }
 
   // automatic control's input while it is on; the performer's when it changed or takes over again
@@ -772,13 +937,6 @@ export class Session {
     // showing a past moment: nothing is applied until the performer re-takes from it; the mapping
     // editor holds the input at its key pose
     if (this.head || this.editingNow) return;
-    const auto = this.auto;
-    if (auto) {
-      this.performerDirty = false;
-      this.autoApplied = true;
-      this.guard(() => this.record(() => this.recorder.input(auto.u, auto.v, true)));
-      return;
-    }
     if (!this.performerDirty && !this.autoApplied) return;
     this.performerDirty = false;
     this.autoApplied = false;
@@ -837,4 +995,15 @@ export class Session {
   private changed(): void {
     for (const l of this.listeners) l();
   }
+}
+
+function clampTempoDown(t: number): number {
+  return Number.isFinite(t) && t > 0 ? Math.min(1, t) : 0;
+}
+
+// a script's input, clamped to the square as the pointer's is
+function scriptAt(script: ScriptedPerformer, t: number): Input {
+  const i = script(t);
+  const c = (x: number) => (Number.isFinite(x) ? Math.min(1, Math.max(0, x)) : 0.5);
+  return { u: c(i.u), v: c(i.v) };
 }

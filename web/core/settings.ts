@@ -21,6 +21,11 @@ export interface Settings {
   mappings: Record<string, string>;
   /** simulated seconds per real second */
   tempo: number;
+  /**
+   * run slower while the predictions fall behind (paper §3.4), never faster than `tempo`; off
+   * keeps `tempo` and lets the predictions refresh less often instead
+   */
+  adaptiveTempo: boolean;
   /** multiplies every PD gain */
   gainScale: number;
   display: DisplaySettings;
@@ -43,6 +48,7 @@ export function defaultSettings(): Settings {
     character: 'luxo',
     mappings: {},
     tempo: TEMPO_DEFAULT,
+    adaptiveTempo: true,
     gainScale: 1,
     display: { wireframe: true, inputSquare: true, hud: true, hash: false },
     predictions: defaultPredictionSettings(),
@@ -65,6 +71,7 @@ export function sanitiseSettings(raw: unknown): Settings {
     for (const [k, v] of Object.entries(raw.mappings)) if (typeof v === 'string') out.mappings[k] = v;
   }
   if (typeof raw.tempo === 'number') out.tempo = clampTempo(raw.tempo);
+  if (typeof raw.adaptiveTempo === 'boolean') out.adaptiveTempo = raw.adaptiveTempo;
   if (typeof raw.gainScale === 'number') out.gainScale = clampGainScale(raw.gainScale);
   if (isRecord(raw.display)) {
     for (const key of Object.keys(out.display) as (keyof DisplaySettings)[]) {

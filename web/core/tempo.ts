@@ -30,7 +30,7 @@ export function tempoDown(t: number): number {
 /** "1/3×" for a stop, "0.41×" otherwise. */
 export function formatTempo(t: number): string {
   if (Math.abs(t - 1) < SAME) return '1×';
-  for (const d of [2, 3, 4, 6, 8]) {
+  for (const d of [2, 3, 4, 6, 8, 12, 16, 24, 32]) {
     for (let n = 1; n < d; n++) if (Math.abs(t - n / d) < SAME) return `${n}/${d}×`;
   }
   return `${t.toFixed(2)}×`;

@@ -9,7 +9,8 @@ import type { AnswerRecord } from '../core/prediction-driver';
 import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
 import type { RecordingBench } from '../core/recording-bench';
-import type { RecordingCost, SessionState } from '../core/session';
+import type { AdvanceRequest, Advanced } from '../core/manual-clock';
+import type { RecordingCost, ScriptedPerformer, SessionState } from '../core/session';
 import type { KillMode } from '../workers/tracked-workers';
 
 /** One answered sample of the displayed set, as state() reports it. */
@@ -45,6 +46,12 @@ export interface GlimpseState extends SessionState {
   issuedGeneration: number;
   /** frames the displayed set lags the current question; 1 is as fresh as it gets */
   predictionAge: number | null;
+  /**
+   * how far the state on screen has moved on since the state the drawn set was predicted from:
+   * fixed steps, and frames of 1/60 s at the tempo chosen. With adaptive tempo on it stays
+   * within 2 frames (at least 1 step); null while no set is drawn
+   */
+  predictionLag: { steps: number; frames: number } | null;
   /** the displayed set answers exactly the current question (state, samples, look-ahead): paused and still */
   predictionsCurrent: boolean;
   /** frames between refreshes, measured */
@@ -62,6 +69,13 @@ export interface GlimpseState extends SessionState {
    * or before a set of its pattern has arrived; `saturated`: no bracket, clamped to the best sample
    */
   auto: { objective: string; u: number; v: number; saturated: boolean } | null;
+  /**
+   * adaptive tempo: the option, the tempo the simulation runs at, and what holds it below the
+   * tempo chosen ('predictions', 'control': automatic control's predictions), null when nothing does
+   */
+  adaptiveTempo: { on: boolean; running: number; behind: 'predictions' | 'control' | null };
+  /** 'manual' while a test drives simulated time (debug.clock), else 'real' */
+  clock: 'real' | 'manual';
   /** 'player' while a recording (a link, the gallery, a file) is showing instead of the live take */
   mode: 'live' | 'player';
   /** the player: position, speed, loop, and the verdict once the end was reached; null when live */
@@ -141,6 +155,21 @@ export interface GlimpseDebug {
   recordingCost(): RecordingCost;
   /** what recording adds to a frame, measured in this page on a scratch Sim of the live character */
   recordingBench(frames?: number): RecordingBench;
+  /**
+   * 'manual': simulated time moves only through advance(), so a test reaches the same state
+   * whatever the machine's speed; 'real' gives it back to the frames
+   */
+  clock(mode: 'manual' | 'real'): void;
+  /**
+   * Under the manual clock: runs frames of 1/60 s at the tempo chosen until `steps` (or
+   * `seconds`) of simulated time were taken, or `frames` were presented. A frame held by automatic
+   * control waits for its predictions. Rejects when the simulation cannot go on (paused, an error).
+   */
+  advance(req: AdvanceRequest): Promise<Advanced>;
+  /** A performer as a function of simulated time, applied at every control point; null: the pointer again. */
+  perform(script: ScriptedPerformer | null): void;
+  /** Pauses exactly when the simulation reaches `step`; null cancels. */
+  pauseAt(step: number | null): void;
 }
 
 export interface GlimpseHandle {

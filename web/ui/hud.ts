@@ -33,7 +33,12 @@ export interface HudInfo {
   fps: number;
   workMs: number;
   time: number;
+  /** the tempo chosen */
   tempo: number;
+  /** the tempo the simulation runs at (below `tempo` while adaptive tempo holds it back) */
+  runningTempo: number;
+  /** what holds it back: the predictions, or automatic control's */
+  behind: 'predictions' | 'control' | null;
   character: string;
   mapping: string;
   mirror: boolean;
@@ -87,6 +92,14 @@ export function predictionsDegraded(p: PredictionHud): boolean {
 
 const plural = (n: number, one: string) => `${n} ${one}${n === 1 ? '' : 's'}`;
 
+/** "tempo 1/3×", or while adaptive tempo holds it back "tempo 1/3 → 1/4: predictions behind". */
+export function tempoText(info: Pick<HudInfo, 'tempo' | 'runningTempo' | 'behind'>): string {
+  if (!(info.runningTempo < info.tempo)) return `tempo ${formatTempo(info.tempo)}`;
+  const bare = (t: number) => formatTempo(t).replace('×', '');
+  const why = info.behind === 'control' ? 'automatic control waits for its predictions' : 'predictions behind';
+  return `tempo ${bare(info.tempo)} → ${bare(info.runningTempo)}: ${why}`;
+}
+
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
@@ -121,7 +134,7 @@ export class Hud {
     // what the performer just changed shows this frame; the running numbers only a few times a second
     const a = info.auto;
     const r = info.replay;
-    const key = [info.visible, info.tempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed].join('|');
+    const key = [info.visible, info.tempo, info.runningTempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
@@ -131,7 +144,8 @@ export class Hud {
     for (const el of Object.values(this.lines)) el.hidden = false;
     this.lines.title.textContent = `${info.character} · ${info.mapping}${info.mirror ? ' · mirrored' : ''}`;
     this.lines.rate.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
-    this.lines.time.textContent = `t ${info.time.toFixed(2)} s · tempo ${formatTempo(info.tempo)}`;
+    this.lines.time.textContent = `t ${info.time.toFixed(2)} s · ${tempoText(info)}`;
+    this.lines.time.classList.toggle('hud-warn', info.runningTempo < info.tempo);
     this.lines.hash.hidden = info.hash === null;
     this.lines.hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
     this.showPredictions(p);

@@ -115,6 +115,7 @@ export class Panel {
       mirror: session.mirror,
       paused: session.paused,
       tempo: s.tempo,
+      adaptiveTempo: s.adaptiveTempo,
       gainScale: s.gainScale,
       ...s.display,
       ...predictionModel(s.predictions),
@@ -151,6 +152,7 @@ export class Panel {
     perf.add(m, 'step').name('single step (.)').onFinishChange(release);
     perf.add(m, 'reset').name('reset (R)').onFinishChange(release);
     perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.setTempo(v)).onFinishChange(release);
+    perf.add(m, 'adaptiveTempo').name('adaptive tempo').onChange((v: boolean) => session.setAdaptiveTempo(v)).onFinishChange(release);
     perf.add(m, 'gainScale', GAIN_SCALE_MIN, GAIN_SCALE_MAX, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
 
     // closed by default: set once, rarely changed, and the panel is long
@@ -266,6 +268,7 @@ export class Panel {
       mirror: s.mirror,
       paused: s.paused,
       tempo: s.tempo,
+      adaptiveTempo: s.settings.adaptiveTempo,
       gainScale: s.settings.gainScale,
       ...s.settings.display,
       ...predictionModel(s.settings.predictions),

@@ -279,7 +279,7 @@ export class RolloutPool {
     for (const r of reply.results) {
       if (!want.has(r.index) || out.has(r.index)) return null;
       if ('error' in r) {
-        out.set(r.index, { status: 'error', message: r.error });
+        out.set(r.index, { status: 'error', message: r.error, rollout: true });
         continue;
       }
       try {

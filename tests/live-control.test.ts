@@ -4,7 +4,9 @@
 // same state, bit for bit; and the paper's tasks (the biped's 0.5 Hz squat, Luxo's pumped hops
 // off-centre) stay up with it and fall without it.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { decode, encode, replay } from '../web/core/recording';
 import { mulberry32 as random } from '../web/core/recording/random';
+import { Sim } from '../web/physics';
 import { CONTROL_PERIOD_SECONDS } from '../web/core/step-gate';
 import { compiledPhysics } from './support/delayed-workers';
 import { liveRig, type LiveRig, type RigOptions } from './support/live-harness';
@@ -82,9 +84,16 @@ describe('automatic control waits for the predictions of the state it acts on', 
     expect(live.session.stepCount()).toBe(steps);
     expect(live.session.hash()).toBe(hash);
     expect(run.slowest).toBeLessThan(1);
-    // and the take replays to it
-    const rec = live.session.take();
+    // and the take, performed at whatever tempo adaptive tempo ran it, replays to it exactly,
+    // also through the link's codec
+    const rec = await decode(await encode(live.session.take()));
     expect(rec.finalHash).toBe(hash);
+    const sim = new Sim('biped');
+    try {
+      expect(replay(rec, sim)).toMatchObject({ matched: true, hash });
+    } finally {
+      sim.free();
+    }
     expect(live.stopped).toEqual([]);
   }, 120_000);
 });

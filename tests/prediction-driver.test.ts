@@ -253,3 +253,45 @@ describe('PredictionDriver', () => {
     expect(b.exceeded).toBe(false);
   });
 });
+
+describe('PredictionDriver.ask (automatic control\'s questions)', () => {
+  it('asks at once, in place of a generation in flight and whatever the rest; ready once the exact answer is back', async () => {
+    const pool = new HandPool();
+    const d = new PredictionDriver(pool);
+    d.frame(question(), 0);
+    expect(pool.jobs).toHaveLength(1);
+    const q = question({ stateHash: 'cccc', steps: 12, pattern: 'line3h', clocked: true });
+    expect(d.ask(q, 1)).toEqual({ status: 'pending' });
+    expect(pool.jobs).toHaveLength(2);
+    expect(pool.jobs[1]!.samples).toHaveLength(3);
+    // asked again while out: nothing new is issued
+    expect(d.ask(q, 2)).toEqual({ status: 'pending' });
+    expect(pool.jobs).toHaveLength(2);
+    // a clocked frame question issues nothing of its own
+    d.frame(q, 3);
+    expect(pool.jobs).toHaveLength(2);
+    await pool.answer();
+    const r = d.ask(q, 4);
+    expect(r.status).toBe('ready');
+    if (r.status === 'ready') expect(r.set.source).toMatchObject({ stateHash: 'cccc', steps: 12, exact: true });
+  });
+
+  it('an answer a worker failed is not exact: asked again, and said why; the physics\' own errors are exact', async () => {
+    const pool = new HandPool();
+    const d = new PredictionDriver(pool);
+    const q = question({ pattern: 'line3h', clocked: true });
+    d.ask(q, 0);
+    await pool.answer((i) => (i === 1 ? { status: 'error', message: 'worker error: boom' } : { status: 'ok', result: result() }));
+    expect(d.ask(q, 1)).toEqual({ status: 'retry', message: 'worker error: boom' });
+    expect(pool.jobs).toHaveLength(2);
+    await pool.answer((i) => (i === 1 ? { status: 'error', message: 'simulation blew up at step 40', rollout: true } : { status: 'ok', result: result() }));
+    const r = d.ask(q, 2);
+    expect(r.status).toBe('ready');
+    if (r.status === 'ready') expect(r.set.predictions[1]).toMatchObject({ verdict: 'failed', message: 'simulation blew up at step 40' });
+    // a timeout is the machine's too
+    const q2 = question({ pattern: 'line3h', stateHash: 'dddd', clocked: true });
+    d.ask(q2, 3);
+    await pool.answer(() => ({ status: 'timeout' }));
+    expect(d.ask(q2, 4)).toEqual({ status: 'retry', message: 'a rollout worker missed its deadline' });
+  });
+});

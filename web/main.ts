@@ -719,7 +719,7 @@ async function start(): Promise<void> {
       }
       onScreen = { shown, drawn: drawnNow };
       lagNow = shown ? live.lag() : null;
-      drawnLog.push({ at: began, generation: shown?.generation ?? null, generations: [...drawnNow.values()].map((d) => d.generation) });
+      drawnLog.push({ at: began, generation: shown?.generation ?? null, generations: [...drawnNow.values()].map((d) => d.generation), lag: drawnNow.size > 0 ? (lagNow?.frames ?? null) : null, tempo: session.runningTempo });
       if (drawnLog.length > DRAWN_LOG) drawnLog.shift();
       drawOverlays(surf.ctx, overlays, { camera, square, cursor: cursor(), predictions: shown });
 

@@ -4,7 +4,7 @@
 // character then follows it under the pointer; a reload keeps it, and a take performed with it
 // shared as a link replays exactly in a page that never saw the mapping.
 import { describe, expect, test } from 'vitest';
-import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App } from './browser';
+import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DEG = Math.PI / 180;
@@ -53,20 +53,23 @@ describe('mapping editor', () => {
     expect((await a.state()).mapping).toBe('hop');
     await a.page.keyboard.press('2');
     expect((await a.state()).mapping).toBe('nod');
+    await manualClock(a);
     await a.page.keyboard.press('r');
     await moveToInput(a, 0.5, 0.5, 2);
-    await sleep(300);
+    await inputReaches(a, 0.5, 0.5);
+    await advance(a, { seconds: 0.3 });
     await moveToInput(a, 1, 0, 6);
-    await sleep(1500);
-    const driven = await a.state();
+    await inputReaches(a, 1, 0);
+    const driven = await advance(a, { seconds: 1.5 });
     expect(driven.mapping).toBe('nod');
     expect(Math.abs(driven.jointAngles[2]! - 60 * DEG)).toBeLessThan(4 * DEG);
     // predictions run with it (the workers were given the custom mapping)
-    expect(driven.predictions.length).toBeGreaterThan(0);
+    await until(a, (x) => x.predictions.length > 0, 'predictions with the custom mapping');
 
     // shared: the link carries the mapping, and a page without it replays the take exactly
     await moveToInput(a, 0.2, 0.6, 4);
-    await sleep(400);
+    await inputReaches(a, 0.2, 0.6);
+    await advance(a, { seconds: 0.4 });
     await a.page.keyboard.press('Space');
     const live = await until(a, (s) => s.paused, 'paused');
     const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
@@ -109,23 +112,15 @@ describe('mapping editor', () => {
   test('a drag on the character turns the joint under the pointer; Esc cancels and nothing is kept', async () => {
     const a = await suite.open();
     await tempoOne(a);
-    // a take long enough to be kept (more than half a second)
-    await sleep(900);
+    // a take long enough to be kept (more than half a second), then simulated time only when asked
+    await until(a, (x) => x.time > 0.6, 'a take of more than half a second');
+    await manualClock(a);
     const takesBefore = (await a.state()).recording.takes.length;
-    // the crouch (hop's bottom-left key pose): the lamp holds it still, so its hinges stay put
+    // the crouch (hop's bottom-left key pose): the lamp settles into it, then stands still (no
+    // simulated time passes while the test drags), so its hinges stay put
     await editKeyPose(a, 0, 0);
-    await sleep(1200);
-    let last = '';
-    const s = await until(
-      a,
-      (x) => {
-        const now = JSON.stringify(x.editor.hinges.map((h) => [Math.round(h.x), Math.round(h.y)]));
-        const still = x.editor.hinges.length === 3 && now === last;
-        last = now;
-        return still;
-      },
-      'the hinges still on screen',
-    );
+    await advance(a, { seconds: 1.2 });
+    const s = await until(a, (x) => x.editor.hinges.length === 3, 'the hinges on screen');
     const elbowBefore = Number(await angleInput(a, 'elbow').inputValue());
     // grab the upper arm halfway between the elbow and the neck, and swing it about the elbow
     const [, elbow, neck] = s.editor.hinges as [{ x: number; y: number }, { x: number; y: number }, { x: number; y: number }];

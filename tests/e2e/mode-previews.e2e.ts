@@ -9,10 +9,6 @@ import { browserSuite, moveToInput, pause, screenshotPath, until, type App } fro
 
 const suite = browserSuite();
 
-/** Two frames on from now, the state (so a key or a move just made is in the frame's question). */
-const afterFrames = (a: App) =>
-  a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
-
 /** Until both sets answer exactly this paused state and pointer: returns the state. */
 async function bothSettled(a: App, extra: (s: GlimpseState) => boolean = () => true): Promise<GlimpseState> {
   return until(
@@ -34,7 +30,7 @@ describe('mode-change previews', () => {
     const a = await suite.open();
     await biped(a);
     await moveToInput(a, 0.5, 0.35, 3);
-    await a.page.waitForTimeout(600);
+    await until(a, (x) => x.time > 0.2 && Math.abs(x.input.v - 0.35) < 0.01, 'the crouch under way');
     await pause(a);
     let s = await bothSettled(a);
     expect(s.mapping).toBe('squat');
@@ -73,8 +69,7 @@ describe('mode-change previews', () => {
   test('the setting turns them off and on; Luxo, with one mapping and no mirror, has none', async () => {
     const a = await suite.open();
     // Luxo: nothing one key away
-    await a.page.waitForTimeout(500);
-    const luxo = await afterFrames(a);
+    const luxo = await until(a, (x) => x.predictions.length > 0, 'predictions');
     expect(luxo.character).toBe('luxo');
     expect(luxo.predictions.length).toBeGreaterThan(0);
     expect(luxo.alternates).toBeNull();

@@ -179,7 +179,8 @@ describe('recording and sharing', () => {
     const retake = await until(a, (s) => s.paused, 'paused after the re-take');
     expect(retake.recording.scrub).toBeNull();
     expect(retake.recording.take).not.toBe(first);
-    expect(retake.recording.takes).toHaveLength(2);
+    // one take more than before: the re-take (whatever the take before R was, kept or not)
+    expect(retake.recording.takes).toHaveLength(head.recording.takes.length + 1);
     expect(retake.recording.takes.find((t) => t.live)).toMatchObject({ parent: first, from });
     expect(retake.recording.takes.find((t) => t.id === first)).toMatchObject({ live: false, steps: head.steps });
 
@@ -255,8 +256,7 @@ describe('recording and sharing', () => {
     expect(await a.page.locator('#notice img').count()).toBe(0);
     // the live page goes on, and the keys work
     const t0 = s.time;
-    await sleep(300);
-    expect((await a.state()).time).toBeGreaterThan(t0);
+    await until(a, (x) => x.time > t0, 'simulated time to move on');
     const before = (await a.state()).character;
     await a.page.keyboard.press('c');
     expect((await a.state()).character).not.toBe(before);

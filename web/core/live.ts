@@ -50,7 +50,8 @@ export class LiveLoop {
       character: () => session.character,
       controlAllowed: () => !session.editing,
       question: (point) => this.questionFor(inputToPoint(point.performer, this.square), { stateHash: point.stateHash, steps: point.step, snapshot: point.snapshot }, true),
-      limitOn: () => session.settings.adaptiveTempo && !this.manual.on && session.settings.predictions.on && !session.editing,
+      // not for a single step while paused: that is one frame the performer asked for, exactly
+      limitOn: () => session.settings.adaptiveTempo && !this.manual.on && !session.paused && session.settings.predictions.on && !session.editing,
       stepsPerFrame: () => this.stepsPerFrame(),
       displayed: () => o.predictions.displayed(),
       stopped: (m) => o.onControlStopped(m),
@@ -59,9 +60,9 @@ export class LiveLoop {
     session.setGate(this.gate);
   }
 
-  /** Fixed steps of one 60 Hz frame at the tempo chosen. */
+  /** Fixed steps of one 60 Hz frame at the tempo chosen (a control period is one such frame at tempo 1). */
   stepsPerFrame(): number {
-    return this.o.session.tempo / 60 / this.o.session.dt;
+    return this.o.session.tempo * this.o.session.controlPeriod;
   }
 
   /** The predictions' question about a state, its samples centred at `at` (CSS px). */

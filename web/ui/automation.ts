@@ -131,6 +131,10 @@ export interface DrawnRecord {
   generation: number | null;
   /** the generation of every miniature drawn */
   generations: number[];
+  /** the drawn set's lag behind the state on screen, frames at the tempo chosen (null: none drawn) */
+  lag: number | null;
+  /** the tempo the simulation ran at */
+  tempo: number;
 }
 
 /** Test-only hooks. Not part of the performance; the app never calls them. */

@@ -1,7 +1,7 @@
 // Automatic control's solver (paper §4): linear interpolation between the bracketing predictions.
 // The control loop around it, on the simulation's clock, is tests/live-control.test.ts.
 import { describe, expect, it } from 'vitest';
-import { solve, type ControlBody, type Objective } from '../web/core/autocontrol';
+import { solve, type ControlBody, type Objective } from '../web/core/control/autocontrol';
 
 describe('solve', () => {
   const body: ControlBody = { masses: [1], objectives: [] };

@@ -1,6 +1,6 @@
 // The paper's budget relation (§3.4) and the live measurement of A.
 import { describe, expect, it } from 'vitest';
-import { CostMeter, Ema, budget } from '../web/core/budget';
+import { CostMeter, Ema, budget } from '../web/core/predictions/budget';
 
 describe('budget', () => {
   it('reproduces the paper\'s single-processor relation n·l = K(1/A − R)', () => {

@@ -6,7 +6,7 @@ import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { characterExtent, parseCharacterDrawing } from '../web/core/character';
-import { measure, parseControlBody } from '../web/core/autocontrol';
+import { measure, parseControlBody } from '../web/core/control/autocontrol';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
 

@@ -10,8 +10,8 @@ import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';
 import { Replayer } from '../web/core/recording/replay';
 import type { Recording } from '../web/core/recording/model';
-import { parseControlBody, patternFor, solve } from '../web/core/autocontrol';
-import { decodeRollout } from '../web/core/predictions';
+import { parseControlBody, patternFor, solve } from '../web/core/control/autocontrol';
+import { decodeRollout } from '../web/core/predictions/predictions';
 import { inputToPx, samplesFor, type Rect } from '../web/core/sampling';
 import { loadWasm } from './wasm';
 

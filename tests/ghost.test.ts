@@ -1,7 +1,7 @@
 // The ghost of an earlier take: a reference replay of the take, moved to the live take's step —
 // forward step by step, back through keyframes — so at every step it is the take exactly.
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
-import { Ghost, type GhostSim } from '../web/core/ghost';
+import { Ghost, type GhostSim } from '../web/core/takes/ghost';
 import { Recorder, RecordingError, Replayer, type Recording } from '../web/core/recording';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';

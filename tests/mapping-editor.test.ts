@@ -32,7 +32,7 @@ import { BLANK, KEY_POSE_PX, keyPoseAt, mountMappingEditor, screenToWorld } from
 import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';
 import { replay } from '../web/core/recording/replay';
-import { decodeRollout } from '../web/core/predictions';
+import { decodeRollout } from '../web/core/predictions/predictions';
 import { createContext, handleRequest, type RolloutContext } from '../web/workers/rollout';
 import type { ResultsReply, WireResult } from '../web/workers/protocol';
 

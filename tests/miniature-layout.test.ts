@@ -1,8 +1,8 @@
 // Where the miniatures go: on their inputs (through the current square), lifted for touch, scaled
 // from the spacing, culled or ordered by verdict.
 import { describe, expect, test } from 'vitest';
-import { layoutMiniatures, MINIATURE_HEIGHT_SHARE, miniatureScale } from '../web/core/miniature-layout';
-import type { Prediction, RolloutResult, Verdict } from '../web/core/predictions';
+import { layoutMiniatures, MINIATURE_HEIGHT_SHARE, miniatureScale } from '../web/core/predictions/miniature-layout';
+import type { Prediction, RolloutResult, Verdict } from '../web/core/predictions/predictions';
 
 const square = { x: 100, y: 50, size: 400 };
 const result: RolloutResult = { stepsTaken: 1, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(3), seconds: 0.35, hash: 'h', ms: 1 };

@@ -3,7 +3,7 @@
 // the next mapping) and holds the input; custom mappings travel to the workers with the job.
 import { describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
-import { decodeRollout } from '../web/core/predictions';
+import { decodeRollout } from '../web/core/predictions/predictions';
 import { handleRequest } from '../web/workers/rollout';
 import type { Mode, ResultsReply, WireResult } from '../web/workers/protocol';
 import { rolloutHarness } from './rollout-harness';

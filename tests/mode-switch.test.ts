@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
-import { alternateMode, mirroredMappings } from '../web/core/mode-previews';
+import { alternateMode, mirroredMappings } from '../web/core/predictions/mode-previews';
 import { loadWasm } from './wasm';
 
 beforeAll(loadWasm);

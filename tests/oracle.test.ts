@@ -2,7 +2,7 @@
 // exactly what the main simulation does when the performer then holds that input.
 import { describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
-import { decodeRollout } from '../web/core/predictions';
+import { decodeRollout } from '../web/core/predictions/predictions';
 import { handleRequest } from '../web/workers/rollout';
 import type { ResultsReply, WireResult } from '../web/workers/protocol';
 import { rolloutHarness } from './rollout-harness';

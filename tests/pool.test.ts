@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { Sim } from '../web/physics';
-import { PredictionScheduler, type GenerationAnswer, type RolloutJob, type SampleAnswer } from '../web/core/predictions';
+import { PredictionScheduler, type GenerationAnswer, type RolloutJob, type SampleAnswer } from '../web/core/predictions/predictions';
 import { samplesFor } from '../web/core/sampling';
 import { RolloutPool, poolSize, type WorkerLike } from '../web/workers/pool';
 import { createContext, handleRequest } from '../web/workers/rollout';

@@ -2,8 +2,8 @@
 // generation is issued, when one is not (nothing changed), what invalidates, age and refresh.
 import { describe, expect, it } from 'vitest';
 import { quantise } from '../web/core/recording';
-import { PredictionDriver, type FrameQuestion, type PoolLike } from '../web/core/prediction-driver';
-import type { GenerationAnswer, RolloutJob, RolloutResult, SampleAnswer } from '../web/core/predictions';
+import { PredictionDriver, type FrameQuestion, type PoolLike } from '../web/core/predictions/prediction-driver';
+import type { GenerationAnswer, RolloutJob, RolloutResult, SampleAnswer } from '../web/core/predictions/predictions';
 
 function result(over: Partial<RolloutResult> = {}): RolloutResult {
   return { stepsTaken: 63, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(3), seconds: 0.35, hash: 'h', ms: 0.5, ...over };

@@ -1,6 +1,6 @@
 // The predictions model alone: which generation is displayed, how old it is, what state() shows.
 import { describe, expect, it } from 'vitest';
-import { PredictionScheduler, decodeRollout, type GenerationAnswer, type RolloutResult, type SampleAnswer } from '../web/core/predictions';
+import { PredictionScheduler, decodeRollout, type GenerationAnswer, type RolloutResult, type SampleAnswer } from '../web/core/predictions/predictions';
 import { samplesFor } from '../web/core/sampling';
 
 const area = { x: 0, y: 0, width: 400, height: 400 };

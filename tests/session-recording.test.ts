@@ -2,13 +2,13 @@
 // back shows exactly the past, a re-take keeps what it replaced as a branch that can be taken up
 // again. Real wasm, a fake 60 Hz clock.
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
-import { Keyframes } from '../web/core/keyframes';
+import { Keyframes } from '../web/core/takes/keyframes';
 import { decode, encode, LIMITS, replay, Replayer, type Recording } from '../web/core/recording';
 import { CustomMappings, editorSpec, MappingDraft } from '../web/core/mapping-editor';
 import { KEYFRAME_SECONDS, Session } from '../web/core/session';
 import { defaultSettings, type KeyValueStore } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
-import { KEEP_MIN_STEPS } from '../web/core/takes';
+import { KEEP_MIN_STEPS } from '../web/core/takes/takes';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
 

@@ -6,7 +6,7 @@ import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Session } from '../web/core/session';
 import { defaultSettings, type KeyValueStore } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
-import { LIVE_EVERY_MS, loadTakes, TakeArchive, TAKES_KEY } from '../web/core/take-archive';
+import { LIVE_EVERY_MS, loadTakes, TakeArchive, TAKES_KEY } from '../web/core/takes/take-archive';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
 

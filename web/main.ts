@@ -2,23 +2,23 @@
 // predictions → automatic control → presenter; and around the live screen, the recording: the
 // timeline of the take, sharing and files, exports, and the player for links and the gallery;
 // the mapping editor, the mode-change previews and the ghost of an earlier take.
-import type { AutoInput } from './core/autocontrol';
-import { AutoPilot } from './core/auto-pilot';
-import { benchRecording } from './core/recording-bench';
+import type { AutoInput } from './core/control/autocontrol';
+import { AutoPilot } from './core/control/auto-pilot';
+import { benchRecording } from './debug/recording-bench';
 import { calloutOffset } from './core/callout';
 import { CameraRig, framePpm, GROUND_AT, worldToScreen, type Camera } from './core/camera';
 import { parseCharacterDrawing, type CharacterDrawing } from './core/character';
-import { Ghost, type GhostPose } from './core/ghost';
+import { Ghost, type GhostPose } from './core/takes/ghost';
 import { CustomMappings } from './core/mapping-editor';
-import { loadTakes, TakeArchive } from './core/take-archive';
+import { loadTakes, TakeArchive } from './core/takes/take-archive';
 import type { Recording } from './core/recording';
-import { alternateMode, mirroredMappings, type ModeSwitch } from './core/mode-previews';
+import { alternateMode, mirroredMappings, type ModeSwitch } from './core/predictions/mode-previews';
 import { inputSquare, pointToInput, type Square } from './core/input';
 import { FrameMeter } from './core/loop';
-import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from './core/miniature-layout';
+import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from './core/predictions/miniature-layout';
 import { LiveLoop, type Lag } from './core/live';
-import { PredictionDriver, type DisplayedSet } from './core/prediction-driver';
-import type { Prediction } from './core/predictions';
+import { PredictionDriver, type DisplayedSet } from './core/predictions/prediction-driver';
+import type { Prediction } from './core/predictions/predictions';
 import type { Point } from './core/sampling';
 import { Session, type SessionTick } from './core/session';
 import { simPhysics } from './core/sim-physics';
@@ -43,7 +43,7 @@ import { Panel } from './ui/panel';
 import { trackPointer, trackWheel } from './ui/pointer';
 import { drawOverlays, drawScene, type OverlayLayer } from './ui/presenter';
 import { poolSize, RolloutPool } from './workers/pool';
-import { TrackedWorkers } from './workers/tracked-workers';
+import { TrackedWorkers } from './debug/tracked-workers';
 import './ui/style.css';
 
 let compiled: WebAssembly.Module | null = null;

@@ -2,11 +2,11 @@
 // AutoPilot, the step gate, adaptive tempo, the manual clock) on the real RolloutPool, whose
 // workers run the worker's own code and answer when DelayedWorkers says. No DOM: what the page
 // would draw is left out; everything that decides what the simulation does is in.
-import { AutoPilot } from '../../web/core/auto-pilot';
+import { AutoPilot } from '../../web/core/control/auto-pilot';
 import { inputSquare, type Square } from '../../web/core/input';
 import { LiveLoop } from '../../web/core/live';
 import type { Advanced, AdvanceRequest } from '../../web/core/manual-clock';
-import { PredictionDriver } from '../../web/core/prediction-driver';
+import { PredictionDriver } from '../../web/core/predictions/prediction-driver';
 import { Session, type ScriptedPerformer } from '../../web/core/session';
 import { defaultSettings, type Settings } from '../../web/core/settings';
 import { simPhysics } from '../../web/core/sim-physics';

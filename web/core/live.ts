@@ -3,12 +3,12 @@
 // what held it, and the frame's prediction question goes out. The view draws what this leaves; the
 // browser tests drive the same object through the manual clock; Node tests drive it directly.
 import { AdaptiveTempo } from './adaptive-tempo';
-import type { AutoInput } from './autocontrol';
-import type { AutoPilot } from './auto-pilot';
+import type { AutoInput } from './control/autocontrol';
+import type { AutoPilot } from './control/auto-pilot';
 import { inputToPoint, type Square } from './input';
-import { LiveGate } from './live-gate';
+import { LiveGate } from './control/live-gate';
 import { ManualClock, type Advanced, type AdvanceRequest } from './manual-clock';
-import type { FrameQuestion, PredictionDriver } from './prediction-driver';
+import type { FrameQuestion, PredictionDriver } from './predictions/prediction-driver';
 import type { Point } from './sampling';
 import type { Session, SessionTick } from './session';
 import type { Hold } from './step-gate';

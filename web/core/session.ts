@@ -17,14 +17,14 @@
 // predictions it needs are back: what happens at a step never depends on the machine's speed.
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
-import { Keyframes } from './keyframes';
+import { Keyframes } from './takes/keyframes';
 import { FixedStepLoop } from './loop';
 import { cyclePattern, normalisePrediction, stepLookahead, stepSpacing, type PredictionSettings } from './prediction-settings';
 import { startRecording } from './mapping-editor';
 import { LIMITS, Recorder, RecordingError, trimToOut, type Recording } from './recording';
-import { redrive, showPast } from './rewind';
+import { redrive, showPast } from './takes/rewind';
 import { clampGainScale, type DisplaySettings, type Settings } from './settings';
-import { Takes, type FinishedTake, type Marks, type TakeInfo } from './takes';
+import { Takes, type FinishedTake, type Marks, type TakeInfo } from './takes/takes';
 import { controlPeriod, type Hold, type StepGate } from './step-gate';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
 

@@ -2,7 +2,7 @@
 // the input square, drawn over everything. Saturated — no pair of samples brackets the target, so
 // the input is clamped to the best sample — it turns into a hollow orange ring: the performer
 // should widen the spacing or move the pointer.
-import type { AutoInput } from '../core/autocontrol';
+import type { AutoInput } from '../core/control/autocontrol';
 import { inputToPoint } from '../core/input';
 import type { OverlayLayer } from './presenter';
 

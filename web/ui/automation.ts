@@ -3,15 +3,15 @@
 // pointer and keys a person uses, so a test exercises what a person would. The one exception is
 // `debug`: hooks for the browser tests only (killing a worker, the oracle check), never used by
 // the app itself.
-import type { Budget } from '../core/budget';
+import type { Budget } from '../core/predictions/budget';
 import type { Square } from '../core/input';
-import type { AnswerRecord } from '../core/prediction-driver';
+import type { AnswerRecord } from '../core/predictions/prediction-driver';
 import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
-import type { RecordingBench } from '../core/recording-bench';
+import type { RecordingBench } from '../debug/recording-bench';
 import type { AdvanceRequest, Advanced } from '../core/manual-clock';
 import type { RecordingCost, ScriptedPerformer, SessionState } from '../core/session';
-import type { KillMode } from '../workers/tracked-workers';
+import type { KillMode } from '../debug/tracked-workers';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {

@@ -3,7 +3,7 @@
 // input point; optionally the rollout's strobe as fading wireframes; for touch, a leader line from
 // each input point to its lifted miniature. Returns what it drew, for window.glimpse.
 import type { CharacterDrawing } from '../core/character';
-import type { MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/miniature-layout';
+import type { MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/predictions/miniature-layout';
 import { drawCharacter, drawWireframe, mapAround, tintStyle, type CharacterStyle } from './character-painter';
 
 export interface DrawnMiniature {

@@ -5,7 +5,7 @@
 import { worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing } from '../core/character';
 import { inputToPoint, type Input, type Square } from '../core/input';
-import type { DisplayedSet } from '../core/prediction-driver';
+import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
 import { drawCharacter, drawWireframe, mapAround, styleFor, tintStyle, WIRE_STYLE, type ScreenMap } from './character-painter';
 

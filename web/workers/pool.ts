@@ -5,8 +5,8 @@
 // throws, traps, posts something unreadable or misses its deadline is terminated and replaced, and
 // its samples are reported as such — the job still completes. Answers to a job that a newer one
 // replaced are dropped.
-import { CostMeter } from '../core/budget';
-import { decodeRollout, type GenerationAnswer, type RolloutJob, type SampleAnswer } from '../core/predictions';
+import { CostMeter } from '../core/predictions/budget';
+import { decodeRollout, type GenerationAnswer, type RolloutJob, type SampleAnswer } from '../core/predictions/predictions';
 import { MessageType, parseReply, transfersOf, type InitRequest, type ResultsReply, type RolloutRequest } from './protocol';
 
 /** What the pool needs of a Worker; `Worker` itself fits, and tests pass a fake. */

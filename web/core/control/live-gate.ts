@@ -12,10 +12,10 @@
 // a timeout) is asked again; three in a row switch the control off, in words.
 import type { AutoInput } from './autocontrol';
 import type { AutoPilot } from './auto-pilot';
-import type { Behind } from './adaptive-tempo';
-import type { Input } from './input';
-import type { AnswerRecord, DisplayedSet, FrameQuestion, PredictionDriver } from './prediction-driver';
-import type { ControlPoint, Hold, StepGate } from './step-gate';
+import type { Behind } from '../adaptive-tempo';
+import type { Input } from '../input';
+import type { AnswerRecord, DisplayedSet, FrameQuestion, PredictionDriver } from '../predictions/prediction-driver';
+import type { ControlPoint, Hold, StepGate } from '../step-gate';
 
 /** Answers a worker failed, in a row, before automatic control gives up. */
 export const CONTROL_RETRIES = 3;

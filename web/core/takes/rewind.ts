@@ -4,7 +4,7 @@
 // earlier take again: its recording re-driven through a fresh Recorder, so the recorder, the
 // keyframes and the Sim end exactly as if the performer had just played it.
 import type { Keyframes } from './keyframes';
-import { applyStart, Recorder, RecordingError, type RecEvent, type Recording, type SimLike } from './recording';
+import { applyStart, Recorder, RecordingError, type RecEvent, type Recording, type SimLike } from '../recording';
 
 /** index of the first event with step ≥ s */
 function firstAt(events: readonly RecEvent[], s: number): number {

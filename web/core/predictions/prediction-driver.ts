@@ -14,10 +14,10 @@
 // for the set answering exactly that point's question, so the question is issued at once, in
 // place of anything in flight, and the per-frame questions stand back (`clocked`) while it runs.
 import { budget, Ema, type Budget } from './budget';
-import type { Square } from './input';
+import type { Square } from '../input';
 import { PredictionScheduler, type GenerationAnswer, type Prediction, type PredictionEntry, type RolloutJob } from './predictions';
-import { quantise } from './recording/model';
-import { DEFAULT_FIXED_SIZE, samplesFor, type PatternName, type Point, type Sample } from './sampling';
+import { quantise } from '../recording/model';
+import { DEFAULT_FIXED_SIZE, samplesFor, type PatternName, type Point, type Sample } from '../sampling';
 
 /** What the driver needs of the worker pool (RolloutPool fits; tests pass a fake). */
 export interface PoolLike {

@@ -7,7 +7,7 @@
 // A new generation is issued only when the last one has completed: when predictions cost more than
 // a frame they refresh less often, and the main animation never waits for them.
 import { CostMeter, Ema } from './budget';
-import type { Sample } from './sampling';
+import type { Sample } from '../sampling';
 
 /** One request to the worker pool. */
 export interface RolloutJob {

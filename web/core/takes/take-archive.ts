@@ -3,8 +3,8 @@
 // one localStorage entry. Writing is asynchronous (encoding compresses) and coalesced: only the
 // newest state is written, and a take already encoded is not encoded again. Reading is defensive:
 // an entry that is not a take is left out with a message and the rest load. No DOM.
-import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from './recording';
-import type { KeyValueStore } from './settings';
+import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from '../recording';
+import type { KeyValueStore } from '../settings';
 import { KEEP_MIN_STEPS, type FinishedTake, type Marks } from './takes';
 
 export const TAKES_KEY = 'glimpse.takes.v1';

@@ -6,10 +6,10 @@
 // controlled axis): just after switching on, or after a jump, there is none yet and the
 // performer's input applies until one arrives, a frame or two later.
 import { parseControlBody, patternFor, solve, type AutoInput, type ControlBody, type Objective } from './autocontrol';
-import type { Input } from './input';
-import type { DisplayedSet } from './prediction-driver';
-import { quantise } from './recording/model';
-import type { PatternName } from './sampling';
+import type { Input } from '../input';
+import type { DisplayedSet } from '../predictions/prediction-driver';
+import { quantise } from '../recording/model';
+import type { PatternName } from '../sampling';
 
 export class AutoPilot {
   private readonly bodies = new Map<string, ControlBody>();

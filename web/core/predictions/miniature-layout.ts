@@ -9,9 +9,9 @@
 // above the ground (an airborne prediction floats above the point). Standing on the
 // point, rather than centred on it, leaves the point itself — where the pointer sits — uncovered,
 // and lines a vertical pattern up as a stack of little stages.
-import { inputToPoint, type Square } from './input';
+import { inputToPoint, type Square } from '../input';
 import type { Prediction } from './predictions';
-import type { Point } from './sampling';
+import type { Point } from '../sampling';
 
 /**
  * A standing character is this share of the spacing tall. Measured over the mappings' corner poses:

@@ -4,7 +4,7 @@
 // and a re-take continues the step count of the take it branched from. The replay is the
 // reference Replayer on a Sim of its own, so the ghost is exactly the take (its final hash is the
 // take's). No DOM.
-import { RecordingError, Replayer, type Recording, type SimLike } from './recording';
+import { RecordingError, Replayer, type Recording, type SimLike } from '../recording';
 
 /** What the ghost looks like now. */
 export interface GhostPose {

@@ -2,8 +2,8 @@
 // a re-take from a past moment keeps what it replaced, a reset keeps what came before — so any of
 // them can be taken up again, shared or exported. Pure bookkeeping: the session holds the Sim and
 // the Recorder of the live take; a finished take is just its Recording.
-import type { Recording } from './recording';
-import { LIMITS } from './recording';
+import type { Recording } from '../recording';
+import { LIMITS } from '../recording';
 
 export interface Marks {
   /** step of the in mark, null: the start */

@@ -2,8 +2,8 @@
 // page): the same frames — a new input every frame, then the frame's steps — once straight into a
 // Sim and once through a Recorder, each timed as a whole so a coarse clock (the page's
 // performance.now() is 0.1 ms without cross-origin isolation) still gives a fine per-frame figure.
-import { Recorder } from './recording';
-import type { Physics } from './session';
+import { Recorder } from '../core/recording';
+import type { Physics } from '../core/session';
 
 export interface RecordingBench {
   frames: number;

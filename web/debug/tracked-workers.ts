@@ -1,7 +1,7 @@
 // The rollout workers the pool started, kept in a list so a browser test can kill one on purpose
 // (glimpse.debug.killWorker) and watch the pool replace it. Test machinery only: nothing in the app
 // kills workers. Main thread side; the pool itself never knows its workers are tracked.
-import { createRolloutWorker, type WorkerLike } from './pool';
+import { createRolloutWorker, type WorkerLike } from '../workers/pool';
 
 /** How a test-killed worker dies. */
 export type KillMode =

@@ -290,9 +290,9 @@ describe('replaying what cannot be replayed', () => {
     expect(out.hash).toBe(expected);
     expect(out.matched).toBe(true);
   });
-  test('a custom mapping, when the physics has addMapping, is added before the start', () => {
-    // a stand-in for a future Sim: addMapping is feature-detected, and here the new mapping
-    // plays as the built-in 'squat' so the replay can be checked against one that uses it
+  test('a custom mapping is added before the start', () => {
+    // a stand-in whose added mapping plays as the built-in 'squat', so the replay can be checked
+    // against one that uses it
     const inner = sim('biped');
     const added: string[] = [];
     const json = '{"name":"wide squat","nu":2,"nv":2}';
@@ -312,7 +312,7 @@ describe('replaying what cannot be replayed', () => {
       stateHash: () => inner.stateHash(),
       snapshot: () => inner.snapshot(),
       restore: (b: Uint8Array) => inner.restore(b),
-      addMapping: (j: string) => void added.push(j),
+      addMapping: (j: string) => (added.push(j), JSON.parse(j).name as string),
     });
     const base = live('biped', 8, 2);
     const rec: Recording = { ...base, mappings: [...base.mappings, { name: 'wide squat', custom: json }], events: [...base.events, { step: base.endStep, kind: 'mapping', index: base.mappings.length }] };

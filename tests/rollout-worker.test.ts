@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
-import { createContext, handleRequest, wasmPhysics, type Physics, type RolloutSim } from '../web/workers/rollout';
+import { createContext, handleRequest, wasmPhysics, type RolloutPhysics, type RolloutSim } from '../web/workers/rollout';
 import { parseReply, parseRequest, transfersOf, type ErrorReply, type ResultsReply } from '../web/workers/protocol';
 import { loadWasm } from './wasm';
 
@@ -21,13 +21,13 @@ beforeAll(async () => {
 /** Real physics, counting what it is asked to do; `rollout` can be replaced per test. */
 function counting(rollout?: (sim: RolloutSim, u: number, v: number, s: number, e: number) => Float64Array) {
   const calls = { init: 0, createSim: [] as string[] };
-  const physics: Physics = {
+  const physics: RolloutPhysics = {
     init: (src) => (calls.init++, wasmPhysics.init(src)),
     createSim: (c) => {
       calls.createSim.push(c);
       const sim = wasmPhysics.createSim(c);
       if (!rollout) return sim;
-      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), setMapping: (m) => sim.setMapping(m), setMirror: (on) => sim.setMirror(on), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
+      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), setMapping: (m) => sim.setMapping(m), setMirror: (on) => sim.setMirror(on), addMapping: (j) => sim.addMapping(j), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
     },
   };
   return { physics, calls };
@@ -37,7 +37,7 @@ const rolloutMsg = (id: number, samples: { index: number; u: number; v: number }
   id, type: 'rollout', generation: 3, character: 'luxo', snapshot: snapshot.slice(), seconds: 0.2, strobeEvery: 12, samples, ...extra,
 });
 
-async function initialised(physics: Physics = wasmPhysics) {
+async function initialised(physics: RolloutPhysics = wasmPhysics) {
   const ctx = createContext(physics);
   const r = await handleRequest({ id: 1, type: 'init', module: wasmBytes() }, ctx);
   expect(r.reply).toEqual({ id: 1, type: 'ready' });

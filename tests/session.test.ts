@@ -1,5 +1,6 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
-import { Session, SINGLE_STEP_SECONDS, type Physics, type PhysicsSim } from '../web/core/session';
+import type { Physics } from '../web/core/physics-port';
+import { Session, SINGLE_STEP_SECONDS, type SessionSim } from '../web/core/session';
 import { quantise } from '../web/core/recording';
 import { defaultSettings } from '../web/core/settings';
 import { simPhysics } from '../web/core/sim-physics';
@@ -170,8 +171,8 @@ describe('Session with the real physics', () => {
 
 describe('Session when the simulation throws', () => {
   /** A stand-in whose step() blows up after `okSteps`, keeping its last state like the real one. */
-  function brittle(okSteps: number): Physics {
-    const make = (): PhysicsSim => {
+  function brittle(okSteps: number): Physics<SessionSim> {
+    const make = (): SessionSim => {
       let steps = 0;
       const poses = new Float64Array([0, 0.015, 0, 0, 0.1, 0, 0, 0.3, 0, 0, 0.35, 0]);
       return {
@@ -186,6 +187,7 @@ describe('Session when the simulation throws', () => {
         mappings: () => ['hop'],
         mapping: () => 'hop',
         setMapping() {},
+        addMapping: () => 'hop',
         mirror: () => false,
         setMirror() {},
         input: () => new Float64Array([0.5, 0.5]),

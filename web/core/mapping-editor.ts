@@ -9,6 +9,7 @@
 // that saves also loads, records, travels in a link and replays.
 import { Recorder, type RecordableSim } from './recording/recorder';
 import type { KeyValueStore } from './settings';
+import { messageOf, UNSHOWABLE } from './text';
 
 // ---- limits ----------------------------------------------------------------------------------
 
@@ -138,7 +139,6 @@ export function editorSpec(specJson: string): EditorSpec {
 
 // the same sets the recording format refuses (recording/model.ts): a name that saves must also travel
 const RESERVED = new Set(['__proto__', 'constructor', 'prototype']);
-const UNSHOWABLE = /[\p{Cc}\u202A-\u202E\u2066-\u2069]/u;
 
 export function utf8Bytes(s: string): number {
   let n = 0;
@@ -867,6 +867,3 @@ function clampDeg(j: EditorJoint, deg: number): number {
 const wrap180 = (deg: number) => deg - 360 * Math.round(deg / 360);
 const wrapPi = (rad: number) => rad - 2 * Math.PI * Math.round(rad / (2 * Math.PI));
 
-function messageOf(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
-}

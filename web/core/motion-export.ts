@@ -2,13 +2,10 @@
 // into a fresh Sim, and every frame's link poses and joint angles written out as JSON or CSV.
 // No DOM; the page saves the text as a file.
 import { Replayer, type Recording, type SimLike } from './recording';
+import type { PhysicsSim } from './physics-port';
 
 /** What the export reads of the Sim besides the replay's needs. */
-export interface MotionSim extends SimLike {
-  readonly dt: number;
-  linkPoses(): Float64Array;
-  jointAngles(): Float64Array;
-}
+export type MotionSim = SimLike & Pick<PhysicsSim, 'dt' | 'linkPoses' | 'jointAngles'>;
 
 export interface MotionFrame {
   step: number;

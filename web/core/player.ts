@@ -3,6 +3,8 @@
 // recording's final hash reproduced ("exact replay") or not. No DOM: the page feeds it real
 // seconds per frame, tests feed it whatever they like.
 import { RecordingError, Replayer, type Recording, type SimLike } from './recording';
+import { messageOf } from './text';
+import type { PhysicsSim } from './physics-port';
 
 /** Playback speeds offered, in simulated seconds per real second. */
 export const PLAYER_SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
@@ -13,13 +15,7 @@ const MAX_FRAME_SECONDS = 0.1;
 export type ReplayVerdict = 'exact' | 'mismatch';
 
 /** What the player needs of its Sim: the replay's needs and what is drawn. */
-export interface PlayerSim extends SimLike {
-  readonly dt: number;
-  linkPoses(): ArrayLike<number>;
-  targetPoses(): ArrayLike<number>;
-  com(): ArrayLike<number>;
-  free(): void;
-}
+export type PlayerSim = SimLike & Pick<PhysicsSim, 'dt' | 'linkPoses' | 'targetPoses' | 'com' | 'free'>;
 
 export interface PlayerState {
   name: string;
@@ -168,7 +164,7 @@ export class Player {
       f();
     } catch (e) {
       this.playing = false;
-      this.error = e instanceof RecordingError ? e.message : `The replay stopped: ${e instanceof Error ? e.message : String(e)}`;
+      this.error = e instanceof RecordingError ? e.message : `The replay stopped: ${messageOf(e)}`;
     }
   }
 }

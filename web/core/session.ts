@@ -18,6 +18,11 @@
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from './character';
 import type { Input } from './input';
 import { Keyframes } from './takes/keyframes';
+import type { Physics, PhysicsSim } from './physics-port';
+import type { SimLike } from './recording';
+
+/** What a session uses of its Sim: the replay's part (a take is replayed into it), and what it shows. */
+export type SessionSim = SimLike & Pick<PhysicsSim, 'dt' | 'time' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed' | 'free'>;
 import { FixedStepLoop } from './loop';
 import { cyclePattern, normalisePrediction, stepLookahead, stepSpacing, type PredictionSettings } from './prediction-settings';
 import { startRecording } from './mapping-editor';
@@ -27,44 +32,7 @@ import { clampGainScale, type DisplaySettings, type Settings } from './settings'
 import { Takes, type FinishedTake, type Marks, type TakeInfo } from './takes/takes';
 import { controlPeriod, type Hold, type StepGate } from './step-gate';
 import { clampTempo, tempoDown, tempoUp } from './tempo';
-
-/** The part of physics.ts's Sim a session uses (a fake can stand in for it in tests). */
-export interface PhysicsSim {
-  readonly character: string;
-  readonly dt: number;
-  time(): number;
-  stepCount(): number;
-  step(n: number): void;
-  mappings(): string[];
-  mapping(): string;
-  setMapping(name: string): void;
-  mirror(): boolean;
-  setMirror(on: boolean): void;
-  input(): Float64Array;
-  setInput(u: number, v: number): void;
-  gainScale(): number;
-  setGainScale(scale: number): void;
-  linkPoses(): Float64Array;
-  targetPoses(): Float64Array;
-  jointAngles(): Float64Array;
-  com(): Float64Array;
-  failed(): boolean;
-  stateHash(): string;
-  /** everything that affects the future, as bytes a rollout worker restores */
-  snapshot(): Uint8Array;
-  /** puts back a snapshot of this character (throws on a malformed one, state unchanged) */
-  restore(bytes: Uint8Array): void;
-  /** custom mappings; feature-detected by the replay */
-  addMapping?(json: string): string;
-  free(): void;
-}
-
-/** The physics module as a session needs it: the character list, their data, a constructor. */
-export interface Physics {
-  characters(): string[];
-  characterSpec(name: string): string;
-  create(name: string): PhysicsSim;
-}
+import { messageOf } from './text';
 
 export interface SessionOptions {
   /**
@@ -72,7 +40,7 @@ export interface SessionOptions {
    * returns them, name → mapping JSON, in the order the Sim now holds them. Replays (sharing,
    * taking up an earlier take) use a plain Sim instead: a recording carries its own.
    */
-  customMappings?: (sim: PhysicsSim) => ReadonlyMap<string, string>;
+  customMappings?: (sim: SessionSim) => ReadonlyMap<string, string>;
   /** finished takes kept from before a reload (core/take-archive.ts), oldest first */
   takes?: readonly FinishedTake[];
 }
@@ -173,8 +141,6 @@ interface Head {
   at: number;
 }
 
-const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
-
 export class Session {
   readonly settings: Settings;
   paused = false;
@@ -190,7 +156,7 @@ export class Session {
   generation = 0;
   readonly takes: Takes;
 
-  private sim!: PhysicsSim;
+  private sim!: SessionSim;
   private recorder!: Recorder;
   private keyframes!: Keyframes;
   private loop!: FixedStepLoop;
@@ -201,7 +167,7 @@ export class Session {
   private autoApplied = false;
   private head: Head | null = null;
   private readonly cost: RecordingCost = { frames: 0, recorderMs: 0, recorderCalls: 0, keyframeMs: 0, keyframes: 0 };
-  private readonly physics: Physics;
+  private readonly physics: Physics<SessionSim>;
   private readonly options: SessionOptions;
   /** the main Sim's custom mappings, name → JSON, in its order */
   private customs: ReadonlyMap<string, string> = new Map();
@@ -223,7 +189,7 @@ export class Session {
   private readonly listeners = new Set<() => void>();
   private readonly drawings = new Map<string, CharacterDrawing>();
 
-  constructor(physics: Physics, settings: Settings, options: SessionOptions = {}) {
+  constructor(physics: Physics<SessionSim>, settings: Settings, options: SessionOptions = {}) {
     this.physics = physics;
     this.options = options;
     this.takes = new Takes(options.takes);
@@ -275,7 +241,7 @@ export class Session {
    * The main simulation itself, for the mapping editor (it previews its draft on it). Everything
    * else goes through the session, so that it is recorded.
    */
-  get liveSim(): PhysicsSim {
+  get liveSim(): SessionSim {
     return this.sim;
   }
   /** The main Sim's custom mappings as JSON, in its order: what a worker adds to restore its snapshots. */
@@ -814,7 +780,7 @@ export class Session {
     }
   }
 
-  private keyframeEvery(sim: PhysicsSim): number {
+  private keyframeEvery(sim: SessionSim): number {
     return Math.max(1, Math.round(KEYFRAME_SECONDS / sim.dt));
   }
 
@@ -848,8 +814,8 @@ export class Session {
   }
 
   /** Makes `sim` (with its recorder and keyframes) the main simulation. */
-  private adopt(sim: PhysicsSim, recorder: Recorder, keyframes: Keyframes): void {
-    const old = this.sim as PhysicsSim | undefined;
+  private adopt(sim: SessionSim, recorder: Recorder, keyframes: Keyframes): void {
+    const old = this.sim as SessionSim | undefined;
     this.sim = sim;
     this.recorder = recorder;
     this.keyframes = keyframes;
@@ -978,7 +944,7 @@ export class Session {
     try {
       action();
     } catch (e) {
-      this.error = message(e);
+      this.error = messageOf(e);
       this.paused = true;
       this.changed();
     }

@@ -1,6 +1,6 @@
-// The real physics in the shape a Session takes (tests swap in fakes through the same interface).
+// The real physics as core takes it (tests swap in fakes through the same interface).
 import { Sim } from '../physics';
-import type { Physics } from './session';
+import type { Physics } from './physics-port';
 
 export const simPhysics: Physics = {
   characters: () => Sim.characters(),

@@ -3,7 +3,7 @@
 // Sim and once through a Recorder, each timed as a whole so a coarse clock (the page's
 // performance.now() is 0.1 ms without cross-origin isolation) still gives a fine per-frame figure.
 import { Recorder } from '../core/recording';
-import type { Physics } from '../core/session';
+import type { Physics } from '../core/physics-port';
 
 export interface RecordingBench {
   frames: number;

@@ -31,6 +31,7 @@ import {
   type EditorSpec,
 } from '../core/mapping-editor';
 import { drawWireframe, mapAround, type WireStyle } from './character-painter';
+import { messageOf } from '../core/text';
 
 /** What the editor needs of the live Sim (physics.ts `Sim` has it all). */
 export interface EditorSim {
@@ -207,7 +208,6 @@ const ROW_CSS: Css = { display: 'flex', gap: '6px', alignItems: 'center', margin
 const BUTTON_CSS: Css = { padding: '2px 8px', borderRadius: '4px', border: '1px solid rgba(255,255,255,0.3)', background: 'rgba(255,255,255,0.06)', color: '#e8ebf0', font: 'inherit', cursor: 'pointer' };
 const INPUT_CSS: Css = { padding: '1px 4px', borderRadius: '3px', border: '1px solid rgba(255,255,255,0.3)', background: 'rgba(0,0,0,0.35)', color: '#e8ebf0', font: 'inherit', userSelect: 'text', boxSizing: 'border-box' };
 
-const messageOf = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
 /** Mounts the (closed) editor panel in `container`. */
 export function mountMappingEditor(container: HTMLElement, deps: MappingEditorDeps): MappingEditor {

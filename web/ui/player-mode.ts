@@ -5,12 +5,12 @@
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../core/character';
 import { Player, type PlayerState } from '../core/player';
 import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, type Recording } from '../core/recording';
-import type { Physics } from '../core/session';
+import type { Physics } from '../core/physics-port';
 import type { Notice } from './notice';
 import { PlayerBar } from './player-bar';
 import { SimFramePainter } from './sim-frame';
+import { messageOf } from '../core/text';
 
-const why = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
 export class PlayerMode {
   private current: Player | null = null;
@@ -138,6 +138,6 @@ export class PlayerMode {
   }
 
   private fail(what: string, e: unknown): void {
-    this.notice.show('error', `${what} could not be opened: ${why(e)}`);
+    this.notice.show('error', `${what} could not be opened: ${messageOf(e)}`);
   }
 }

@@ -4,15 +4,16 @@
 import { characterExtent, parseCharacterDrawing } from '../core/character';
 import { bodyNames, motionCsv, motionData, motionJson } from '../core/motion-export';
 import { encode, toFragment, type Recording } from '../core/recording';
-import type { Physics, Session } from '../core/session';
+import type { Physics } from '../core/physics-port';
+import type { Session } from '../core/session';
 import { download, FilePicker, fileStem } from './files';
 import type { Notice } from './notice';
 import type { RecordingActions } from './panel';
 import type { PlayerMode } from './player-mode';
 import type { ShareBox } from './share-box';
 import { exportWebm } from './video-export';
+import { messageOf } from '../core/text';
 
-const why = (e: unknown) => (e instanceof Error ? e.message : String(e));
 const kB = (n: number) => `${(n / 1024).toFixed(n < 10240 ? 1 : 0)} kB`;
 
 export interface DeskOptions {
@@ -73,7 +74,7 @@ export class RecordingDesk implements RecordingActions {
   share(): void {
     this.shareUrl()
       .then((url) => this.o.share.show(url))
-      .catch((e) => this.o.notice.show('error', `No link could be made: ${why(e)}`));
+      .catch((e) => this.o.notice.show('error', `No link could be made: ${messageOf(e)}`));
   }
 
   download(): void {
@@ -151,6 +152,6 @@ export class RecordingDesk implements RecordingActions {
   }
 
   private attempt(what: string, f: () => Promise<void>): void {
-    f().catch((e) => this.o.notice.show('error', `${what}: ${why(e)}`));
+    f().catch((e) => this.o.notice.show('error', `${what}: ${messageOf(e)}`));
   }
 }

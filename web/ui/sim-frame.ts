@@ -6,14 +6,10 @@ import type { CharacterDrawing, Extent } from '../core/character';
 import { inputSquare, type Square } from '../core/input';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene } from './presenter';
+import type { PhysicsSim } from '../core/physics-port';
 
 /** What is drawn of the Sim. */
-export interface SimFrameSource {
-  linkPoses(): ArrayLike<number>;
-  targetPoses(): ArrayLike<number>;
-  com(): ArrayLike<number>;
-  input(): ArrayLike<number>;
-}
+export type SimFrameSource = Pick<PhysicsSim, 'linkPoses' | 'targetPoses' | 'com' | 'input'>;
 
 export interface SimFrameOptions {
   drawing: CharacterDrawing;

@@ -5,11 +5,9 @@
 import type { CharacterDrawing, Extent } from '../core/character';
 import { Replayer, type Recording, type SimLike } from '../core/recording';
 import { SimFramePainter, type SimFrameSource } from './sim-frame';
+import type { PhysicsSim } from '../core/physics-port';
 
-export interface VideoSim extends SimLike, SimFrameSource {
-  readonly dt: number;
-  free(): void;
-}
+export type VideoSim = SimLike & SimFrameSource & Pick<PhysicsSim, 'dt' | 'free'>;
 
 export interface VideoOptions {
   drawing: CharacterDrawing;

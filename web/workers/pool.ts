@@ -8,6 +8,7 @@
 import { CostMeter } from '../core/predictions/budget';
 import { decodeRollout, type GenerationAnswer, type RolloutJob, type SampleAnswer } from '../core/predictions/predictions';
 import { MessageType, parseReply, transfersOf, type InitRequest, type ResultsReply, type RolloutRequest } from './protocol';
+import { messageOf } from '../core/text';
 
 /** What the pool needs of a Worker; `Worker` itself fits, and tests pass a fake. */
 export interface WorkerLike {
@@ -198,7 +199,7 @@ export class RolloutPool {
     try {
       slot.worker!.postMessage(msg, transfersOf(msg));
     } catch (e) {
-      this.fail(slot, 'crash', `postMessage: ${e instanceof Error ? e.message : String(e)}`);
+      this.fail(slot, 'crash', `postMessage: ${messageOf(e)}`);
     }
   }
 

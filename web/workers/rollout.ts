@@ -1,30 +1,23 @@
 // The rollout worker's whole behaviour, as a plain function of (message, context), so Node tests
 // run exactly what the worker runs. rollout.worker.ts only adapts it to self.onmessage.
 import { Sim, initPhysics } from '../physics';
+import type { PhysicsSim } from '../core/physics-port';
 import { MessageType, idOf, parseRequest, transfersOf, type Reply, type RolloutRequest, type WireResult } from './protocol';
+import { messageOf } from '../core/text';
 
 /** The part of `Sim` a rollout needs. */
-export interface RolloutSim {
-  restore(bytes: Uint8Array): void;
-  rollout(u: number, v: number, seconds: number, strobeEvery: number): Float64Array;
-  stateHash(): string;
-  setMapping(name: string): void;
-  setMirror(on: boolean): void;
-  /** the real Sim has it; stand-ins in tests may not */
-  addMapping?(json: string): string;
-  readonly dt: number;
-  free(): void;
-}
+export type RolloutSim = Pick<PhysicsSim, 'restore' | 'rollout' | 'stateHash' | 'setMapping' | 'setMirror' | 'addMapping' | 'dt' | 'free'>;
 
-export interface Physics {
+/** The physics as a worker starts it: instantiated once from the posted module, then Sims. */
+export interface RolloutPhysics {
   init(source: WebAssembly.Module | BufferSource): Promise<void>;
   createSim(character: string): RolloutSim;
 }
 
-export const wasmPhysics: Physics = { init: initPhysics, createSim: (character) => new Sim(character) };
+export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character) => new Sim(character) };
 
 export interface RolloutContext {
-  readonly physics: Physics;
+  readonly physics: RolloutPhysics;
   /** memoised: the first init instantiates, later ones wait for it */
   ready: Promise<void> | null;
   /** one Sim per character, reused: restore costs about a microsecond, construction much more */
@@ -33,7 +26,7 @@ export interface RolloutContext {
   broken: string | null;
 }
 
-export function createContext(physics: Physics = wasmPhysics): RolloutContext {
+export function createContext(physics: RolloutPhysics = wasmPhysics): RolloutContext {
   return { physics, ready: null, sims: new Map(), broken: null };
 }
 
@@ -81,10 +74,7 @@ function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
   let sim = ctx.sims.get(key);
   if (!sim) {
     sim = ctx.physics.createSim(req.character);
-    for (const json of custom) {
-      if (!sim.addMapping) throw new Error('rollout: this physics cannot load custom mappings');
-      sim.addMapping(json);
-    }
+    for (const json of custom) sim.addMapping(json);
     ctx.sims.set(key, sim);
   }
   const results: WireResult[] = [];
@@ -114,6 +104,3 @@ function error(id: number, message: string, fatal: boolean): Outgoing {
   return out({ id, type: MessageType.Error, message, fatal });
 }
 
-function messageOf(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
-}

@@ -6,6 +6,7 @@
 // The version sits outside the compressed part, so a link from a future format is named as such
 // without inflating anything. The CRC covers the compressed bytes, so any damage to a link is
 // caught before inflation; the declared length caps inflation for links made to hurt.
+import { messageOf } from '../text';
 import {
   FORMAT_VERSION,
   INPUT_SCALE,
@@ -393,7 +394,7 @@ export async function guard<T>(f: () => Promise<T>): Promise<T> {
     return await f();
   } catch (e) {
     if (e instanceof RecordingError) throw e;
-    const why = e instanceof Error ? e.message : String(e);
+    const why = messageOf(e);
     throw new RecordingError('damaged', `The recording could not be read (${why}).`);
   }
 }

@@ -1,5 +1,6 @@
 // The recording data model: what the main simulation received from reset to the end of a take,
 // exactly enough to replay it bit for bit. docs/recording-format.md is the full description.
+import { UNSHOWABLE, utf8Bytes } from '../text';
 
 /** The binary format this code writes; the decoder reads exactly this version. */
 export const FORMAT_VERSION = 1;
@@ -144,7 +145,6 @@ function isReservedKey(s: string): boolean {
 
 // C0/C1 controls (Cc) and the bidi embeddings, overrides and isolates, which could make a name
 // display as something else; everything else, any script or emoji, is a fine name.
-const UNSHOWABLE = /[\p{Cc}\u202A-\u202E\u2066-\u2069]/u;
 
 const CHARACTER_NAME = /^[a-z][a-z0-9_-]*$/;
 
@@ -183,7 +183,7 @@ export function takeNameProblem(s: string): string | null {
  * whatever later copies it into objects cannot be steered into a prototype.
  */
 export function customMappingProblem(json: string, name: string): string | null {
-  const bytes = new TextEncoder().encode(json).length;
+  const bytes = utf8Bytes(json);
   if (bytes > LIMITS.customBytes) return `the custom mapping ${JSON.stringify(name)} is ${bytes} bytes (at most ${LIMITS.customBytes})`;
   const depth = jsonDepth(json);
   if (depth > LIMITS.customDepth) return `the custom mapping ${JSON.stringify(name)} nests deeper than ${LIMITS.customDepth} levels`;

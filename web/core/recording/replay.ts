@@ -8,27 +8,14 @@
 // The app drives its main Sim through a Recorder, which applies the same calls in the same
 // order, so a replay reproduces the performance to the bit.
 import { RecordingError, type RecEvent, type Recording } from './model';
+import type { PhysicsSim } from '../physics-port';
+import { messageOf } from '../text';
 
-/** What the replay needs of a Sim (web/physics.ts `Sim` has all of it). */
-export interface SimLike {
-  readonly character: string;
-  mappings(): string[];
-  mapping(): string;
-  mirror(): boolean;
-  input(): ArrayLike<number>;
-  gainScale(): number;
-  stepCount(): number;
-  setMapping(name: string): void;
-  setMirror(on: boolean): void;
-  setInput(u: number, v: number): void;
-  setGainScale(scale: number): void;
-  step(n: number): void;
-  stateHash(): string;
-  snapshot(): Uint8Array;
-  restore(bytes: Uint8Array): void;
-  /** feature-detected, so that stand-ins without it still replay built-in mappings */
-  addMapping?(json: string): void;
-}
+/** What the replay needs of a Sim. */
+export type SimLike = Pick<
+  PhysicsSim,
+  'character' | 'mappings' | 'mapping' | 'mirror' | 'input' | 'gainScale' | 'stepCount' | 'setMapping' | 'setMirror' | 'setInput' | 'setGainScale' | 'step' | 'stateHash' | 'snapshot' | 'restore' | 'addMapping'
+>;
 
 /** What applyStart needs: a Sim just made or reset. */
 export type StartableSim = Pick<SimLike, 'character' | 'mappings' | 'stepCount' | 'setGainScale' | 'setMapping' | 'setMirror' | 'setInput' | 'addMapping'>;
@@ -48,10 +35,7 @@ export function applyStart(sim: StartableSim, start: Start): void {
   }
   for (const m of start.mappings) {
     if (m.custom === undefined || sim.mappings().includes(m.name)) continue;
-    if (typeof sim.addMapping !== 'function') {
-      throw new RecordingError('mapping', `This recording uses the custom mapping ${JSON.stringify(m.name)}, and this version of Glimpse cannot load custom mappings.`);
-    }
-    physics(() => sim.addMapping!(m.custom!), `The custom mapping ${JSON.stringify(m.name)} could not be loaded`);
+    physics(() => sim.addMapping(m.custom!), `The custom mapping ${JSON.stringify(m.name)} could not be loaded`);
   }
   const have = sim.mappings();
   for (const m of start.mappings) {
@@ -70,7 +54,7 @@ function physics<T>(f: () => T, doing: string): T {
   try {
     return f();
   } catch (e) {
-    const why = e instanceof Error ? e.message : String(e);
+    const why = messageOf(e);
     throw new RecordingError('replay', `${doing}: ${why}`);
   }
 }
@@ -142,7 +126,7 @@ export class Replayer {
       try {
         this.sim.step(target - this.pos);
       } catch (e) {
-        const why = e instanceof Error ? e.message : String(e);
+        const why = messageOf(e);
         this.broken = new RecordingError('replay', `The replay stopped between steps ${this.pos} and ${target}: ${why}`);
         throw this.broken;
       }

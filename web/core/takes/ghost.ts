@@ -5,6 +5,7 @@
 // reference Replayer on a Sim of its own, so the ghost is exactly the take (its final hash is the
 // take's). No DOM.
 import { RecordingError, Replayer, type Recording, type SimLike } from '../recording';
+import type { PhysicsSim } from '../physics-port';
 
 /** What the ghost looks like now. */
 export interface GhostPose {
@@ -19,10 +20,7 @@ export interface GhostPose {
 /** Keyframes every half second: following a scrub back costs at most that much replay. */
 const GHOST_KEYFRAME_STEPS = 90;
 
-export interface GhostSim extends SimLike {
-  linkPoses(): Float64Array;
-  free(): void;
-}
+export type GhostSim = SimLike & Pick<PhysicsSim, 'linkPoses' | 'free'>;
 
 export class Ghost {
   private readonly replayer: Replayer;

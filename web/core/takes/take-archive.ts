@@ -6,6 +6,7 @@
 import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from '../recording';
 import type { KeyValueStore } from '../settings';
 import { KEEP_MIN_STEPS, type FinishedTake, type Marks } from './takes';
+import { messageOf } from '../text';
 
 export const TAKES_KEY = 'glimpse.takes.v1';
 
@@ -43,7 +44,7 @@ export async function loadTakes(store: KeyValueStore | null, characters: readonl
   try {
     text = store?.getItem(TAKES_KEY) ?? null;
   } catch (e) {
-    problems.push(`The takes kept from before could not be read (${e instanceof Error ? e.message : String(e)}).`);
+    problems.push(`The takes kept from before could not be read (${messageOf(e)}).`);
   }
   if (text === null) return { takes: [], problems };
   let raw: unknown;
@@ -67,7 +68,7 @@ export async function loadTakes(store: KeyValueStore | null, characters: readonl
       const from = e.from === null || isStep(e.from, end) ? (e.from as number | null) : null;
       takes.push({ id: e.id, name: e.name, character: recording.character, marks: { in: inn, out }, parent, from, recording });
     } catch (err) {
-      problems.push(`Take ${label} kept from before was left out: ${err instanceof Error ? err.message : String(err)}`);
+      problems.push(`Take ${label} kept from before was left out: ${messageOf(err)}`);
     }
   }
   return { takes, problems };
@@ -132,7 +133,7 @@ export class TakeArchive {
           this.store!.setItem(TAKES_KEY, JSON.stringify({ v: 1, takes }));
         } catch (e) {
           this.failed = true;
-          this.onProblem(`Your takes can no longer be kept across a reload: the browser refused to store them (${e instanceof Error ? e.message : String(e)}). Share or download the ones you want.`);
+          this.onProblem(`Your takes can no longer be kept across a reload: the browser refused to store them (${messageOf(e)}). Share or download the ones you want.`);
           return;
         }
       }

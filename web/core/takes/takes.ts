@@ -4,6 +4,7 @@
 // the Recorder of the live take; a finished take is just its Recording.
 import type { Recording } from '../recording';
 import { LIMITS } from '../recording';
+import { showable } from '../text';
 
 export interface Marks {
   /** step of the in mark, null: the start */
@@ -53,9 +54,8 @@ export const KEEP_MIN_STEPS = 90;
 export const KEEP_TAKES = 16;
 
 // a name is shown as text and carried in links: keep it within what a recording allows
-const UNSHOWABLE = /[\p{Cc}\u202A-\u202E\u2066-\u2069]/gu;
 export function cleanTakeName(name: string): string {
-  return [...name.replace(UNSHOWABLE, '')].slice(0, LIMITS.nameChars).join('');
+  return [...showable(name)].slice(0, LIMITS.nameChars).join('');
 }
 
 export class Takes {

@@ -1,0 +1,14 @@
+// The physics as core sees it: one type shaped like the generated wasm `Sim` (web/physics.ts),
+// and the module's static side. Every consumer names what it uses as a Pick<> of PhysicsSim, so a
+// test's stand-in implements just that, and a method the Sim gains is known here at once.
+import type { Sim } from '../physics';
+
+/** The generated Sim's instance side (its string-named members; disposal glue left out). */
+export type PhysicsSim = { [K in keyof Sim as K extends string ? K : never]: Sim[K] };
+
+/** The physics module: its characters, their data, a constructor (of a Sim, or the part a consumer uses). */
+export interface Physics<S = PhysicsSim> {
+  characters(): string[];
+  characterSpec(name: string): string;
+  create(name: string): S;
+}

@@ -51,7 +51,7 @@ describe('automatic control waits for the predictions of the state it acts on', 
     const period = Math.round(CONTROL_PERIOD_SECONDS / r.session.dt);
     expect(period).toBe(3);
     await r.advance({ seconds: 1 });
-    const events = r.session.take().events.filter((e) => e.kind === 'input');
+    const events = r.session.timeline.recording().events.filter((e) => e.kind === 'input');
     // one automatic input per control point (an unchanged input is not recorded again)
     expect(events.every((e) => e.kind === 'input' && e.auto && e.step % period === 0)).toBe(true);
     expect(events.length).toBeGreaterThan(0.8 * (180 / period));
@@ -86,7 +86,7 @@ describe('automatic control waits for the predictions of the state it acts on', 
     expect(run.slowest).toBeLessThan(1);
     // and the take, performed at whatever tempo adaptive tempo ran it, replays to it exactly,
     // also through the link's codec
-    const rec = await decode(await encode(live.session.take()));
+    const rec = await decode(await encode(live.session.timeline.recording()));
     expect(rec.finalHash).toBe(hash);
     const sim = new Sim('biped');
     try {
@@ -104,7 +104,7 @@ describe('the paper\'s tasks, with and without automatic control', () => {
     await on.advance({ seconds: 30 });
     expect(on.session.failed()).toBe(false);
     // it really steers: the automatic u moves about, and mostly finds a bracket
-    const us = on.session.take().events.flatMap((e) => (e.kind === 'input' ? [e.u] : []));
+    const us = on.session.timeline.recording().events.flatMap((e) => (e.kind === 'input' ? [e.u] : []));
     expect(Math.max(...us) - Math.min(...us)).toBeGreaterThan(0.1);
 
     const off = await rig({ character: 'biped', objective: null, script: squat, tempo: 1 });

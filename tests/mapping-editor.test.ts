@@ -24,10 +24,10 @@ import {
   nearestGridPoint,
   nearestJoint,
   pickJoint,
-  startRecording,
   type EditorSpec,
 } from '../web/core/mapping-editor';
-import type { KeyValueStore } from '../web/core/settings';
+import { startRecording } from '../web/core/recording';
+import type { KeyValueStore } from '../web/core/preferences';
 import { BLANK, KEY_POSE_PX, keyPoseAt, mountMappingEditor, screenToWorld } from '../web/ui/mapping-editor-panel';
 import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';

@@ -3,7 +3,7 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { toWorld } from '../web/core/character';
 import { Session } from '../web/core/session';
-import { defaultSettings } from '../web/core/settings';
+import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics as physics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
@@ -38,7 +38,7 @@ beforeAll(loadWasm);
 
 describe('performing', () => {
   test('luxo hops: crouch at the bottom of the square, then a quick extend to the top lifts the base off the ground', () => {
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     expect(session.tempo).toBeCloseTo(1 / 3, 12);
     const clock = { ms: 0 };
     session.frame(clock.ms);
@@ -63,7 +63,7 @@ describe('performing', () => {
   });
 
   test('the biped squats and rises in its squat mapping: the hip goes down and comes back up', () => {
-    session = new Session(physics, { ...defaultSettings(), character: 'biped' });
+    session = new Session(physics, new Preferences({ ...defaultSettings(), character: 'biped' }));
     expect(session.mapping).toBe('squat');
     const clock = { ms: 0 };
     session.frame(clock.ms);

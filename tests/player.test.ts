@@ -5,7 +5,7 @@ import { bodyNames, motionCsv, motionData } from '../web/core/motion-export';
 import { Player } from '../web/core/player';
 import type { Recording } from '../web/core/recording';
 import { Session } from '../web/core/session';
-import { defaultSettings } from '../web/core/settings';
+import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
@@ -20,14 +20,14 @@ afterEach(() => {
 
 /** ~2 s of Luxo at tempo 1 with an in mark at 0.5 s. */
 function luxoTake(): Recording {
-  const s = new Session(simPhysics, { ...defaultSettings(), tempo: 1 });
+  const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), tempo: 1 }));
   try {
     for (let f = 0; f < 120; f++) {
       s.setInput(0.5 + 0.2 * Math.sin(f / 10), f % 40 < 20 ? 0.1 : 0.9);
       s.frame((f * 1000) / 60);
-      if (f === 30) s.mark('in');
+      if (f === 30) s.timeline.mark('in');
     }
-    return s.shareable();
+    return s.timeline.shareable();
   } finally {
     s.dispose();
   }

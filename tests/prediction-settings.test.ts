@@ -1,9 +1,9 @@
 // The performer's prediction choices: defaults from the paper, clamping, cycling, persistence.
 import { beforeAll, describe, expect, test } from 'vitest';
-import { clampSpacing, cyclePattern, defaultPredictionSettings, sanitisePredictions, SPACING_MAX_PX, SPACING_MIN_PX, stepSpacing } from '../web/core/prediction-settings';
+import { clampSpacing, cyclePattern, defaultPredictionSettings, sanitisePredictions, SPACING_MAX_PX, SPACING_MIN_PX, stepSpacing } from '../web/core/predictions/prediction-settings';
 import { PATTERNS } from '../web/core/sampling';
 import { Session } from '../web/core/session';
-import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore } from '../web/core/settings';
+import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { loadWasm } from './wasm';
 
@@ -57,31 +57,31 @@ describe('prediction settings', () => {
 describe('a session keeps its prediction choices', () => {
   beforeAll(loadWasm);
 
-  test('pattern, spacing, look-ahead and display options are changed through the session and persist', () => {
+  test('pattern, spacing, look-ahead and display options are changed through the preferences and persist', () => {
     const store = memory();
-    const first = new Session(simPhysics, loadSettings(store));
+    const first = new Session(simPhysics, new Preferences(loadSettings(store)));
     let changes = 0;
-    first.onChange(() => (changes++, saveSettings(store, first.settings)));
-    first.cyclePattern(1);
-    first.stepSpacing(1);
-    first.stepSpacing(1);
-    first.stepLookahead(2); // two wheel notches up
-    first.setPrediction('showFailed', true);
-    first.setPrediction('on', false);
-    first.setPrediction('pattern', 'nonsense' as never); // ignored
+    first.preferences.onChange(() => (changes++, saveSettings(store, first.settings)));
+    first.preferences.cyclePattern(1);
+    first.preferences.stepSpacing(1);
+    first.preferences.stepSpacing(1);
+    first.preferences.stepLookahead(2); // two wheel notches up
+    first.preferences.setPrediction('showFailed', true);
+    first.preferences.setPrediction('on', false);
+    first.preferences.setPrediction('pattern', 'nonsense' as never); // ignored
     expect(changes).toBe(6);
     first.dispose();
-    const second = new Session(simPhysics, loadSettings(store));
+    const second = new Session(simPhysics, new Preferences(loadSettings(store)));
     expect(second.settings.predictions).toEqual({ on: false, pattern: 'grid9', spacing: 85, lookahead: 0.45, fixedSize: 5, showFailed: true, trails: false, modePreviews: true });
-    second.stepLookahead(100);
+    second.preferences.stepLookahead(100);
     expect(second.settings.predictions.lookahead).toBe(1);
-    second.stepLookahead(-100);
+    second.preferences.stepLookahead(-100);
     expect(second.settings.predictions.lookahead).toBe(0.1);
     second.dispose();
   });
 
   test('stepHolding holds an input for an exact number of steps, paused or not', () => {
-    const s = new Session(simPhysics, defaultSettings());
+    const s = new Session(simPhysics, new Preferences(defaultSettings()));
     s.setPaused(true);
     s.stepHolding(0.2, 0.8, 37);
     expect(s.stepCount()).toBe(37);

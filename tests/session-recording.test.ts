@@ -5,8 +5,9 @@ import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Keyframes } from '../web/core/takes/keyframes';
 import { decode, encode, LIMITS, replay, Replayer, type Recording } from '../web/core/recording';
 import { CustomMappings, editorSpec, MappingDraft } from '../web/core/mapping-editor';
-import { KEYFRAME_SECONDS, Session } from '../web/core/session';
-import { defaultSettings, type KeyValueStore } from '../web/core/settings';
+import { Session } from '../web/core/session';
+import { KEYFRAME_SECONDS } from '../web/core/takes/live-take';
+import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { KEEP_MIN_STEPS } from '../web/core/takes/takes';
 import { Sim } from '../web/physics';
@@ -48,7 +49,7 @@ function replayedAt(rec: Recording, at: number): { hash: string; poses: number[]
  * also covers the input the next frame applies at that step.)
  */
 function bipedSession() {
-  const s = new Session(simPhysics, { ...defaultSettings(), character: 'biped', tempo: 1 });
+  const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character: 'biped', tempo: 1 }));
   session = s;
   const clock = { ms: 0, frame: 0 };
   const seen = new Map<number, number[]>();
@@ -77,7 +78,7 @@ describe('the session records what the Sim receives', () => {
     perform(20);
     s.setGainScale(1.5);
     perform(20);
-    const rec = s.take();
+    const rec = s.timeline.recording();
     expect(rec.endStep).toBe(s.stepCount());
     expect(rec.finalHash).toBe(s.hash());
     expect(rec.events.some((e) => e.kind === 'mapping')).toBe(true);
@@ -94,36 +95,36 @@ describe('the session records what the Sim receives', () => {
     // a gate that controls: its input applies at the control points instead of the performer's
     s.setGate({ controls: true, at: () => ({ u: 0.42, v: 0.8 }), limit: () => Infinity, restart: () => {} });
     perform(10);
-    const auto = s.take().events.filter((e) => e.kind === 'input' && e.auto);
+    const auto = s.timeline.recording().events.filter((e) => e.kind === 'input' && e.auto);
     expect(auto.length).toBeGreaterThan(0);
     expect(s.input().u).toBeCloseTo(0.42, 4);
     expect(s.performerInput().u).not.toBeCloseTo(0.42, 3);
     s.setGate(null);
     s.frame(1e9);
-    const last = s.take().events.at(-1)!;
+    const last = s.timeline.recording().events.at(-1)!;
     expect(last).toMatchObject({ kind: 'input', auto: false });
     expect(s.input().u).toBeCloseTo(s.performerInput().u, 4);
-    expect(replays(s.take()).matched).toBe(true);
+    expect(replays(s.timeline.recording()).matched).toBe(true);
   });
 
   test('in and out marks: the shared take is cut at the out mark and replays to the state there', () => {
     const { s, perform, seen } = bipedSession();
     perform(30);
-    s.mark('in');
+    s.timeline.mark('in');
     const inStep = s.stepCount();
     perform(30);
-    s.mark('out');
+    s.timeline.mark('out');
     const outStep = s.stepCount();
     perform(30);
-    const whole = s.take();
+    const whole = s.timeline.recording();
     expect(whole.marks).toEqual({ in: inStep, out: outStep });
-    const cut = s.shareable();
+    const cut = s.timeline.shareable();
     expect(cut.endStep).toBe(outStep);
     expect(cut.finalHash).toBe(replayedAt(whole, outStep).hash);
     expect(replayedAt(whole, outStep).poses).toEqual(seen.get(outStep));
     expect(replays(cut).matched).toBe(true);
-    s.nameTake('squats\u0007 at dusk');
-    expect(s.take().name).toBe('squats at dusk');
+    s.timeline.rename('squats\u0007 at dusk');
+    expect(s.timeline.recording().name).toBe('squats at dusk');
   });
 });
 
@@ -131,7 +132,7 @@ describe('scrubbing back and re-taking', () => {
   test('scrubbing shows exactly the past state, and back at the head nothing changed', () => {
     const { s, perform, seen } = bipedSession();
     perform(200);
-    const head = { step: s.stepCount(), hash: s.hash(), take: s.take() };
+    const head = { step: s.stepCount(), hash: s.hash(), take: s.timeline.recording() };
     for (const at of [0, 3, 91, 95, 180, 301, head.step - 3]) {
       if (!seen.has(at)) continue;
       s.scrubTo(at);
@@ -139,7 +140,7 @@ describe('scrubbing back and re-taking', () => {
       expect(s.stepCount()).toBe(at);
       expect(posesNow(s), `step ${at}`).toEqual(seen.get(at));
       expect(s.hash(), `step ${at}`).toBe(replayedAt(head.take, at).hash);
-      expect(s.recordingState()).toMatchObject({ scrub: at, steps: head.step });
+      expect(s.timeline.state()).toMatchObject({ scrub: at, steps: head.step });
     }
     // scrubbing does not record, even with the pointer moving and frames going by
     s.setInput(0.1, 0.1);
@@ -147,31 +148,31 @@ describe('scrubbing back and re-taking', () => {
     s.endScrub();
     expect(s.stepCount()).toBe(head.step);
     expect(s.hash()).toBe(head.hash);
-    expect(s.take().events).toEqual(head.take.events);
+    expect(s.timeline.recording().events).toEqual(head.take.events);
   });
 
   test('resuming from a past moment re-takes from there; the replaced take stays reachable', () => {
     const { s, perform, seen } = bipedSession();
     perform(150);
-    const first = { id: s.takes.live, step: s.stepCount(), hash: s.hash(), take: s.take() };
+    const first = { id: s.timeline.takes.live, step: s.stepCount(), hash: s.hash(), take: s.timeline.recording() };
     const at = [...seen.keys()].find((k) => k > 200)!;
     s.scrubTo(at);
     s.setPaused(false);
     perform(60, 2); // a different gesture from there
-    const second = s.take();
-    expect(s.takes.live).not.toBe(first.id);
+    const second = s.timeline.recording();
+    expect(s.timeline.takes.live).not.toBe(first.id);
     expect(second.events.every((e) => e.step <= second.endStep)).toBe(true);
     expect(replays(second).matched).toBe(true);
-    const takes = s.recordingState().takes;
+    const takes = s.timeline.state().takes;
     expect(takes.map((t) => t.live)).toEqual([false, true]);
     expect(takes[1]).toMatchObject({ parent: first.id, from: at });
     // the first take, taken up again: exactly where it was left, and still replayable
     s.switchTake(first.id);
-    expect(s.takes.live).toBe(first.id);
+    expect(s.timeline.takes.live).toBe(first.id);
     expect(s.stepCount()).toBe(first.step);
     expect(s.hash()).toBe(first.hash);
     expect(s.paused).toBe(true);
-    expect(replays(s.take()).matched).toBe(true);
+    expect(replays(s.timeline.recording()).matched).toBe(true);
     // and it can be scrubbed: its keyframes were rebuilt
     s.scrubTo(at);
     expect(posesNow(s)).toEqual(seen.get(at));
@@ -186,14 +187,14 @@ describe('scrubbing back and re-taking', () => {
     const { s, perform } = bipedSession();
     perform(KEEP_MIN_STEPS); // 3 steps a frame at tempo 1
     s.reset();
-    expect(s.recordingState().takes).toHaveLength(2);
+    expect(s.timeline.state().takes).toHaveLength(2);
     perform(5);
     s.reset();
-    expect(s.recordingState().takes).toHaveLength(2);
+    expect(s.timeline.state().takes).toHaveLength(2);
   });
 
   test('a take stops at the longest a recording holds; scrubbing back re-takes from a good moment', () => {
-    const s = new Session(simPhysics, { ...defaultSettings(), character: 'luxo', tempo: 1 });
+    const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character: 'luxo', tempo: 1 }));
     session = s;
     s.stepHolding(0.5, 0.5, LIMITS.steps + 500);
     expect(s.stepCount()).toBe(LIMITS.steps);
@@ -203,12 +204,12 @@ describe('scrubbing back and re-taking', () => {
     expect(s.paused).toBe(true);
     expect(s.error).toMatch(/limit of a recording/);
     // still a valid recording, and sharable
-    expect(s.take().endStep).toBe(LIMITS.steps);
+    expect(s.timeline.recording().endStep).toBe(LIMITS.steps);
     s.scrubTo(LIMITS.steps - 1000);
     expect(s.error).toBeNull();
     s.setPaused(false);
     expect(s.paused).toBe(false);
-    expect(s.take().endStep).toBe(LIMITS.steps - 1000);
+    expect(s.timeline.recording().endStep).toBe(LIMITS.steps - 1000);
     // the thinned keyframes still cover it: scrub into the first minute
     s.setPaused(true);
     s.scrubTo(1000);
@@ -219,8 +220,8 @@ describe('scrubbing back and re-taking', () => {
     const { s, perform } = bipedSession();
     perform(120); // 2 s
     const every = Math.round(KEYFRAME_SECONDS / s.dt);
-    expect(s.recordingState().keyframes).toBe(Math.floor(s.stepCount() / every) + 1);
-    expect(s.recordingCost().keyframes).toBe(s.recordingState().keyframes - 1);
+    expect(s.timeline.state().keyframes).toBe(Math.floor(s.stepCount() / every) + 1);
+    expect(s.timeline.costs().keyframes).toBe(s.timeline.state().keyframes - 1);
   });
 });
 
@@ -235,7 +236,7 @@ describe('custom mappings and the mapping editor', () => {
     d.setAngle('neck', 60);
     d.name = 'nod';
     store.save(d);
-    const s = new Session(simPhysics, { ...defaultSettings(), character: 'luxo', tempo: 1 }, {
+    const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character: 'luxo', tempo: 1 }), {
       customMappings: (sim) => new Map(store.applyTo(sim as Sim).map((n) => [n, store.json(sim.character, n)!])),
     });
     session = s;
@@ -256,41 +257,41 @@ describe('custom mappings and the mapping editor', () => {
     expect(s.customMappings).toEqual([store.json('luxo', 'nod')]);
     perform(40);
     // never used, still listed: the Sim's identity covers it, so the replay must hold it too
-    const unused = s.take();
+    const unused = s.timeline.recording();
     expect(unused.mappings.map((m) => [m.name, m.custom !== undefined])).toEqual([['hop', false], ['nod', true]]);
     expect(replays(unused)).toMatchObject({ matched: true, hash: s.hash() });
     expect(s.selectMapping('nod')).toBe(true);
     perform(120, 1, 0);
     // the mapping drives the character: the neck is near 60°
     // (the pointer wobbles 0.03 in u about the corner: the target is 58.5–60°)
-    expect(Math.abs(s.jointAngles()[2]! - Math.PI / 3)).toBeLessThan(0.1);
-    expect(replays(s.take())).toMatchObject({ matched: true, hash: s.hash() });
-    s.mark('out');
+    expect(Math.abs(s.state().jointAngles[2]! - Math.PI / 3)).toBeLessThan(0.1);
+    expect(replays(s.timeline.recording())).toMatchObject({ matched: true, hash: s.hash() });
+    s.timeline.mark('out');
     perform(10);
-    const cut = s.shareable();
+    const cut = s.timeline.shareable();
     expect(replays(cut).matched).toBe(true);
     // a reset keeps the mapping chosen; taking the earlier take up again keeps its mappings
-    const first = s.recordingState().take;
+    const first = s.timeline.state().take;
     s.reset();
     expect(s.mapping).toBe('nod');
     perform(5);
     s.switchTake(first);
-    expect(s.recordingState().take).toBe(first);
+    expect(s.timeline.state().take).toBe(first);
     expect(s.customMappings).toEqual([store.json('luxo', 'nod')]);
     s.setPaused(false);
     perform(20, 1, 0);
-    expect(replays(s.take()).matched).toBe(true);
+    expect(replays(s.timeline.recording()).matched).toBe(true);
   });
 
   test('while the editor holds the Sim nothing is recorded; the take before it is kept, its own time is not', () => {
     const { s, perform } = nodSession();
     perform(120);
-    const before = s.recordingState().take;
+    const before = s.timeline.state().take;
     const hashThen = s.hash();
     s.beginEditing();
     expect(s.editing).toBe(true);
     expect(s.state().editing).toBe(true);
-    const kept = s.takeOf(before);
+    const kept = s.timeline.recordingOf(before);
     expect(kept.finalHash).toBe(hashThen);
     expect(replays(kept).matched).toBe(true);
     // the editor drives the Sim itself; the performer's pointer, switches and the oracle hook do nothing
@@ -302,22 +303,22 @@ describe('custom mappings and the mapping editor', () => {
     s.stepHolding(0.5, 0.5, 10);
     expect(s.stepCount()).toBe(steps);
     s.scrubTo(10);
-    expect(s.scrubStep).toBeNull();
-    expect(() => s.take()).toThrow(/mapping editor is open/);
+    expect(s.timeline.scrubStep).toBeNull();
+    expect(() => s.timeline.recording()).toThrow(/mapping editor is open/);
     // a reset while editing: still editing, and still nothing of it kept
-    const takes = s.recordingState().takes.length;
+    const takes = s.timeline.state().takes.length;
     s.reset();
     expect(s.editing).toBe(true);
     perform(120);
-    expect(s.recordingState().takes.length).toBe(takes);
+    expect(s.timeline.state().takes.length).toBe(takes);
     s.endEditing();
     expect(s.editing).toBe(false);
     expect(s.stepCount()).toBe(0);
-    const after = s.recordingState().takes;
+    const after = s.timeline.state().takes;
     expect(after.map((t) => t.live)).toEqual([false, true]);
     expect(after[0]!.id).toBe(before);
     perform(30);
-    expect(replays(s.take()).matched).toBe(true);
+    expect(replays(s.timeline.recording()).matched).toBe(true);
   });
 });
 

@@ -2,7 +2,7 @@ import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import type { Physics } from '../web/core/physics-port';
 import { Session, SINGLE_STEP_SECONDS, type SessionSim } from '../web/core/session';
 import { quantise } from '../web/core/recording';
-import { defaultSettings } from '../web/core/settings';
+import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
 import { loadWasm } from './wasm';
@@ -47,7 +47,7 @@ beforeAll(loadWasm);
 describe('Session with the real physics', () => {
   test('tempo sets how much simulated time a real second buys', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     const clock = { ms: 0 };
     frames(session, 61, clock); // 1 s of frames after the first
     expect(session.time()).toBeCloseTo(1 / 3, 2);
@@ -59,7 +59,7 @@ describe('Session with the real physics', () => {
 
   test('pause stops time; single step advances one 1/60 s frame; resume goes on', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     const clock = { ms: 0 };
     frames(session, 30, clock);
     session.togglePause();
@@ -77,7 +77,7 @@ describe('Session with the real physics', () => {
 
   test('the pointer input reaches the simulation at the next frame', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     session.setInput(0.2, 0.9);
     // luxo's neutral input, untouched yet (quantised: the take starts from what a replay applies)
     expect(session.input()).toEqual({ u: quantise(0.5), v: quantise(0.5) });
@@ -89,7 +89,7 @@ describe('Session with the real physics', () => {
 
   test('C cycles the characters and frees the old simulation', () => {
     const { physics, live } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     const names = Sim.characters();
     const seen = [session.character];
     for (let k = 0; k < names.length; k++) {
@@ -103,7 +103,7 @@ describe('Session with the real physics', () => {
 
   test('mapping keys select by index and ignore numbers past the end', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
     expect(session.mappings).toEqual(['squat', 'cossack']);
     expect(session.selectMapping(1)).toBe(true);
@@ -115,7 +115,7 @@ describe('Session with the real physics', () => {
 
   test('mirror swaps the legs of the desired pose', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
     session.selectMapping('cossack');
     session.setInput(0.5, 0);
@@ -132,7 +132,7 @@ describe('Session with the real physics', () => {
 
   test('reset returns to the starting state but keeps mapping and gains', () => {
     const { physics, live } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
     const fresh = session.hash();
     session.selectMapping('cossack');
@@ -159,7 +159,7 @@ describe('Session with the real physics', () => {
 
   test('state() is plain data with everything the automation handle promises', () => {
     const { physics } = countingPhysics();
-    session = new Session(physics, defaultSettings());
+    session = new Session(physics, new Preferences(defaultSettings()));
     const s = session.state();
     expect(JSON.parse(JSON.stringify(s))).toEqual(s);
     expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', mirror: false, paused: false, time: 0, input: { u: quantise(0.5), v: quantise(0.5) } });
@@ -209,7 +209,7 @@ describe('Session when the simulation throws', () => {
   }
 
   test('shows the error, pauses, keeps the last good state, refuses to resume; reset recovers', () => {
-    session = new Session(brittle(40), { ...defaultSettings(), tempo: 1 });
+    session = new Session(brittle(40), new Preferences({ ...defaultSettings(), tempo: 1 }));
     let changes = 0;
     session.onChange(() => changes++);
     const clock = { ms: 0 };
@@ -237,7 +237,7 @@ describe('Session when the simulation throws', () => {
         return physics.create(n);
       },
     };
-    session = new Session(picky, defaultSettings());
+    session = new Session(picky, new Preferences(defaultSettings()));
     expect(() => session!.setCharacter('biped')).not.toThrow();
     expect(session.character).toBe('luxo');
     expect(session.error).toMatch(/no such character/);

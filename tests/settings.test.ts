@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, test } from 'vitest';
 import { Session } from '../web/core/session';
-import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore } from '../web/core/settings';
+import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics as physics } from '../web/core/sim-physics';
 import { loadWasm } from './wasm';
 
@@ -82,17 +82,17 @@ describe('a session keeps its settings across page loads', () => {
 
   test('character, mapping, tempo, gains and display options come back', () => {
     const store = new FakeStorage();
-    const first = new Session(physics, loadSettings(store));
-    first.onChange(() => saveSettings(store, first.settings));
+    const first = new Session(physics, new Preferences(loadSettings(store)));
+    first.preferences.onChange(() => saveSettings(store, first.settings));
     first.setCharacter('biped');
     expect(first.selectMapping('cossack')).toBe(true);
     first.tempoUp();
     first.setGainScale(1.5);
-    first.setDisplay('hash', true);
+    first.preferences.setDisplay('hash', true);
     expect(store.writes).toBeGreaterThan(0);
     first.dispose();
 
-    const second = new Session(physics, loadSettings(store));
+    const second = new Session(physics, new Preferences(loadSettings(store)));
     expect(second.character).toBe('biped');
     expect(second.mapping).toBe('cossack');
     expect(second.tempo).toBeCloseTo(1 / 2, 12);
@@ -104,7 +104,7 @@ describe('a session keeps its settings across page loads', () => {
   test('a stored character that no longer exists falls back to luxo', () => {
     const store = new FakeStorage();
     store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'dragon', mappings: { luxo: 'nope' } }));
-    const s = new Session(physics, loadSettings(store));
+    const s = new Session(physics, new Preferences(loadSettings(store)));
     expect(s.character).toBe('luxo');
     expect(s.mapping).toBe('hop');
     s.dispose();

@@ -4,7 +4,7 @@
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { ManualClock, type ManualHost } from '../web/core/manual-clock';
 import { Session } from '../web/core/session';
-import { defaultSettings } from '../web/core/settings';
+import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import type { ControlPoint, Hold, StepGate } from '../web/core/step-gate';
 import { loadWasm } from './wasm';
@@ -18,7 +18,7 @@ afterEach(() => {
 });
 
 function session(tempo = 1, character = 'biped'): Session {
-  const s = new Session(simPhysics, { ...defaultSettings(), character, tempo });
+  const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character, tempo }));
   sessions.push(s);
   return s;
 }
@@ -45,7 +45,7 @@ describe('the session steps through its gate', () => {
     let ms = 0;
     for (let f = 0; f < 20; f++) s.frame((ms += FRAME_MS));
     expect(asked.map((p) => p.step)).toEqual(Array.from({ length: asked.length }, (_, i) => 3 * i));
-    const inputs = s.take().events.filter((e) => e.kind === 'input');
+    const inputs = s.timeline.recording().events.filter((e) => e.kind === 'input');
     expect(inputs.every((e) => e.kind === 'input' && e.auto && e.step % 3 === 0)).toBe(true);
     // the snapshot a point offers is the state at that step
     const p = asked.at(-1)!;
@@ -92,7 +92,7 @@ describe('the session steps through its gate', () => {
     let ms = 0;
     s.frame(ms);
     for (let f = 0; f < 30; f++) s.frame((ms += FRAME_MS));
-    const inputs = s.take().events.filter((e) => e.kind === 'input');
+    const inputs = s.timeline.recording().events.filter((e) => e.kind === 'input');
     expect(inputs.length).toBeGreaterThan(5);
     for (const e of inputs) {
       if (e.kind !== 'input') continue;

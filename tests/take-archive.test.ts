@@ -4,7 +4,7 @@
 // so once and nothing else changes.
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Session } from '../web/core/session';
-import { defaultSettings, type KeyValueStore } from '../web/core/settings';
+import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { LIVE_EVERY_MS, loadTakes, TakeArchive, TAKES_KEY } from '../web/core/takes/take-archive';
 import { Sim } from '../web/physics';
@@ -31,7 +31,7 @@ const FRAME_MS = 1000 / 60;
 
 /** A luxo session performing `frames` frames of a wandering pointer per call. */
 function performer(takes?: Awaited<ReturnType<typeof loadTakes>>['takes']) {
-  const s = new Session(simPhysics, { ...defaultSettings(), character: 'luxo', tempo: 1 }, { takes });
+  const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character: 'luxo', tempo: 1 }), { takes });
   sessions.push(s);
   let ms = 0, k = 0;
   const perform = (frames: number) => {
@@ -49,9 +49,9 @@ describe('takes across a reload', () => {
     const store = new MemoryStore();
     const { s, perform, now } = performer();
     perform(60);
-    s.mark('in');
+    s.timeline.mark('in');
     perform(60);
-    s.nameTake('first <try>');
+    s.timeline.rename('first <try>');
     s.reset();
     perform(150);
     s.setPaused(true);
@@ -59,9 +59,9 @@ describe('takes across a reload', () => {
     s.setPaused(false); // a re-take: the whole take before it is kept as a branch
     perform(100);
     const archive = new TakeArchive(store, () => expect.unreachable());
-    archive.update(s.takes.finished(), () => s.liveTake(), now() + LIVE_EVERY_MS);
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + LIVE_EVERY_MS);
     await archive.flush();
-    const before = s.recordingState().takes;
+    const before = s.timeline.state().takes;
     expect(before.map((t) => t.live)).toEqual([false, false, true]);
     const liveHash = s.hash();
 
@@ -72,7 +72,7 @@ describe('takes across a reload', () => {
     );
     // the new page: the kept takes first, then its own live take
     const again = performer(loaded.takes).s;
-    const after = again.recordingState().takes;
+    const after = again.timeline.state().takes;
     expect(after.slice(0, 3).map((t) => [t.id, t.name, t.live])).toEqual(before.map((t) => [t.id, t.name, false]));
     expect(after[3]!.live).toBe(true);
     expect(after[3]!.id).toBeGreaterThan(Math.max(...before.map((t) => t.id)));
@@ -93,15 +93,15 @@ describe('takes across a reload', () => {
     const { s, perform, now } = performer();
     const archive = new TakeArchive(counting, () => expect.unreachable());
     perform(10);
-    archive.update(s.takes.finished(), () => s.liveTake(), now());
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now());
     await archive.flush();
     // 10 frames: too short to be a take
     expect(JSON.parse(store.getItem(TAKES_KEY)!).takes).toEqual([]);
     perform(60);
-    for (let i = 0; i < 30; i++) archive.update(s.takes.finished(), () => s.liveTake(), now());
+    for (let i = 0; i < 30; i++) archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now());
     await archive.flush();
     expect(writes).toBe(1);
-    archive.update(s.takes.finished(), () => s.liveTake(), now() + LIVE_EVERY_MS);
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + LIVE_EVERY_MS);
     await archive.flush();
     expect(writes).toBe(2);
     expect(JSON.parse(store.getItem(TAKES_KEY)!).takes).toHaveLength(1);
@@ -114,7 +114,7 @@ describe('takes across a reload', () => {
     s.reset();
     perform(120);
     const archive = new TakeArchive(store, () => expect.unreachable());
-    archive.update(s.takes.finished(), () => s.liveTake(), now() + LIVE_EVERY_MS);
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + LIVE_EVERY_MS);
     await archive.flush();
     const good = JSON.parse(store.getItem(TAKES_KEY)!);
     expect(good.takes).toHaveLength(2);
@@ -160,10 +160,10 @@ describe('takes across a reload', () => {
     const { s, perform, now } = performer();
     perform(120);
     const archive = new TakeArchive(full, (m) => messages.push(m));
-    archive.update(s.takes.finished(), () => s.liveTake(), now() + LIVE_EVERY_MS);
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + LIVE_EVERY_MS);
     await archive.flush();
     s.reset();
-    archive.update(s.takes.finished(), () => s.liveTake(), now() + 2 * LIVE_EVERY_MS);
+    archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + 2 * LIVE_EVERY_MS);
     await archive.flush();
     expect(messages).toHaveLength(1);
     expect(messages[0]).toMatch(/can no longer be kept.*QuotaExceededError/);

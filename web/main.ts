@@ -22,7 +22,7 @@ import type { Prediction } from './core/predictions/predictions';
 import type { Point } from './core/sampling';
 import { Session, type SessionTick } from './core/session';
 import { simPhysics } from './core/sim-physics';
-import { loadSettings, saveSettings, type KeyValueStore } from './core/settings';
+import { loadSettings, Preferences, saveSettings, type KeyValueStore } from './core/preferences';
 import { compilePhysics, initPhysics, Sim } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
 import { installHandle, type DrawnRecord, type GlimpseState, type PredictionDetail, type PredictionState } from './ui/automation';
@@ -139,14 +139,15 @@ async function start(): Promise<void> {
   const mappingStore = new CustomMappings(store, (c) => Sim.characterSpec(c));
   // the takes from before a reload: the session starts with them in its take list
   const kept = await loadTakes(store, Sim.characters());
-  const session = new Session(simPhysics, loadSettings(store), {
+  const preferences = new Preferences(loadSettings(store));
+  preferences.onChange(() => saveSettings(store, preferences.settings));
+  const session = new Session(simPhysics, preferences, {
     takes: kept.takes,
     customMappings: (sim) => {
       const held = mappingStore.applyTo(sim as unknown as Sim);
       return new Map(held.map((n) => [n, mappingStore.json(sim.character, n)!]));
     },
   });
-  session.onChange(() => saveSettings(store, session.settings));
 
   // the workers get the module compiled above, so none of them fetches or compiles the wasm again
   const workers = new TrackedWorkers();
@@ -231,8 +232,8 @@ async function start(): Promise<void> {
   };
 
   const ghostTakes = () =>
-    session
-      .recordingState()
+    session.timeline
+      .state()
       .takes.filter((t) => !t.live && t.steps > 0)
       .map((t) => ({ id: t.id, label: `${t.name} (${t.character}, ${(t.steps * session.dt).toFixed(1)} s)` }));
   let panelSync = () => {};
@@ -254,7 +255,7 @@ async function start(): Promise<void> {
   // the ghost at the live take's step; null when off. A take that is gone or live now turns it off
   const ghostFrame = (): GhostPose | null => {
     if (ghostChoice === null || session.editing) return null;
-    const rec = ghostChoice === session.takes.live ? null : session.takes.recording(ghostChoice);
+    const rec = ghostChoice === session.timeline.takes.live ? null : session.timeline.takes.recording(ghostChoice);
     if (!rec) {
       chooseGhost(null);
       return null;
@@ -403,7 +404,7 @@ async function start(): Promise<void> {
   // control points see it, so its questions and the frame's are the same question.
   const cursor = (): Point => live.cursor(pointer && pointer.generation === session.generation ? { x: pointer.x, y: pointer.y } : null);
   trackWheel(canvas, (notches) => {
-    session.stepLookahead(notches);
+    session.preferences.stepLookahead(notches);
     const at = cursor();
     label.show(`look-ahead ${session.settings.predictions.lookahead.toFixed(2)} s`, at.x, at.y);
   });
@@ -434,14 +435,14 @@ async function start(): Promise<void> {
       case 'mapping': return void (editor.isOpen || session.selectMapping(a.index));
       case 'mirror': return editor.isOpen ? undefined : session.toggleMirror();
       case 'step': return session.stepOnce();
-      case 'pattern': return session.cyclePattern(a.step);
-      case 'spacing': return session.stepSpacing(a.step);
+      case 'pattern': return session.preferences.cyclePattern(a.step);
+      case 'spacing': return session.preferences.stepSpacing(a.step);
       case 'auto':
         autopilot.toggle(session.character);
         live.gate.reset();
         return panel.sync();
-      case 'markIn': return session.mark('in');
-      case 'markOut': return session.mark('out');
+      case 'markIn': return session.timeline.mark('in');
+      case 'markOut': return session.timeline.mark('out');
       case 'share': return desk.share();
       case 'editor': return toggleEditor();
       case 'ghost': return toggleGhost();
@@ -554,11 +555,11 @@ async function start(): Promise<void> {
 
   const takeHud = (): string | null => {
     if (session.editing) return '✎ mapping editor · not recording';
-    const r = session.recordingState();
+    const r = session.timeline.state();
     const dt = session.dt;
     const mark = (m: number | null) => (m === null ? '–' : (m * dt).toFixed(1));
     const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
-    const g = ghost && ghostNow ? ` · ghost ${session.takes.info(0).find((t) => t.id === ghost!.take)?.name ?? ''}` : '';
+    const g = ghost && ghostNow ? ` · ghost ${session.timeline.takes.info(0).find((t) => t.id === ghost!.take)?.name ?? ''}` : '';
     return (r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`) + g;
   };
 
@@ -571,7 +572,7 @@ async function start(): Promise<void> {
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
     answers: () => predictions.answers().map((a) => ({ ...a })),
-    recordingCost: () => session.recordingCost(),
+    recordingCost: () => session.timeline.costs(),
     recordingBench: (frames) => benchRecording(simPhysics, session.character, frames),
     clock: (mode) => {
       if (mode !== 'manual' && mode !== 'real') throw new Error(`clock: "manual" or "real", not ${JSON.stringify(mode)}`);
@@ -725,8 +726,8 @@ async function start(): Promise<void> {
 
       meter.add(tick.realSeconds, performance.now() - began);
       showHud(now, { hash: display.hash ? session.hash() : null, failed: session.failed(), error: session.error, auto: autoHud(), replay: null, take: takeHud() });
-      timeline.update(session.recordingState(), session.dt, now);
-      archive.update(session.takes.finished(), () => session.liveTake(), now);
+      timeline.update(session.timeline.state(), session.dt, now);
+      archive.update(session.timeline.takes.finished(), () => session.timeline.kept(), now);
   };
   requestAnimationFrame(frame);
 }

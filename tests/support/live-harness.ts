@@ -8,7 +8,7 @@ import { LiveLoop } from '../../web/core/live';
 import type { Advanced, AdvanceRequest } from '../../web/core/manual-clock';
 import { PredictionDriver } from '../../web/core/predictions/prediction-driver';
 import { Session, type ScriptedPerformer } from '../../web/core/session';
-import { defaultSettings, type Settings } from '../../web/core/settings';
+import { defaultSettings, type Settings, Preferences } from '../../web/core/preferences';
 import { simPhysics } from '../../web/core/sim-physics';
 import { RolloutPool } from '../../web/workers/pool';
 import { DelayedWorkers } from './delayed-workers';
@@ -56,7 +56,7 @@ export async function liveRig(module: WebAssembly.Module, o: RigOptions): Promis
   await workers.tick();
   await pool.ready();
   const driver = new PredictionDriver(pool, { now: () => clock.ms });
-  const session = new Session(simPhysics, settings);
+  const session = new Session(simPhysics, new Preferences(settings));
   const autopilot = new AutoPilot((name) => simPhysics.characterSpec(name));
   const clock = { ms: 0 };
   const stopped: string[] = [];

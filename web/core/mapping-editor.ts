@@ -7,8 +7,7 @@
 // (physics-wasm/src/mapping.rs). Everything here produces exactly the JSON Sim.addMapping takes,
 // and checks it at least as strictly as the physics and the recording format do, so a mapping
 // that saves also loads, records, travels in a link and replays.
-import { Recorder, type RecordableSim } from './recording/recorder';
-import type { KeyValueStore } from './settings';
+import type { KeyValueStore } from './preferences';
 import { messageOf, UNSHOWABLE } from './text';
 
 // ---- limits ----------------------------------------------------------------------------------
@@ -696,37 +695,6 @@ export class CustomMappings {
     }
     this.cache.set(character, { list, problems: [] });
   }
-}
-
-// ---- recording with custom mappings ----------------------------------------------------------
-
-/**
- * Starts recording a Sim (at step 0) that holds custom mappings, so that the take's link replays
- * to the same hash. The state hash covers the Sim's whole list of mappings, in order, while a
- * replay gives a fresh Sim only the custom mappings the recording lists, in the order they were
- * first used. So every custom mapping the Sim holds is switched through at step 0, in the Sim's
- * order, starting from a built-in mapping, and then the Sim's own mapping is selected again:
- * the recording then lists them all, in that order, and costs nothing to replay.
- *
- * `custom` is name → JSON of the custom mappings the Sim holds, in its order (CustomMappings.asMap).
- * Throws an Error if the Sim's mappings are not its built-in ones followed by exactly those.
- */
-export function startRecording(sim: RecordableSim, custom: ReadonlyMap<string, string>): Recorder {
-  const have = sim.mappings();
-  const names = [...custom.keys()];
-  const tail = have.slice(have.length - names.length);
-  const builtIns = have.slice(0, have.length - names.length);
-  if (names.length > have.length || tail.some((n, i) => n !== names[i]) || builtIns.some((n) => custom.has(n))) {
-    throw new Error(`startRecording: the Sim's mappings (${have.join(', ')}) are not its built-in ones followed by the custom ones (${names.join(', ')}) in that order.`);
-  }
-  if (builtIns.length === 0) throw new Error('startRecording: the Sim has no built-in mapping to start from.');
-  if (names.length === 0) return new Recorder(sim, { custom });
-  const wanted = sim.mapping();
-  sim.setMapping(builtIns[0]);
-  const rec = new Recorder(sim, { custom });
-  for (const name of names) rec.mapping(name);
-  rec.mapping(wanted);
-  return rec;
 }
 
 // ---- posing by dragging ----------------------------------------------------------------------

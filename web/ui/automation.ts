@@ -10,7 +10,8 @@ import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
 import type { RecordingBench } from '../debug/recording-bench';
 import type { AdvanceRequest, Advanced } from '../core/manual-clock';
-import type { RecordingCost, ScriptedPerformer, SessionState } from '../core/session';
+import type { ScriptedPerformer, SessionState } from '../core/session';
+import type { RecordingCost } from '../core/takes/live-take';
 import type { KillMode } from '../debug/tracked-workers';
 
 /** One answered sample of the displayed set, as state() reports it. */

@@ -4,9 +4,9 @@
 import GUI, { type Controller } from 'lil-gui';
 import 'lil-gui/dist/lil-gui.css';
 import type { Session } from '../core/session';
-import type { DisplaySettings } from '../core/settings';
-import { GAIN_SCALE_MAX, GAIN_SCALE_MIN } from '../core/settings';
-import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/prediction-settings';
+import type { DisplaySettings } from '../core/preferences';
+import { GAIN_SCALE_MAX, GAIN_SCALE_MIN } from '../core/preferences';
+import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/predictions/prediction-settings';
 import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, PATTERNS, type PatternName } from '../core/sampling';
 import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
 
@@ -152,27 +152,27 @@ export class Panel {
     perf.add(m, 'step').name('single step (.)').onFinishChange(release);
     perf.add(m, 'reset').name('reset (R)').onFinishChange(release);
     perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.setTempo(v)).onFinishChange(release);
-    perf.add(m, 'adaptiveTempo').name('adaptive tempo').onChange((v: boolean) => session.setAdaptiveTempo(v)).onFinishChange(release);
+    perf.add(m, 'adaptiveTempo').name('adaptive tempo').onChange((v: boolean) => session.preferences.setAdaptiveTempo(v)).onFinishChange(release);
     perf.add(m, 'gainScale', GAIN_SCALE_MIN, GAIN_SCALE_MAX, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
 
     // closed by default: set once, rarely changed, and the panel is long
     const display = this.gui.addFolder('Display').close();
     const toggle = (key: keyof DisplaySettings, name: string) =>
-      display.add(m, key).name(name).onChange((v: boolean) => session.setDisplay(key, v)).onFinishChange(release);
+      display.add(m, key).name(name).onChange((v: boolean) => session.preferences.setDisplay(key, v)).onFinishChange(release);
     toggle('wireframe', 'desired pose');
     toggle('inputSquare', 'input square');
     toggle('hud', 'HUD');
     toggle('hash', 'state hash');
 
     const pred = this.gui.addFolder('Predictions');
-    pred.add(m, 'predictionsOn').name('predictions').onChange((v: boolean) => session.setPrediction('on', v)).onFinishChange(release);
-    pred.add(m, 'pattern', patternOptions).name('pattern (P, ⇧P)').onChange((v: PatternName) => session.setPrediction('pattern', v)).onFinishChange(release);
-    pred.add(m, 'spacing', SPACING_MIN_PX, SPACING_MAX_PX, 1).name('spacing px (- =)').onChange((v: number) => session.setPrediction('spacing', v)).onFinishChange(release);
-    pred.add(m, 'lookahead', LOOKAHEAD_MIN_S, LOOKAHEAD_MAX_S, 0.01).name('look-ahead s (wheel)').decimals(2).onChange((v: number) => session.setPrediction('lookahead', v)).onFinishChange(release);
-    pred.add(m, 'fixedSize', FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1).name('fixed grid per side').onChange((v: number) => session.setPrediction('fixedSize', v)).onFinishChange(release);
-    pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.setPrediction('showFailed', v)).onFinishChange(release);
-    pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.setPrediction('trails', v)).onFinishChange(release);
-    pred.add(m, 'modePreviews').name('mode-change previews').onChange((v: boolean) => session.setPrediction('modePreviews', v)).onFinishChange(release);
+    pred.add(m, 'predictionsOn').name('predictions').onChange((v: boolean) => session.preferences.setPrediction('on', v)).onFinishChange(release);
+    pred.add(m, 'pattern', patternOptions).name('pattern (P, ⇧P)').onChange((v: PatternName) => session.preferences.setPrediction('pattern', v)).onFinishChange(release);
+    pred.add(m, 'spacing', SPACING_MIN_PX, SPACING_MAX_PX, 1).name('spacing px (- =)').onChange((v: number) => session.preferences.setPrediction('spacing', v)).onFinishChange(release);
+    pred.add(m, 'lookahead', LOOKAHEAD_MIN_S, LOOKAHEAD_MAX_S, 0.01).name('look-ahead s (wheel)').decimals(2).onChange((v: number) => session.preferences.setPrediction('lookahead', v)).onFinishChange(release);
+    pred.add(m, 'fixedSize', FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1).name('fixed grid per side').onChange((v: number) => session.preferences.setPrediction('fixedSize', v)).onFinishChange(release);
+    pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.preferences.setPrediction('showFailed', v)).onFinishChange(release);
+    pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.preferences.setPrediction('trails', v)).onFinishChange(release);
+    pred.add(m, 'modePreviews').name('mode-change previews').onChange((v: boolean) => session.preferences.setPrediction('modePreviews', v)).onFinishChange(release);
 
     this.autoFolder = this.gui.addFolder('Automatic control');
     this.autoCtl = this.addAuto();

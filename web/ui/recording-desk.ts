@@ -40,7 +40,7 @@ export class RecordingDesk implements RecordingActions {
   /** The recording in front of the performer: the player's, else the live take cut at its out mark. */
   current(): Recording {
     const p = this.o.player.player;
-    return p ? p.recording : this.o.session.shareable();
+    return p ? p.recording : this.o.session.timeline.shareable();
   }
 
   /** The link to the current recording: this page's address with #r=… */
@@ -52,23 +52,23 @@ export class RecordingDesk implements RecordingActions {
   // ---- RecordingActions (the panel and the keys)
 
   name(): string {
-    return this.o.session.takes.name;
+    return this.o.session.timeline.takes.name;
   }
 
   rename(name: string): void {
-    this.o.session.nameTake(name);
+    this.o.session.timeline.rename(name);
   }
 
   markIn(): void {
-    this.o.session.mark('in');
+    this.o.session.timeline.mark('in');
   }
 
   markOut(): void {
-    this.o.session.mark('out');
+    this.o.session.timeline.mark('out');
   }
 
   clearMarks(): void {
-    this.o.session.clearMarks();
+    this.o.session.timeline.clearMarks();
   }
 
   share(): void {

@@ -2,7 +2,7 @@
 // (the session shows it from its keyframes), the in/out marks on the strip, the take list to switch
 // between branches, and "now" to return to the head. Re-taking is done by resuming (Space) at a
 // past moment; the bar says so while scrubbing.
-import type { RecordingState } from '../core/session';
+import type { RecordingState } from '../core/takes/live-take';
 
 export interface TimelineControls {
   scrubTo(step: number): void;

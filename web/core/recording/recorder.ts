@@ -173,3 +173,32 @@ export class Recorder {
     return this.mappings.length - 1;
   }
 }
+
+/**
+ * Starts recording a Sim (at step 0) that holds custom mappings, so that the take's link replays
+ * to the same hash. The state hash covers the Sim's whole list of mappings, in order, while a
+ * replay gives a fresh Sim only the custom mappings the recording lists, in the order they were
+ * first used. So every custom mapping the Sim holds is switched through at step 0, in the Sim's
+ * order, starting from a built-in mapping, and then the Sim's own mapping is selected again:
+ * the recording then lists them all, in that order, and costs nothing to replay.
+ *
+ * `custom` is name → JSON of the custom mappings the Sim holds, in its order (CustomMappings.asMap).
+ * Throws an Error if the Sim's mappings are not its built-in ones followed by exactly those.
+ */
+export function startRecording(sim: RecordableSim, custom: ReadonlyMap<string, string>): Recorder {
+  const have = sim.mappings();
+  const names = [...custom.keys()];
+  const tail = have.slice(have.length - names.length);
+  const builtIns = have.slice(0, have.length - names.length);
+  if (names.length > have.length || tail.some((n, i) => n !== names[i]) || builtIns.some((n) => custom.has(n))) {
+    throw new Error(`startRecording: the Sim's mappings (${have.join(', ')}) are not its built-in ones followed by the custom ones (${names.join(', ')}) in that order.`);
+  }
+  if (builtIns.length === 0) throw new Error('startRecording: the Sim has no built-in mapping to start from.');
+  if (names.length === 0) return new Recorder(sim, { custom });
+  const wanted = sim.mapping();
+  sim.setMapping(builtIns[0]);
+  const rec = new Recorder(sim, { custom });
+  for (const name of names) rec.mapping(name);
+  rec.mapping(wanted);
+  return rec;
+}

@@ -4,7 +4,7 @@
 // newest state is written, and a take already encoded is not encoded again. Reading is defensive:
 // an entry that is not a take is left out with a message and the rest load. No DOM.
 import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from '../recording';
-import type { KeyValueStore } from '../settings';
+import type { KeyValueStore } from '../preferences';
 import { KEEP_MIN_STEPS, type FinishedTake, type Marks } from './takes';
 import { messageOf } from '../text';
 

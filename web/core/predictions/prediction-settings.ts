@@ -1,6 +1,6 @@
 // What the performer chooses about the predictions (paper §3.1–3.3): on/off, the sample pattern,
 // its spacing, the look-ahead, and two display options. Pure; persisted inside Settings.
-import { clampLookahead, DEFAULT_FIXED_SIZE, DEFAULT_PATTERN, DEFAULT_SPACING_PX, isPatternName, LOOKAHEAD_DEFAULT_S, PATTERNS, stepLookahead, type PatternName } from './sampling';
+import { clampLookahead, DEFAULT_FIXED_SIZE, DEFAULT_PATTERN, DEFAULT_SPACING_PX, isPatternName, LOOKAHEAD_DEFAULT_S, PATTERNS, stepLookahead, type PatternName } from '../sampling';
 
 export interface PredictionSettings {
   /** predictions computed and drawn at all */
@@ -81,8 +81,9 @@ export function sanitisePredictions(raw: unknown): PredictionSettings {
   const out = defaultPredictionSettings();
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return out;
   const r = raw as Record<string, unknown>;
-  for (const key of Object.keys(out) as (keyof PredictionSettings)[]) {
-    if (key in r) (out as unknown as Record<string, unknown>)[key] = normalisePrediction(key, r[key], out[key]);
-  }
+  const keep = <K extends keyof PredictionSettings>(key: K) => {
+    if (key in r) out[key] = normalisePrediction(key, r[key], out[key]);
+  };
+  for (const key of Object.keys(out) as (keyof PredictionSettings)[]) keep(key);
   return out;
 }

@@ -1,7 +1,18 @@
-// Settings the performer expects to find again next time, persisted as one versioned JSON value.
-// Whatever is stored is read defensively: a missing, corrupt or out-of-range value falls back to
-// its default, field by field, so an old or hand-edited entry never breaks the page.
-import { defaultPredictionSettings, sanitisePredictions, type PredictionSettings } from './prediction-settings';
+// The performer's preferences: what they expect to find again next time (character, mappings,
+// tempo, gains, display and prediction options), normalised, announced when they change, and
+// persisted as one versioned JSON value. Whatever is stored is read defensively: a missing,
+// corrupt or out-of-range value falls back to its default, field by field, so an old or
+// hand-edited entry never breaks the page. The session changes the choices that touch the
+// simulation (character, mapping, tempo, gain) through `remember…`; the rest are set here.
+import {
+  cyclePattern,
+  defaultPredictionSettings,
+  normalisePrediction,
+  sanitisePredictions,
+  stepLookahead,
+  stepSpacing,
+  type PredictionSettings,
+} from './predictions/prediction-settings';
 import { clampTempo, TEMPO_DEFAULT } from './tempo';
 
 export interface DisplaySettings {
@@ -107,5 +118,90 @@ export function saveSettings(store: KeyValueStore | null, settings: Settings, ke
     return true;
   } catch {
     return false;
+  }
+}
+
+export class Preferences {
+  /** the settings now (read them here; change them through the methods, so listeners hear it) */
+  readonly settings: Settings;
+  private readonly listeners = new Set<() => void>();
+
+  constructor(settings: Settings = defaultSettings()) {
+    this.settings = sanitiseSettings(structuredClone(settings));
+  }
+
+  /** Called after every change (to persist it, or to bring a panel up to date). */
+  onChange(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  // ---- the simulation's choices: the session applies them, then keeps them here
+
+  rememberCharacter(name: string): void {
+    if (this.settings.character === name) return;
+    this.settings.character = name;
+    this.changed();
+  }
+
+  rememberMapping(character: string, name: string): void {
+    if (this.settings.mappings[character] === name) return;
+    this.settings.mappings[character] = name;
+    this.changed();
+  }
+
+  rememberTempo(tempo: number): void {
+    if (this.settings.tempo === tempo) return;
+    this.settings.tempo = tempo;
+    this.changed();
+  }
+
+  rememberGainScale(scale: number): void {
+    if (this.settings.gainScale === scale) return;
+    this.settings.gainScale = scale;
+    this.changed();
+  }
+
+  // ---- the performer's own options
+
+  setDisplay<K extends keyof DisplaySettings>(key: K, value: DisplaySettings[K]): void {
+    if (this.settings.display[key] === value) return;
+    this.settings.display[key] = value;
+    this.changed();
+  }
+
+  /** One prediction option, normalised (spacing and look-ahead clamp, unknown patterns are ignored). */
+  setPrediction<K extends keyof PredictionSettings>(key: K, value: PredictionSettings[K]): void {
+    const p = this.settings.predictions;
+    const next = normalisePrediction(key, value, p[key]);
+    if (next === p[key]) return;
+    p[key] = next;
+    this.changed();
+  }
+
+  /** `P` (+1) and `Shift+P` (−1). */
+  cyclePattern(step: number): void {
+    this.setPrediction('pattern', cyclePattern(this.settings.predictions.pattern, step));
+  }
+
+  /** `=` (+1) and `-` (−1). */
+  stepSpacing(step: number): void {
+    this.setPrediction('spacing', stepSpacing(this.settings.predictions.spacing, step));
+  }
+
+  /** The mouse wheel: positive notches look further ahead. */
+  stepLookahead(notches: number): void {
+    this.setPrediction('lookahead', stepLookahead(this.settings.predictions.lookahead, notches));
+  }
+
+  /** Adaptive tempo on or off (the option; the tempo it runs at is the session's). */
+  setAdaptiveTempo(on: boolean): void {
+    if (on === this.settings.adaptiveTempo) return;
+    this.settings.adaptiveTempo = on;
+    this.changed();
+  }
+
+  private changed(): void {
+    for (const l of this.listeners) l();
   }
 }

@@ -1,7 +1,7 @@
 // The main screen in headless Chromium, against the production build: what a performer sees and
 // what every control does, read back through window.glimpse and the canvas pixels.
 import { describe, expect, test } from 'vitest';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, screenshotPath, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, screenshotPath, until, type App, shows } from './browser';
 
 // every test also insists the page logged no error and loaded every resource (see browserSuite)
 const suite = browserSuite();
@@ -44,7 +44,7 @@ describe('the main screen', () => {
     await until(a, (x) => x.time > s.time, 'simulated time to move on');
     expect(s.runningTempo).toBeLessThanOrEqual(s.tempo);
     // "tempo 1/3×", or on a machine too busy for the predictions "tempo 1/3 → 1/4: predictions behind"
-    expect(await a.page.textContent('#hud')).toContain('tempo 1/3');
+    await shows(a, '#hud', 'tempo 1/3');
   });
 
   test('the canvas fills the window at device resolution and shows the lamp', async () => {
@@ -117,7 +117,7 @@ describe('the main screen', () => {
     await a.page.keyboard.press('Tab');
     expect((await a.state()).mirror).toBe(true);
     expect(await focus()).toBe('BODY');
-    expect(await a.page.textContent('#hud')).toContain('mirrored');
+    await shows(a, '#hud', 'mirrored');
     await a.page.keyboard.press('Tab');
     expect((await a.state()).mirror).toBe(false);
     expect(await focus()).toBe('BODY');
@@ -149,7 +149,7 @@ describe('the main screen', () => {
     expect(s.character).toBe('biped');
     expect(s.mapping).toBe('squat');
     expect(s.jointAngles).toHaveLength(6);
-    expect(await a.page.textContent('#hud')).toContain('biped · squat');
+    await shows(a, '#hud', 'biped · squat');
     await a.page.keyboard.press('2');
     expect((await a.state()).mapping).toBe('cossack');
     await a.page.keyboard.press('9'); // no ninth mapping: nothing happens

@@ -9,7 +9,7 @@ import type { GlimpseState } from '../../web/ui/automation';
 import { compiledPhysics } from '../support/delayed-workers';
 import { liveRig } from '../support/live-harness';
 import { loadWasm } from '../wasm';
-import { advance, browserSuite, frames, manualClock, moveToInput, screenshotPath, tempoOne, until as untilState, type App } from './browser';
+import { advance, browserSuite, frames, manualClock, moveToInput, screenshotPath, tempoOne, until as untilState, type App, shows } from './browser';
 
 const until = (a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 10_000) => untilState(a, ok, what, ms, (s) => ({ auto: s.auto, pattern: s.pattern, steps: s.steps, paused: s.paused }));
 
@@ -69,7 +69,7 @@ describe('automatic control', () => {
     const s = await until(a, (x) => x.auto !== null, 'the first automatic input');
     expect(s.auto!.objective).toBe('balance');
     expect(s.pattern).toBe('line3h');
-    expect(await a.page.textContent('#hud')).toContain('auto balance');
+    await shows(a, '#hud', 'auto balance');
     await manualClock(a);
     await moveToInput(a, 0.55, 0.9, 3);
     // on to a control point (every 3 steps), where the performer's v is taken up
@@ -121,7 +121,7 @@ describe('automatic control', () => {
     await a.page.getByLabel('objective (A)').selectOption({ label: 'upright — torso upright' });
     const upright = await until(a, (x) => x.auto?.objective === 'upright', 'the upright objective');
     expect(upright.pattern).toBe('line3h');
-    expect(await a.page.textContent('#hud')).toContain('auto upright');
+    await shows(a, '#hud', 'auto upright');
   });
 
   test('the biped\'s 0.5 Hz squat stays up for 30 s with automatic balance, exactly as in Node, and falls without it', async () => {

@@ -153,6 +153,14 @@ export function advance(a: App, req: AdvanceRequest): Promise<GlimpseState> {
   }, req);
 }
 
+/**
+ * Until the element's text contains `text` (the HUD and the timeline redraw on the next frame,
+ * their running numbers a few times a second).
+ */
+export async function shows(a: App, selector: string, text: string, timeout = 10_000): Promise<void> {
+  await a.page.waitForFunction(([sel, t]) => (document.querySelector(sel!)?.textContent ?? '').includes(t!), [selector, text] as const, { timeout });
+}
+
 /** Waits for `n` animation frames of the page (so what was just done is drawn); the state then. */
 export function frames(a: App, n = 2): Promise<GlimpseState> {
   return a.page.evaluate(

@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App } from './browser';
+import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App, shows } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL('../../dist/index.html', import.meta.url));
@@ -157,7 +157,7 @@ describe('recording and sharing', () => {
     expect(past.paused).toBe(true);
     expect(past.steps).toBeLessThan(head.steps);
     expect(Math.abs(past.steps - 0.4 * head.steps)).toBeLessThan(0.1 * head.steps);
-    expect(await a.page.textContent('#timeline')).toContain('re-takes from here');
+    await shows(a, '#timeline', 're-takes from here');
     // step the slider onto a moment the page logged while performing (frames end every 3 steps)
     for (let k = 0; k < 3 && !(past.steps in log); k++) {
       await a.page.focus('#timeline-scrub');

@@ -7,25 +7,10 @@ import { fileURLToPath } from 'node:url';
 import { afterEach, describe, expect, test } from 'vitest';
 import { loadWasm } from './wasm';
 import { Sim } from '../web/physics';
-import {
-  CustomMappings,
-  MAX_MAPPINGS,
-  MappingDraft,
-  PREVIEW_NAME,
-  STORAGE_PREFIX,
-  dragAngle,
-  editorSpec,
-  grabOffset,
-  gridInput,
-  jointAngleIn,
-  jointPivot,
-  keyPosePoses,
-  nameProblem,
-  nearestGridPoint,
-  nearestJoint,
-  pickJoint,
-  type EditorSpec,
-} from '../web/core/mapping-editor';
+import { MappingDraft, gridInput, nearestGridPoint } from '../web/core/mapping/draft';
+import { dragAngle, grabOffset, jointAngleIn, jointPivot, keyPosePoses, nearestJoint, pickJoint } from '../web/core/mapping/posing';
+import { MAX_MAPPINGS, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, type EditorSpec } from '../web/core/mapping/spec';
+import { CustomMappings } from '../web/core/mapping/store';
 import { startRecording } from '../web/core/recording';
 import type { KeyValueStore } from '../web/core/preferences';
 import { BLANK, KEY_POSE_PX, keyPoseAt, mountMappingEditor, screenToWorld } from '../web/ui/mapping-editor-panel';

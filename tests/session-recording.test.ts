@@ -4,7 +4,9 @@
 import { afterEach, beforeAll, describe, expect, test } from 'vitest';
 import { Keyframes } from '../web/core/takes/keyframes';
 import { decode, encode, LIMITS, replay, Replayer, type Recording } from '../web/core/recording';
-import { CustomMappings, editorSpec, MappingDraft } from '../web/core/mapping-editor';
+import { MappingDraft } from '../web/core/mapping/draft';
+import { editorSpec } from '../web/core/mapping/spec';
+import { CustomMappings } from '../web/core/mapping/store';
 import { Session } from '../web/core/session';
 import { KEYFRAME_SECONDS } from '../web/core/takes/live-take';
 import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/preferences';

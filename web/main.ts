@@ -9,7 +9,7 @@ import { calloutOffset } from './core/callout';
 import { CameraRig, framePpm, GROUND_AT, worldToScreen, type Camera } from './core/camera';
 import { parseCharacterDrawing, type CharacterDrawing } from './core/character';
 import { Ghost, type GhostPose } from './core/takes/ghost';
-import { CustomMappings } from './core/mapping-editor';
+import { CustomMappings } from './core/mapping/store';
 import { loadTakes, TakeArchive } from './core/takes/take-archive';
 import type { Recording } from './core/recording';
 import { alternateMode, mirroredMappings, type ModeSwitch } from './core/predictions/mode-previews';

@@ -4,7 +4,7 @@
 // mirror — each part parsed when first asked for, by the module that owns its meaning.
 import { parseCharacterDrawing, type CharacterDrawing } from './character';
 import { parseControlBody, type ControlBody } from './control/autocontrol';
-import { editorSpec, type EditorSpec } from './mapping-editor';
+import { editorSpec, type EditorSpec } from './mapping/spec';
 import { bodyNames } from './motion-export';
 import { mirroredMappings } from './predictions/mode-previews';
 

@@ -14,24 +14,12 @@
 import type { Camera } from '../core/camera';
 import type { CharacterDrawing } from '../core/character';
 import { inputToPoint, type Square } from '../core/input';
-import {
-  CustomMappings,
-  MAX_GRID,
-  MAX_MAPPINGS,
-  MappingDraft,
-  NAME_MAX_BYTES,
-  PREVIEW_NAME,
-  dragAngle,
-  editorSpec,
-  grabOffset,
-  jointPivot,
-  keyPosePoses,
-  pickJoint,
-  utf8Bytes,
-  type EditorSpec,
-} from '../core/mapping-editor';
+import { MappingDraft } from '../core/mapping/draft';
+import { dragAngle, grabOffset, jointPivot, keyPosePoses, pickJoint } from '../core/mapping/posing';
+import { MAX_GRID, MAX_MAPPINGS, NAME_MAX_BYTES, PREVIEW_NAME, editorSpec, type EditorSpec } from '../core/mapping/spec';
+import { CustomMappings } from '../core/mapping/store';
 import { drawWireframe, mapAround, type WireStyle } from './character-painter';
-import { messageOf } from '../core/text';
+import { messageOf, utf8Bytes } from '../core/text';
 
 /** What the editor needs of the live Sim (physics.ts `Sim` has it all). */
 export interface EditorSim {

@@ -13,7 +13,10 @@ import { MAX_MAPPINGS, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, ty
 import { CustomMappings } from '../web/core/mapping/store';
 import { startRecording } from '../web/core/recording';
 import type { KeyValueStore } from '../web/core/preferences';
-import { BLANK, KEY_POSE_PX, keyPoseAt, mountMappingEditor, screenToWorld } from '../web/ui/mapping-editor-panel';
+import { screenToWorld } from '../web/core/camera';
+import { BLANK } from '../web/core/mapping/editing';
+import { KEY_POSE_PX, keyPoseAt } from '../web/ui/mapping-editor/overlay';
+import { mountMappingEditor } from '../web/ui/mapping-editor/panel';
 import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';
 import { replay } from '../web/core/recording/replay';
@@ -597,6 +600,9 @@ class FakeElement {
   children: FakeElement[] = [];
   parent: FakeElement | null = null;
   style: Record<string, string> = {};
+  className = '';
+  readonly dataset: Record<string, string> = {};
+  readonly classList = { add: (c: string) => void (this.className = `${this.className} ${c}`.trim()) };
   hidden = false;
   disabled = false;
   value = '';
@@ -694,15 +700,14 @@ describe('the panel', () => {
     store.applyTo(live);
     const calls: string[] = [];
     const container = new FakeDocument().createElement('div');
-    const editor = mountMappingEditor(container as unknown as HTMLElement, {
+    const { session: editor } = mountMappingEditor(container as unknown as HTMLElement, {
       character: () => live.character,
-      spec: specOf,
+      spec: (n) => editorSpec(specOf(n)),
       sim: () => live,
       store,
       canvasToWorld: (px, py) => screenToWorld(camera, px, py),
       onSaved: (name) => calls.push(`saved ${name}`),
       onClosed: (saved) => calls.push(`closed ${saved}`),
-      requestRedraw: () => {},
     });
     return { storage, store, container, editor, calls, live: () => live, replace: (s: Sim) => (live = s) };
   }
@@ -787,6 +792,7 @@ describe('the panel', () => {
     expect(editor.draft!.toMapping().posesDeg).toEqual(store.spec('luxo').builtIns[0].posesDeg);
     expect(container.one('name').value).toBe('hop 2');
     container.one('name').value = 'Hop';
+    container.one('name').dispatch('input');
     expect(editor.save()).toBeNull();
     expect(editor.error).toMatch(/"hop" is a built-in mapping/);
     expect(container.one('error').textContent).toBe(editor.error);
@@ -835,15 +841,15 @@ describe('the panel', () => {
     // between two rings the nearer wins
     expect(keyPoseAt(o, square, 100 + 0.7 * 400, 450, 200)).toEqual({ col: 1, row: 0 });
     expect(keyPoseAt(o, square, 100 + 0.8 * 400, 450, 200)).toEqual({ col: 2, row: 0 });
-    editor.selectKeyPose(1, 1);
+    editor.select(1, 1);
     expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
     expect(Array.from(live().input())).toEqual([0.5, 1]);
     const pressed = container.all('grid-point').filter((b) => b.getAttribute('aria-pressed') === 'true');
     expect(pressed.map((b) => [b.getAttribute('data-col'), b.getAttribute('data-row')])).toEqual([['1', '1']]);
     // off the grid: nothing changes
-    editor.selectKeyPose(3, 0);
-    editor.selectKeyPose(-1, 0);
-    editor.selectKeyPose(0.5, 0);
+    editor.select(3, 0);
+    editor.select(-1, 0);
+    editor.select(0.5, 0);
     expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
   });
 

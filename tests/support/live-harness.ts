@@ -64,7 +64,7 @@ export async function liveRig(module: WebAssembly.Module, o: RigOptions): Promis
     session,
     predictions: driver,
     autopilot,
-    onControlStopped: (m) => stopped.push(m),
+    onProblem: (m) => stopped.push(m),
     now: () => clock.ms,
     yieldToEvents: () => workers.tick(),
   });

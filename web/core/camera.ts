@@ -37,6 +37,11 @@ export function worldToScreen(cam: Camera, wx: number, wy: number): [number, num
   return [cam.width / 2 + (wx - cam.x) * cam.ppm, cam.groundY - wy * cam.ppm];
 }
 
+/** The inverse of worldToScreen: canvas CSS px → world metres. */
+export function screenToWorld(cam: Camera, px: number, py: number): [number, number] {
+  return [cam.x + (px - cam.width / 2) / cam.ppm, (cam.groundY - py) / cam.ppm];
+}
+
 /** Keeps the camera centre following the character, snapping when the simulation was replaced. */
 export class CameraRig {
   x = 0;

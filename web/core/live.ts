@@ -1,24 +1,33 @@
-// The live screen's simulation side, one call per frame and no DOM: the session steps through
-// its gate (automatic control at its control points, adaptive tempo's limit), adaptive tempo hears
-// what held it, and the frame's prediction question goes out. The view draws what this leaves; the
-// browser tests drive the same object through the manual clock; Node tests drive it directly.
+// The live screen's frame, without the DOM: the session steps through its gate (automatic control
+// at its control points, adaptive tempo's limit), adaptive tempo hears what held it, the frame's
+// questions go to the predictions and the mode-change previews, the ghost follows the live step,
+// and what there is to draw comes back as plain data (FrameData). The view draws it; the browser
+// tests drive the same object through the manual clock; Node tests drive it directly.
 import { AdaptiveTempo } from './adaptive-tempo';
+import type { CharacterDrawing } from './character';
 import type { AutoInput } from './control/autocontrol';
 import type { AutoPilot } from './control/auto-pilot';
-import { inputToPoint, type Square } from './input';
 import { LiveGate } from './control/live-gate';
+import { inputToPoint, type Square } from './input';
 import { ManualClock, type Advanced, type AdvanceRequest } from './manual-clock';
-import type { FrameQuestion, PredictionDriver } from './predictions/prediction-driver';
+import { alternateMode, mirroredMappings, type ModeSwitch } from './predictions/mode-previews';
+import type { DisplayedSet, FrameQuestion, PredictionDriver } from './predictions/prediction-driver';
 import type { Point } from './sampling';
 import type { Session, SessionTick } from './session';
 import type { Hold } from './step-gate';
+import { GhostTrack, type GhostHost } from './takes/ghost';
+import { messageOf } from './text';
 
 export interface LiveOptions {
   session: Session;
   predictions: PredictionDriver;
+  /** the mode-change previews' driver (a pool of its own); none: no previews */
+  alternates?: PredictionDriver;
   autopilot: AutoPilot;
-  /** automatic control gave up (its predictions kept failing): say so */
-  onControlStopped(message: string): void;
+  /** the ghost's Sims (a replay of its own); none: no ghost */
+  ghostSims?: GhostHost['sim'];
+  /** automatic control gave up, or the ghost could not be shown: say so */
+  onProblem(message: string): void;
   /** ms clock for the answer times; performance.now in the page */
   now(): number;
   /** lets the workers' answers in, between manual frames */
@@ -32,32 +41,91 @@ export interface Lag {
   frames: number;
 }
 
+/** What one live frame leaves to draw and to report. */
+export interface FrameData {
+  tick: SessionTick;
+  /** [x, y, angle] per link now, the desired pose, and the centre of mass */
+  poses: Float64Array;
+  target: Float64Array;
+  com: Float64Array;
+  /** the frame's question to the predictions */
+  question: FrameQuestion;
+  /** the ordinary set to draw (null: none yet, or predictions off) */
+  shown: DisplayedSet | null;
+  /** the mode-change previews: the switch one key away and its set; null while none */
+  alternates: { modeSwitch: ModeSwitch; shown: DisplayedSet | null } | null;
+  /** the ghost of an earlier take, at this step; null while off */
+  ghost: { drawing: CharacterDrawing; poses: Float64Array } | null;
+  /** automatic control's input for the dot, null while off */
+  auto: AutoInput | null;
+  lag: Lag | null;
+}
+
 export class LiveLoop {
   readonly gate: LiveGate;
   readonly adaptive = new AdaptiveTempo();
   /** the browser tests' clock: simulated time moves only when they say */
   readonly manual = new ManualClock();
+  readonly ghost: GhostTrack;
   /** the input square on screen, CSS px (the view sets it every frame) */
   square: Square = { x: 0, y: 0, size: 1 };
   /** automatic control's input for the dot: the one applied at its last point; paused, the one it would apply */
   autoNow: AutoInput | null = null;
   private readonly o: LiveOptions;
+  private mirroredFor = '';
+  private mirrored: ReadonlySet<string> = new Set();
 
   constructor(o: LiveOptions) {
     this.o = o;
     const { session } = o;
-    this.gate = new LiveGate(o.autopilot, o.predictions, {
-      character: () => session.character,
-      controlAllowed: () => !session.editing,
-      question: (point) => this.questionFor(inputToPoint(point.performer, this.square), { stateHash: point.stateHash, steps: point.step, snapshot: point.snapshot }, true),
-      // not for a single step while paused: that is one frame the performer asked for, exactly
-      limitOn: () => session.settings.adaptiveTempo && !this.manual.on && !session.paused && session.settings.predictions.on && !session.editing,
-      stepsPerFrame: () => this.stepsPerFrame(),
-      displayed: () => o.predictions.displayed(),
-      stopped: (m) => o.onControlStopped(m),
-      now: () => o.now(),
-    }, () => session.controlPeriod);
+    this.gate = new LiveGate(
+      o.autopilot,
+      o.predictions,
+      {
+        character: () => session.character,
+        controlAllowed: () => !session.editing,
+        question: (point) => this.questionFor(inputToPoint(point.performer, this.square), { stateHash: point.stateHash, steps: point.step, snapshot: point.snapshot }, true),
+        // not for a single step while paused: that is one frame the performer asked for, exactly
+        limitOn: () => session.settings.adaptiveTempo && !this.manual.on && !session.paused && session.settings.predictions.on && !session.editing,
+        stepsPerFrame: () => this.stepsPerFrame(),
+        displayed: () => o.predictions.displayed(),
+        stopped: (m) => o.onProblem(m),
+        now: () => o.now(),
+      },
+      () => session.controlPeriod,
+    );
     session.setGate(this.gate);
+    const t = session.timeline;
+    this.ghost = new GhostTrack({
+      finished: () => t.state().takes.filter((x) => !x.live),
+      recording: (id) => (id === t.takes.live ? null : t.takes.recording(id)),
+      sim: (c) => {
+        if (!o.ghostSims) throw new Error('this page shows no ghosts');
+        return o.ghostSims(c);
+      },
+      dt: () => session.dt,
+    });
+  }
+
+  /** One live frame at `nowMs`: the steps, the questions, the ghost; `pointer` in CSS px, null when not placed. */
+  frame(nowMs: number, pointer: Point | null): FrameData {
+    const { session } = this.o;
+    const tick = this.step(nowMs);
+    const question = this.ask(this.cursor(pointer), nowMs);
+    const { poses, target, com } = session.poses();
+    const modeSwitch = this.modeSwitch();
+    return {
+      tick,
+      poses,
+      target,
+      com,
+      question,
+      shown: this.o.predictions.displayed(),
+      alternates: modeSwitch ? { modeSwitch, shown: this.o.alternates?.displayed() ?? null } : null,
+      ghost: this.ghostPose(),
+      auto: this.autoNow,
+      lag: this.lag(),
+    };
   }
 
   /** Fixed steps of one 60 Hz frame at the tempo chosen (a control period is one such frame at tempo 1). */
@@ -109,16 +177,23 @@ export class LiveLoop {
   }
 
   /**
-   * After the frame's steps: the frame's question to the predictions (from the state now, centred
-   * on `cursor`). While control runs its own questions, at its points, are the ones asked.
+   * After the frame's steps: the frame's questions to the predictions and the previews (from the
+   * state now, centred on `cursor`). While control runs its own questions, at its points, are
+   * the ones asked.
    */
   ask(cursor: Point, nowMs: number): FrameQuestion {
-    const { session, predictions } = this.o;
+    const { session, predictions, alternates } = this.o;
     const p = session.settings.predictions;
     // while the editor is open the live Sim holds its preview mapping, which no worker has
     const on = (p.on || predictions.patternOverride !== null) && !session.editing;
     const q = { ...this.questionFor(cursor, { stateHash: session.hash(), steps: session.stepCount(), snapshot: () => session.snapshot() }, on), clocked: this.gate.controls && !session.paused };
     predictions.frame(q, nowMs);
+    if (alternates) {
+      // the same question with the switch one key away made first
+      const alt = this.modeSwitch();
+      alternates.patternOverride = predictions.patternOverride;
+      alternates.frame({ ...q, clocked: false, on: q.on && alt !== null, epoch: `${q.epoch}|${alt?.key}`, mode: alt?.mode }, nowMs);
+    }
     return q;
   }
 
@@ -128,6 +203,13 @@ export class LiveLoop {
     if (!shown) return null;
     const steps = this.o.session.stepCount() - shown.source.steps;
     return { steps, frames: steps / Math.max(1e-9, this.stepsPerFrame()) };
+  }
+
+  /** Forget what was computed for the live state (the player takes the stage). */
+  invalidate(): void {
+    this.o.predictions.invalidate();
+    this.o.alternates?.invalidate();
+    this.autoNow = null;
   }
 
   /**
@@ -160,6 +242,40 @@ export class LiveLoop {
     this.manual.on = mode === 'manual';
     this.manual.reset();
     this.o.session.resyncClock();
+  }
+
+  // the switch one key away now (mode-change previews), null while none is to be shown
+  private modeSwitch(): ModeSwitch | null {
+    const { session } = this.o;
+    const p = session.settings.predictions;
+    if (!this.o.alternates || !p.on || !p.modePreviews || session.editing) return null;
+    return alternateMode(session.mappings, session.mapping, session.mirror, this.mirroredNow());
+  }
+
+  // the mappings that mirror (Tab previews), built in and custom, for the mappings the Sim holds now
+  private mirroredNow(): ReadonlySet<string> {
+    const { session } = this.o;
+    const customs = session.customMappings;
+    const key = `${session.character}|${customs.join('\u0000')}`;
+    if (key !== this.mirroredFor) {
+      this.mirroredFor = key;
+      const all = new Set(session.catalog.get(session.character).mirrored);
+      for (const name of mirroredMappings(JSON.stringify({ mappings: customs.map((j) => JSON.parse(j) as unknown) }))) all.add(name);
+      this.mirrored = all;
+    }
+    return this.mirrored;
+  }
+
+  private ghostPose(): FrameData['ghost'] {
+    const { session } = this.o;
+    if (session.editing) return null;
+    try {
+      const pose = this.ghost.at(session.stepCount());
+      return pose ? { drawing: session.catalog.get(this.ghost.shown()!.ghost.character).drawing, poses: pose.poses } : null;
+    } catch (e) {
+      this.o.onProblem(`The ghost of that take could not be shown: ${messageOf(e)}`);
+      return null;
+    }
   }
 
   // what held the frame goes to the gate and to adaptive tempo; the dot follows the control

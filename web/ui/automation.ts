@@ -5,14 +5,22 @@
 // the app itself.
 import type { Budget } from '../core/predictions/budget';
 import type { Square } from '../core/input';
-import type { AnswerRecord } from '../core/predictions/prediction-driver';
 import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
 import type { RecordingBench } from '../debug/recording-bench';
 import type { AdvanceRequest, Advanced } from '../core/manual-clock';
 import type { ScriptedPerformer, SessionState } from '../core/session';
+import type { AnswerRecord } from '../core/predictions/prediction-driver';
 import type { RecordingCost } from '../core/takes/live-take';
 import type { KillMode } from '../debug/tracked-workers';
+import { worldToScreen } from '../core/camera';
+import type { LiveLoop } from '../core/live';
+import type { EditorOverlay, EditorSession } from '../core/mapping/editing';
+import type { DisplayedSet, PredictionDriver } from '../core/predictions/prediction-driver';
+import type { Session } from '../core/session';
+import { stateEntries, type LiveView } from './live-view';
+import type { PlayerMode } from './player-mode';
+import type { Screen } from './screen';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {
@@ -202,4 +210,121 @@ export function installHandle(state: () => GlimpseState, shareUrl: () => Promise
   const handle: GlimpseHandle = Object.freeze({ version: 1 as const, state, shareUrl, debug: Object.freeze(debug) });
   Object.defineProperty(window, 'glimpse', { value: handle, configurable: true, enumerable: true, writable: false });
   return handle;
+}
+
+// ---- the handle's contents, assembled from the page's parts ----------------------------------
+
+/** What state() and the debug hooks read. */
+export interface AutomationParts {
+  session: Session;
+  live: LiveLoop;
+  view: LiveView;
+  screen: Screen;
+  predictions: PredictionDriver;
+  player: PlayerMode;
+  notice: { readonly shown: { kind: 'error' | 'info'; text: string } | null };
+  shareBox: { readonly url: string | null; readonly outcome: 'copied' | 'shown' | null; readonly open: boolean };
+  exporting(): string | null;
+  help: { readonly open: boolean };
+  lookaheadLabel(): string | null;
+  pointerType(): string | null;
+  editor: Pick<EditorSession, 'isOpen'>;
+  /** the mapping editor's overlay as last drawn, null when none */
+  editorOverlay(): EditorOverlay | null;
+  workers: { readonly count: number; kill(index: number, mode: KillMode): boolean };
+  pool: { readonly size: number; readonly stats: { respawns: number; timeouts: number; crashes: number; garbage: number; stale: number } };
+  bench(frames?: number): RecordingBench;
+}
+
+/** Prediction `index` of a displayed set in full, for the oracle check. */
+function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail | null {
+  const q = shown?.predictions[index];
+  if (!shown || !q?.result) return null;
+  return {
+    u: q.u,
+    v: q.v,
+    generation: q.generation,
+    verdict: q.verdict,
+    stepsTaken: q.result.stepsTaken,
+    hash: q.result.hash,
+    final: Array.from(q.result.final),
+    sourceHash: shown.source.stateHash,
+    sourceSteps: shown.source.steps,
+  };
+}
+
+/** state(): the session's own state with what is on screen around it. */
+export function glimpseState(a: AutomationParts): GlimpseState {
+  const { session, live, view, predictions } = a;
+  const p = session.settings.predictions;
+  const shown = view.onScreen.shown;
+  const hud = a.screen.predictionHud();
+  const b = predictions.budget(hud.K, hud.R);
+  const alt = a.screen.last?.alternates ?? null;
+  const ghost = live.ghost.shown();
+  const editing = a.editor.isOpen ? a.editorOverlay() : null;
+  const cam = view.camera;
+  return {
+    ...session.state(),
+    inputSquare: { ...a.screen.square },
+    help: a.help.open,
+    predictionsOn: p.on,
+    pattern: predictions.patternOverride ?? p.pattern,
+    spacing: p.spacing,
+    lookahead: p.lookahead,
+    predictions: stateEntries(view.onScreen),
+    generation: shown?.generation ?? null,
+    issuedGeneration: predictions.issuedGeneration,
+    predictionAge: shown?.age ?? null,
+    predictionLag: shown ? live.lag() : null,
+    predictionsCurrent: shown?.current ?? false,
+    refreshFrames: predictions.refreshFrames,
+    budget: b ? { ...b, A: hud.A!, n: hud.n, l: hud.l, K: hud.K, R: hud.R, workers: hud.workers } : null,
+    lookaheadLabel: a.lookaheadLabel(),
+    pointerType: a.pointerType(),
+    frame: { fps: a.screen.meter.fps, workMs: a.screen.meter.workMs },
+    auto: live.autoNow ? { ...live.autoNow } : null,
+    adaptiveTempo: { on: session.settings.adaptiveTempo, running: session.runningTempo, behind: live.adaptive.reason },
+    clock: live.manual.on ? 'manual' : 'real',
+    mode: a.player.active ? 'player' : 'live',
+    player: a.player.state(),
+    notice: a.notice.shown,
+    share: a.shareBox.url === null ? null : { url: a.shareBox.url, outcome: a.shareBox.outcome, open: a.shareBox.open },
+    exporting: a.exporting(),
+    alternates:
+      alt && view.altOnScreen.shown
+        ? { key: alt.modeSwitch.key, label: alt.modeSwitch.label, mode: { ...alt.modeSwitch.mode }, generation: view.altOnScreen.shown.generation, current: view.altOnScreen.shown.current, predictions: stateEntries(view.altOnScreen) }
+        : null,
+    ghost: ghost
+      ? { take: ghost.ghost.take, character: ghost.ghost.character, step: ghost.pose.step, endStep: ghost.ghost.recording.endStep, ended: ghost.pose.ended, hash: ghost.ghost.hash(), drawn: view.ghostDrawn }
+      : null,
+    editor: {
+      open: a.editor.isOpen,
+      hinges: editing && cam ? editing.pivots.map(([x, y]) => ((s) => ({ x: s[0], y: s[1] }))(worldToScreen(cam, x, y))) : [],
+    },
+  };
+}
+
+/** The test-only hooks, on the page's parts. */
+export function debugHooks(a: AutomationParts): GlimpseDebug {
+  const { session, live, view } = a;
+  return {
+    killWorker: (index = 0, mode = 'crash') => a.workers.kill(index, mode),
+    workers: () => ({ live: a.workers.count, poolSize: a.pool.size, ...a.pool.stats }),
+    prediction: (index) => detailOf(view.onScreen.shown, index),
+    alternate: (index) => detailOf(view.altOnScreen.shown, index),
+    mainPoses: () => Array.from(session.poses().poses),
+    holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
+    drawn: () => view.drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
+    answers: () => a.predictions.answers().map((x) => ({ ...x })),
+    recordingCost: () => session.timeline.costs(),
+    recordingBench: (frames) => a.bench(frames),
+    clock: (mode) => {
+      if (mode !== 'manual' && mode !== 'real') throw new Error(`clock: "manual" or "real", not ${JSON.stringify(mode)}`);
+      live.setClock(mode);
+    },
+    advance: (req) => live.advance(req, () => a.screen.presentManual(), () => (a.player.active ? 'the player is showing a recording' : null)),
+    perform: (script) => session.perform(script),
+    pauseAt: (step) => session.pauseAtStep(step),
+  };
 }

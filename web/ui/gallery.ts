@@ -3,6 +3,7 @@
 // the site works from any path of any static host. What the index says is data from the network:
 // entries are checked, and a file may only name a plain .link file next to the index.
 import { MAX_LINK_CHARS } from '../core/recording';
+import { messageOf } from '../core/text';
 
 export interface GalleryEntry {
   file: string;
@@ -40,4 +41,23 @@ export async function loadPiece(entry: GalleryEntry): Promise<string> {
   const text = await response.text();
   if (text.length > MAX_LINK_CHARS) throw new Error(`"${entry.title}" is larger than a recording link can be`);
   return text.trim();
+}
+
+/**
+ * Fills the panel's gallery once the index is loaded; a piece chosen opens in the player. A
+ * gallery that cannot be loaded says why in the panel; a piece that cannot be opened, in a notice.
+ */
+export function wireGallery(
+  panel: { setGallery(entries: readonly GalleryEntry[], open: (index: number) => void): void; galleryUnavailable(why: string): void },
+  open: (fragment: string, title: string) => Promise<void>,
+  problem: (message: string) => void,
+): void {
+  loadGallery()
+    .then((entries) =>
+      panel.setGallery(entries, (i) => {
+        const entry = entries[i];
+        if (entry) void loadPiece(entry).then((f) => open(f, `“${entry.title}”`)).catch((e) => problem(`The gallery piece could not be opened: ${messageOf(e)}`));
+      }),
+    )
+    .catch((e) => panel.galleryUnavailable(messageOf(e)));
 }

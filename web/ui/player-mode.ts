@@ -115,6 +115,20 @@ export class PlayerMode {
     return true;
   }
 
+  /** The in mark of the recording playing (where R goes back to); 0 when none plays. */
+  inStep(): number {
+    return this.current?.recording.marks.in ?? 0;
+  }
+
+  /** Opens the page's own link (#r=…) now, and whenever the fragment changes to another one. */
+  followLinks(): void {
+    const open = () => {
+      if (LINK_IN_FRAGMENT.test(location.hash)) void this.openFragment(location.hash);
+    };
+    window.addEventListener('hashchange', open);
+    open();
+  }
+
   close(): void {
     if (!this.current) return;
     this.current.dispose();
@@ -140,4 +154,11 @@ export class PlayerMode {
   private fail(what: string, e: unknown): void {
     this.notice.show('error', `${what} could not be opened: ${messageOf(e)}`);
   }
+}
+
+const LINK_IN_FRAGMENT = /(^#|&)r=/;
+
+/** Back to performing: the link leaves the address bar, so a reload does not reopen it. */
+export function forgetLink(): void {
+  if (LINK_IN_FRAGMENT.test(location.hash)) history.replaceState(null, '', location.href.split('#')[0]);
 }

@@ -35,3 +35,34 @@ export function trackWheel(el: HTMLElement, onNotches: (notches: number) => void
   el.addEventListener('wheel', wheel, { passive: false });
   return () => el.removeEventListener('wheel', wheel);
 }
+
+/**
+ * The performer's pointer on the stage: the last point and kind, and the state generation it was
+ * seen in (after a reset or a character switch the old position is not applied until it moves).
+ * Each move becomes the session's input, unless the mapping editor holds it.
+ */
+export class PerformerPointer {
+  private last: { x: number; y: number; type: string; generation: number } | null = null;
+
+  constructor(
+    el: HTMLElement,
+    private readonly o: { generation(): number; held(): boolean; input(x: number, y: number): void; moved(x: number, y: number): void },
+  ) {
+    trackPointer(el, (x, y, type) => {
+      this.last = { x, y, type, generation: o.generation() };
+      if (!o.held()) o.input(x, y);
+      o.moved(x, y);
+    });
+  }
+
+  /** Where it is, once it moved since the state last jumped, else null; and its kind. */
+  now(): { at: { x: number; y: number } | null; type: string } {
+    const p = this.last;
+    return { at: p && p.generation === this.o.generation() ? { x: p.x, y: p.y } : null, type: p?.type ?? 'mouse' };
+  }
+
+  /** The kind of the last pointer event, null before one. */
+  get type(): string | null {
+    return this.last?.type ?? null;
+  }
+}

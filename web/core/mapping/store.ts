@@ -1,5 +1,6 @@
 // The performer's own mappings, per character, kept in a Storage (localStorage in the app, a fake
 // in tests), and given to every main Sim after its built-in ones. No DOM.
+import type { PhysicsSim } from '../physics-port';
 import type { KeyValueStore } from '../preferences';
 import { messageOf } from '../text';
 import { MappingDraft } from './draft';
@@ -17,11 +18,8 @@ export interface SaveOptions {
 }
 
 /** Anything with Sim.addMapping (the real Sim, a worker's, a test's). */
-export interface MappingTarget {
-  readonly character: string;
-  mappings(): string[];
-  addMapping(json: string): string;
-}
+/** What the store gives its mappings to: a main Sim. */
+export type MappingTarget = Pick<PhysicsSim, 'character' | 'mappings' | 'addMapping'>;
 
 /**
  * The custom mappings of every character, persisted in a Storage (localStorage in the app, a
@@ -137,6 +135,29 @@ export class CustomMappings {
   }
 
   /**
+   * A recording's custom mappings saved as this viewer's own, with the editor's checks; one
+   * already saved with the same definition counts as kept. What was kept, and what was refused
+   * and why.
+   */
+  keepFrom(rec: { character: string; mappings: readonly { name: string; custom?: string }[] }): { kept: string[]; refused: string[] } {
+    const kept: string[] = [];
+    const refused: string[] = [];
+    for (const m of rec.mappings) {
+      if (m.custom === undefined) continue;
+      if (this.json(rec.character, m.name) === m.custom) {
+        kept.push(m.name);
+        continue;
+      }
+      try {
+        kept.push(this.save({ character: rec.character, json: m.custom }));
+      } catch (e) {
+        refused.push(`“${m.name}”: ${messageOf(e)}`);
+      }
+    }
+    return { kept, refused };
+  }
+
+  /**
    * Gives a Sim the custom mappings of its character, in the stable order, skipping any it has.
    * Returns the names it holds afterwards, in order, which is what a Recorder and the prediction
    * jobs must be given. A mapping the physics refuses is left out and noted in problems().
@@ -229,4 +250,11 @@ export class CustomMappings {
     }
     this.cache.set(character, { list, problems: [] });
   }
+}
+
+/** What to tell the viewer after keepFrom: the kept ones, and why any were not. */
+export function keptMessage(r: { kept: readonly string[]; refused: readonly string[] }, character: string): { kind: 'error' | 'info'; text: string } {
+  const names = r.kept.map((n) => `“${n}”`).join(', ');
+  if (r.refused.length > 0) return { kind: 'error', text: `${r.kept.length > 0 ? `Kept ${names}. ` : ''}Not kept: ${r.refused.join(' ')}` };
+  return { kind: 'info', text: `Kept ${names} for ${character}: on the number keys from the next take (R) when you go back to performing.` };
 }

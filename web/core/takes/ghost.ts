@@ -72,3 +72,85 @@ export class Ghost {
     this.sim.free();
   }
 }
+
+/** What the ghost track reads of the live take. */
+export interface GhostHost {
+  /** the finished takes that can be ghosted: id, name, character, length in steps */
+  finished(): readonly { id: number; name: string; character: string; steps: number }[];
+  /** the recording of take `id`, null when it is gone or is the live one */
+  recording(id: number): Recording | null;
+  /** a Sim of `character` for the ghost's own replay */
+  sim(character: string): GhostSim;
+  /** fixed step of the live take, s (for the labels) */
+  dt(): number;
+}
+
+/** What G says when there is no finished take to ghost. */
+export const NO_GHOST = 'There is no finished take to ghost yet: perform, press R to start a new take, then G.';
+
+/**
+ * The ghost the performer chose: which take (G ghosts the last finished one; the panel chooses
+ * any), its replay built when first shown, and where it stands at the live step. No DOM.
+ */
+export class GhostTrack {
+  private choice: number | null = null;
+  private ghost: Ghost | null = null;
+  private now: GhostPose | null = null;
+
+  constructor(private readonly host: GhostHost) {}
+
+  /** the take chosen, null while off */
+  get current(): number | null {
+    return this.choice;
+  }
+
+  /** the takes to choose from, with labels */
+  takes(): { id: number; label: string }[] {
+    const dt = this.host.dt();
+    return this.host.finished().filter((t) => t.steps > 0).map((t) => ({ id: t.id, label: `${t.name} (${t.character}, ${(t.steps * dt).toFixed(1)} s)` }));
+  }
+
+  choose(id: number | null): void {
+    this.ghost?.free();
+    this.ghost = null;
+    this.now = null;
+    this.choice = id;
+  }
+
+  /** `G`: off ⇄ the last finished take. False when there is none to ghost (say NO_GHOST). */
+  toggle(): boolean {
+    if (this.choice !== null) {
+      this.choose(null);
+      return true;
+    }
+    const last = this.takes().at(-1);
+    if (!last) return false;
+    this.choose(last.id);
+    return true;
+  }
+
+  /**
+   * The ghost at the live step, null while off. A take that is gone (or live now) turns it off;
+   * one that cannot be replayed throws after turning it off, so the caller can say why.
+   */
+  at(liveStep: number): GhostPose | null {
+    if (this.choice === null) return null;
+    const rec = this.host.recording(this.choice);
+    if (!rec) {
+      this.choose(null);
+      return null;
+    }
+    try {
+      this.ghost ??= new Ghost(this.choice, rec, this.host.sim(rec.character));
+      return (this.now = this.ghost.at(liveStep));
+    } catch (e) {
+      this.choose(null);
+      throw e;
+    }
+  }
+
+  /** The ghost last shown and where, null while off. */
+  shown(): { ghost: Ghost; pose: GhostPose } | null {
+    return this.ghost && this.now ? { ghost: this.ghost, pose: this.now } : null;
+  }
+}

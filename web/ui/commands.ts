@@ -1,0 +1,59 @@
+// What each key (ui/keys.ts Action) does, in one place: while the player shows a recording the
+// keys drive the player and the live take waits; while the mapping editor is open it holds the
+// mapping and the mirror; otherwise they drive the live take.
+import type { Session } from '../core/session';
+import type { Action } from './keys';
+
+export interface CommandTargets {
+  session: Session;
+  player: { readonly active: boolean; toggle(): void; seek(step: number): void; close(): void; inStep(): number };
+  editor: { readonly isOpen: boolean; close(): void };
+  help: { readonly open: boolean; toggle(): void; close(): void };
+  shareBox: { readonly open: boolean; hide(): void };
+  share(): void;
+  toggleEditor(): void;
+  toggleGhost(): void;
+  toggleAuto(): void;
+}
+
+/** The dispatch: give it to bindKeys. */
+export function commands(t: CommandTargets): (a: Action) => void {
+  const { session, player, editor, help, shareBox } = t;
+  const runPlayer = (a: Action): void => {
+    switch (a.type) {
+      case 'pause': return player.toggle();
+      case 'reset': return player.seek(player.inStep());
+      case 'share': return t.share();
+      case 'help': return help.toggle();
+      case 'escape':
+        if (help.open) return help.close();
+        if (shareBox.open) return shareBox.hide();
+        return player.close();
+    }
+  };
+  return (a) => {
+    if (player.active) return runPlayer(a);
+    switch (a.type) {
+      case 'pause': return session.togglePause();
+      case 'reset': return session.reset();
+      case 'tempoDown': return session.tempoDown();
+      case 'tempoUp': return session.tempoUp();
+      case 'character': return session.nextCharacter();
+      case 'mapping': return void (editor.isOpen || session.selectMapping(a.index));
+      case 'mirror': return editor.isOpen ? undefined : session.toggleMirror();
+      case 'step': return session.stepOnce();
+      case 'pattern': return session.preferences.cyclePattern(a.step);
+      case 'spacing': return session.preferences.stepSpacing(a.step);
+      case 'auto': return t.toggleAuto();
+      case 'markIn': return session.timeline.mark('in');
+      case 'markOut': return session.timeline.mark('out');
+      case 'share': return t.share();
+      case 'editor': return t.toggleEditor();
+      case 'ghost': return t.toggleGhost();
+      case 'help': return help.toggle();
+      case 'escape':
+        shareBox.hide();
+        return editor.isOpen ? editor.close() : help.close();
+    }
+  };
+}

@@ -1,0 +1,126 @@
+// Draws a live frame (core/live.ts FrameData) on the stage: the scene and its camera, the
+// mode-change previews, the miniatures, and the overlay layers over them; and keeps what was drawn
+// (each miniature where it stood, the last frames' sets), because state() reports what is on
+// screen, not the scheduler's newest set, which may have arrived since.
+import { calloutOffset } from '../core/callout';
+import { CameraRig, framePpm, GROUND_AT, type Camera } from '../core/camera';
+import type { FrameData } from '../core/live';
+import type { Square } from '../core/input';
+import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from '../core/predictions/miniature-layout';
+import type { DisplayedSet } from '../core/predictions/prediction-driver';
+import type { Prediction } from '../core/predictions/predictions';
+import type { Session } from '../core/session';
+import type { DrawnRecord, PredictionState } from './automation';
+import type { Surface } from './canvas';
+import { drawAltLabel, drawMiniatures, type DrawnMiniature } from './miniatures';
+import { drawOverlays, drawScene, type OverlayLayer } from './presenter';
+
+/** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
+const DRAWN_LOG = 600;
+
+/**
+ * The mode-change previews beside the ordinary set: this much smaller, moved right by this share
+ * of the spacing, so each stands next to the miniature of the same input without covering it.
+ */
+const ALT_SHRINK = 0.55;
+const ALT_BESIDE = 0.42;
+
+/** A set as it was drawn: the set, and each miniature the painter drew of it. */
+export interface OnScreen {
+  shown: DisplayedSet | null;
+  drawn: Map<Prediction, DrawnMiniature>;
+}
+
+const NOTHING: OnScreen = { shown: null, drawn: new Map() };
+
+/** A drawn set's entries as state() reports them. */
+export function stateEntries(on: OnScreen): PredictionState[] {
+  return (on.shown?.predictions ?? [])
+    .filter((q) => q.verdict !== 'missing')
+    .map((q) => {
+      const d = on.drawn.get(q);
+      return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null };
+    });
+}
+
+export class LiveView {
+  /** the ordinary set and the previews as last drawn */
+  onScreen: OnScreen = NOTHING;
+  altOnScreen: OnScreen = NOTHING;
+  /** the camera of the last frame drawn, null before one */
+  camera: Camera | null = null;
+  /** the ghost was drawn in the last frame */
+  ghostDrawn = false;
+  readonly drawnLog: DrawnRecord[] = [];
+  private readonly rig = new CameraRig();
+
+  constructor(
+    readonly surface: Surface,
+    private readonly session: Session,
+    /** layers drawn over the scene and the miniatures, in order */
+    private readonly overlays: readonly OverlayLayer[],
+  ) {}
+
+  draw(f: FrameData, square: Square, pointerType: string, at: number): void {
+    const { session } = this;
+    const surf = this.surface;
+    const display = session.settings.display;
+    const p = session.settings.predictions;
+    const camera = {
+      x: this.rig.update(session.generation, f.com[0]!, f.tick.realSeconds),
+      ppm: framePpm(session.standingExtent, surf.height),
+      groundY: surf.height * GROUND_AT,
+      width: surf.width,
+    };
+    this.camera = camera;
+    this.ghostDrawn = f.ghost !== null;
+    drawScene(surf.ctx, {
+      width: surf.width,
+      height: surf.height,
+      camera,
+      drawing: session.drawing,
+      poses: f.poses,
+      target: display.wireframe ? f.target : null,
+      inputSquare: display.inputSquare ? square : null,
+      input: session.input(),
+      ghost: f.ghost,
+    });
+    const e = session.standingExtent;
+    const layout = (set: DisplayedSet, more: Partial<LayoutOptions> = {}) =>
+      layoutMiniatures(set.predictions, {
+        square,
+        spacing: set.source.spacing,
+        standingHeight: e.maxY - Math.min(0, e.minY),
+        mainRootX: f.poses[0]!,
+        offset: calloutOffset(pointerType),
+        showFailed: p.showFailed,
+        ...more,
+      });
+    const drawnOf = (l: MiniatureLayout, drawn: DrawnMiniature[]) => new Map(l.items.map((item: MiniatureItem, k) => [item.prediction, drawn[k]!]));
+    // the previews first, so the set the pointer drives now is drawn over them
+    const alt = f.alternates;
+    this.altOnScreen = { shown: alt?.shown ?? null, drawn: new Map() };
+    if (alt?.shown) {
+      const l = layout(alt.shown, { shrink: ALT_SHRINK, beside: { dx: ALT_BESIDE * alt.shown.source.spacing, dy: 0 } });
+      this.altOnScreen.drawn = drawnOf(l, drawMiniatures(surf.ctx, session.drawing, l, { trails: false, alternate: { marker: alt.modeSwitch.key } }));
+    }
+    this.onScreen = { shown: f.shown, drawn: new Map() };
+    if (f.shown && p.on) {
+      const l = layout(f.shown);
+      this.onScreen.drawn = drawnOf(l, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails }));
+    }
+    const drawn = this.onScreen.drawn;
+    this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });
+    if (this.drawnLog.length > DRAWN_LOG) this.drawnLog.shift();
+    // the previews' marker: which key makes the switch they show
+    if (alt?.shown && this.altOnScreen.drawn.size > 0) drawAltLabel(surf.ctx, alt.modeSwitch.label, f.question.cursor, alt.shown.source.spacing);
+    drawOverlays(surf.ctx, this.overlays, { camera, square, cursor: f.question.cursor, predictions: f.shown });
+  }
+
+  /** Nothing computed for the live state stays on screen (the player took it). */
+  clear(): void {
+    this.onScreen = NOTHING;
+    this.altOnScreen = NOTHING;
+    this.ghostDrawn = false;
+  }
+}

@@ -1,0 +1,164 @@
+// The page's frame, one call per animation frame: the canvas fitted to the window, then either the
+// player (a recording on the stage; the live take waits where it was) or the live frame (core/
+// live.ts, drawn by LiveView), and around them the HUD, the timeline and the kept takes.
+import type { AutoPilot } from '../core/control/auto-pilot';
+import { inputSquare, type Square } from '../core/input';
+import type { FrameData, LiveLoop } from '../core/live';
+import { FrameMeter } from '../core/loop';
+import type { PredictionDriver } from '../core/predictions/prediction-driver';
+import type { Session } from '../core/session';
+import type { TakeArchive } from '../core/takes/take-archive';
+import { fit, type Surface } from './canvas';
+import type { AutoHud, Hud, HudInfo, PredictionHud } from './hud';
+import type { LiveView } from './live-view';
+import type { PlayerMode } from './player-mode';
+import type { TimelineBar } from './timeline-bar';
+
+export interface ScreenParts {
+  canvas: HTMLCanvasElement;
+  surf: Surface;
+  session: Session;
+  live: LiveLoop;
+  view: LiveView;
+  player: PlayerMode;
+  hud: Hud;
+  timeline: TimelineBar;
+  archive: TakeArchive;
+  predictions: PredictionDriver;
+  autopilot: AutoPilot;
+  /** rollout workers of the ordinary set */
+  workers(): number;
+  /** the pointer in CSS px once it moved since the state last jumped, else null; and its kind */
+  pointer(): { at: { x: number; y: number } | null; type: string };
+  /** the player took the stage: whatever edits the live Sim (the mapping editor) lets go of it */
+  onPlayer(): void;
+}
+
+export class Screen {
+  /** the input square on screen, CSS px */
+  square: Square = inputSquare(window.innerWidth, window.innerHeight);
+  /** the last live frame drawn */
+  last: FrameData | null = null;
+  readonly meter = new FrameMeter();
+  private lastNow: number | null = null;
+  private playerWasActive = false;
+
+  constructor(private readonly p: ScreenParts) {}
+
+  /** One animation frame at rAF's `now`. */
+  frame(now: number): void {
+    const { p } = this;
+    const began = performance.now();
+    const realSeconds = this.lastNow === null ? 0 : Math.max(0, (now - this.lastNow) / 1000);
+    this.lastNow = now;
+    fit(p.canvas, p.surf);
+    this.square = inputSquare(p.surf.width, p.surf.height);
+    p.live.square = this.square;
+    p.timeline.visible = !p.player.active;
+    if (p.player.active) this.playerFrame(now, began, realSeconds);
+    else this.present(p.live.frame(now, p.pointer().at), began, now);
+    this.playerWasActive = p.player.active;
+  }
+
+  /** A live frame drawn, with its HUD, timeline and kept takes (the manual clock's frames come here too). */
+  present(f: FrameData, began: number, now: number): void {
+    const { p } = this;
+    this.last = f;
+    p.view.draw(f, this.square, p.pointer().type, began);
+    this.meter.add(f.tick.realSeconds, performance.now() - began);
+    const display = p.session.settings.display;
+    this.showHud(now, { hash: display.hash ? p.session.hash() : null, failed: p.session.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud() });
+    p.timeline.update(p.session.timeline.state(), p.session.dt, now);
+    p.archive.update(p.session.timeline.takes.finished(), () => p.session.timeline.kept(), now);
+  }
+
+  /** A frame of the manual clock: its steps were taken by the test; the rest of the frame, as 1/60 s of wall time. */
+  presentManual(): void {
+    const t = performance.now();
+    const f = this.p.live.frame(t, this.p.pointer().at);
+    this.present({ ...f, tick: { ...f.tick, realSeconds: 1 / 60 } }, t, t);
+  }
+
+  /** The paper's budget and the predictions' freshness, for the HUD and state(). */
+  predictionHud(): PredictionHud {
+    const { session, predictions } = this.p;
+    const pr = session.settings.predictions;
+    const shown = this.p.view.onScreen.shown;
+    const K = this.meter.fps > 0 ? 1 / this.meter.fps : 1 / 60;
+    const R = session.paused ? 0 : session.runningTempo;
+    const b = predictions.budget(K, R);
+    return {
+      // while the editor holds the Sim no predictions run: the HUD says they are off
+      on: pr.on && !session.editing,
+      pattern: predictions.pattern ?? pr.pattern,
+      n: predictions.samples.length,
+      l: pr.lookahead,
+      workers: this.p.workers(),
+      A: predictions.scheduler.cost.A,
+      K,
+      R,
+      generationMs: b ? b.generationWall * 1000 : null,
+      age: shown?.age ?? null,
+      refreshFrames: predictions.refreshFrames,
+      current: shown?.current ?? false,
+    };
+  }
+
+  private autoHud(f: FrameData): AutoHud | null {
+    const o = this.p.autopilot.objective(this.p.session.character);
+    if (!o) return null;
+    return { objective: o.id, label: o.label, axis: o.axis, u: f.auto?.u ?? null, v: f.auto?.v ?? null, saturated: f.auto?.saturated ?? false };
+  }
+
+  private takeHud(): string | null {
+    const { session, live } = this.p;
+    if (session.editing) return '✎ mapping editor · not recording';
+    const r = session.timeline.state();
+    const dt = session.dt;
+    const mark = (m: number | null) => (m === null ? '–' : (m * dt).toFixed(1));
+    const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
+    const shown = live.ghost.shown();
+    const g = shown ? ` · ghost ${session.timeline.takes.info(0).find((t) => t.id === shown.ghost.take)?.name ?? ''}` : '';
+    return (r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`) + g;
+  }
+
+  // the player's frame: the replay on the stage; the live take waits where it was
+  private playerFrame(now: number, began: number, realSeconds: number): void {
+    const { p } = this;
+    if (!this.playerWasActive) {
+      p.onPlayer();
+      // nothing computed for the live state is drawn over a replay, or after it
+      p.live.invalidate();
+      p.view.clear();
+    }
+    const display = p.session.settings.display;
+    p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display);
+    this.meter.add(realSeconds, performance.now() - began);
+    const s = p.player.state();
+    const replay = s ? { name: s.name, character: s.character, time: s.time, duration: s.duration, speed: s.speed, playing: s.playing } : null;
+    this.showHud(now, { hash: display.hash && p.player.player ? p.player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay, take: null });
+  }
+
+  // the HUD's lines; the player and the live frame differ only in what `own` says
+  private showHud(now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take'>): void {
+    const { session, player, live } = this.p;
+    this.p.hud.update(
+      {
+        visible: session.settings.display.hud,
+        fps: this.meter.fps,
+        workMs: this.meter.workMs,
+        time: session.time(),
+        tempo: session.tempo,
+        runningTempo: player.active ? session.tempo : session.runningTempo,
+        behind: live.adaptive.reason,
+        character: session.character,
+        mapping: session.mapping,
+        mirror: session.mirror,
+        paused: session.paused,
+        predictions: this.predictionHud(),
+        ...own,
+      },
+      now,
+    );
+  }
+}

@@ -8,41 +8,40 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, open, playToEnd, screenshotPath, sleep, tempoOne, until, type App, shows } from './browser';
+import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, shows, sleep, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL('../../dist/index.html', import.meta.url));
 
-/** A few seconds of Luxo hopping about, by mouse, in real time. */
+/**
+ * A few seconds of Luxo hopping about, by mouse, under the manual clock: each move reaches the
+ * simulation, then simulated time moves a frame at a time, the pose after every frame logged in the
+ * page (window.__poses, step → root pose and joint angles) for comparing the past later.
+ */
 async function hopAbout(a: App, gestures = 3): Promise<void> {
+  const frames = (n: number) =>
+    a.page.evaluate(async (n) => {
+      const w = window as unknown as { __poses?: Record<number, unknown> };
+      const log = (w.__poses ??= {});
+      for (let k = 0; k < n; k++) {
+        await window.glimpse!.debug.advance({ frames: 1 });
+        const s = window.glimpse!.state();
+        log[s.steps] = { root: s.root, jointAngles: s.jointAngles };
+      }
+    }, n);
   for (let k = 0; k < gestures; k++) {
     await moveToInput(a, 0.45 + 0.05 * k, 0.05, 4);
-    await sleep(250);
+    await inputReaches(a, 0.45 + 0.05 * k, 0.05);
+    await frames(15);
     await moveToInput(a, 0.55 - 0.04 * k, 0.95, 3);
-    await sleep(300);
+    await inputReaches(a, 0.55 - 0.04 * k, 0.95);
+    await frames(18);
   }
 }
 
-/** Logs (steps → root pose and joint angles) on every animation frame, for comparing the past. */
-async function startPoseLog(a: App): Promise<() => Promise<Record<number, { root: GlimpseState['root']; jointAngles: number[] }>>> {
-  await a.page.evaluate(() => {
-    const log: Record<number, unknown> = {};
-    const w = window as unknown as { __poses: typeof log; __posesOn: boolean };
-    w.__poses = log;
-    w.__posesOn = true;
-    const tick = () => {
-      const s = window.glimpse!.state();
-      if (s.recording.scrub === null) log[s.steps] = { root: s.root, jointAngles: s.jointAngles };
-      if (w.__posesOn) requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  });
-  return () =>
-    a.page.evaluate(() => {
-      const w = window as unknown as { __poses: Record<number, { root: GlimpseState['root']; jointAngles: number[] }>; __posesOn: boolean };
-      w.__posesOn = false;
-      return w.__poses;
-    });
+/** The poses hopAbout logged, by step. */
+function poseLog(a: App): Promise<Record<number, { root: GlimpseState['root']; jointAngles: number[] }>> {
+  return a.page.evaluate(() => (window as unknown as { __poses: Record<number, { root: GlimpseState['root']; jointAngles: number[] }> }).__poses);
 }
 
 /** Clicks the range input `selector` at `fraction` of its value range. */
@@ -88,6 +87,7 @@ describe('recording and sharing', () => {
   test('perform, share, open the link in a new page: the replay reproduces the recorded hash', async () => {
     const a = await suite.open();
     await tempoOne(a);
+    await manualClock(a);
     await a.page.keyboard.press('r');
     await hopAbout(a, 1);
     await a.page.keyboard.press('i');
@@ -95,7 +95,8 @@ describe('recording and sharing', () => {
     await a.page.keyboard.press('Space');
     const live = await until(a, (s) => s.paused, 'paused');
     expect(live.recording.marks.in).toBeGreaterThan(0);
-    expect(live.recording.events).toBeGreaterThan(10);
+    // every move of the three gestures reached the simulation and the recording
+    expect(live.recording.events).toBeGreaterThanOrEqual(6);
     // S: the link is copied or, where the clipboard refuses, shown; either way it is in the box
     await a.page.keyboard.press('s');
     const shared = await until(a, (s) => s.share !== null && s.share.outcome !== null, 'the share box');
@@ -144,12 +145,12 @@ describe('recording and sharing', () => {
   test('scrub back on the timeline, re-take from there; both takes stay reachable', async () => {
     const a = await suite.open();
     await tempoOne(a);
+    await manualClock(a);
     await a.page.keyboard.press('r');
-    const poses = await startPoseLog(a);
     await hopAbout(a, 3);
     await a.page.keyboard.press('Space');
     const head = await until(a, (s) => s.paused, 'paused');
-    const log = await poses();
+    const log = await poseLog(a);
     const first = head.recording.take;
     // drag the timeline back to about 40 %: the past shows, paused
     await clickRange(a, '#timeline-scrub', 0.4);
@@ -174,7 +175,7 @@ describe('recording and sharing', () => {
     // Space resumes from here: a new take, the old one kept
     await a.page.keyboard.press('Space');
     await moveToInput(a, 0.3, 0.2, 3);
-    await sleep(600);
+    await advance(a, { seconds: 0.6 });
     await a.page.keyboard.press('Space');
     const retake = await until(a, (s) => s.paused, 'paused after the re-take');
     expect(retake.recording.scrub).toBeNull();
@@ -200,6 +201,7 @@ describe('recording and sharing', () => {
   test('the recording, a WebM video and the motion data download as files; the file opens in the player', async () => {
     const a = await suite.open();
     await tempoOne(a);
+    await manualClock(a);
     await a.page.keyboard.press('r');
     await hopAbout(a, 1);
     await a.page.keyboard.press('Space');

@@ -43,3 +43,38 @@ pub fn hash64(bytes: &[u8]) -> u64 {
 pub fn hex(h: u64) -> String {
     format!("{h:016x}")
 }
+
+/// 64-bit FNV-1a, fed through `fmt::Write` so that a value's `Debug` text can be hashed as it is
+/// written, without building the string. Hashes the identity a snapshot's header carries; a text
+/// hash (not `hash64`) because the identity is defined over text: Debug formatting of f64 is
+/// exact and the same on every platform.
+#[derive(Clone, Copy, Debug)]
+pub struct Fnv1a(u64);
+
+impl Fnv1a {
+    #[must_use]
+    pub const fn new() -> Fnv1a {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
+    }
+
+    #[must_use]
+    pub const fn finish(self) -> u64 {
+        self.0
+    }
+}
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl std::fmt::Write for Fnv1a {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        for b in s.bytes() {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        Ok(())
+    }
+}

@@ -1,8 +1,8 @@
 //! Glimpse's planar physics, for the browser, its workers and Node.
 //!
 //! This file is the wasm boundary only: `Sim` wraps `sim::Sim` (all physics lives in the other
-//! modules and is tested natively), errors become JS `Error`s, and only numbers, strings and
-//! typed arrays cross.
+//! modules and is tested natively), errors become JS `Error`s, and only numbers, strings, typed
+//! arrays and one plain object of numbers (`limits`) cross.
 #![deny(clippy::unwrap_used)]
 
 pub mod contact;
@@ -16,6 +16,8 @@ pub mod model;
 pub mod pd;
 pub mod sim;
 pub mod snapshot;
+pub mod solve;
+pub mod spec;
 pub mod state;
 pub mod step;
 
@@ -23,6 +25,38 @@ use wasm_bindgen::prelude::*;
 
 fn js(e: String) -> JsError {
     JsError::new(&e)
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const LIMITS_TS: &'static str = r#"
+/** What `Sim.limits()` returns: the physics' limits, for the front end to check input against. */
+export interface SimLimits {
+  /** links per character */
+  readonly maxLinks: number;
+  /** ground contact points per character */
+  readonly maxContacts: number;
+  /** mappings a Sim holds, the character's own and custom ones together */
+  readonly maxMappings: number;
+  /** longest custom mapping name, in UTF-8 bytes */
+  readonly mappingNameBytes: number;
+  /** grid points per side of a mapping (nu, nv ∈ 1..mappingGridMax) */
+  readonly mappingGridMax: number;
+  /** setGainScale's range */
+  readonly gainScaleMin: number;
+  readonly gainScaleMax: number;
+  /** numbers before the first strobe frame in rollout()'s result */
+  readonly rolloutHeader: number;
+  /** rollout()'s longest `seconds` */
+  readonly rolloutMaxSeconds: number;
+  /** the largest snapshot restore() accepts, bytes */
+  readonly snapshotMaxBytes: number;
+}
+"#;
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(typescript_type = "SimLimits")]
+    pub type SimLimits;
 }
 
 #[wasm_bindgen]
@@ -36,8 +70,40 @@ impl Sim {
         sim::Sim::new(character).map(|s| Sim(s, Vec::with_capacity(1024))).map_err(js)
     }
 
+    /// A character given as JSON at run time (the format of `characterSpec`'s), refused with
+    /// the same errors as an embedded one's.
+    #[wasm_bindgen(js_name = fromJson)]
+    pub fn from_json(json: &str) -> Result<Sim, JsError> {
+        sim::Sim::from_json(json).map(|s| Sim(s, Vec::with_capacity(1024))).map_err(js)
+    }
+
     pub fn characters() -> Vec<String> {
         sim::Sim::characters()
+    }
+
+    /// The physics' limits as a plain JS object (typed `SimLimits`, a fresh object per call,
+    /// nothing to free): `{ maxLinks, maxContacts, maxMappings, mappingNameBytes, mappingGridMax,
+    /// gainScaleMin, gainScaleMax, rolloutHeader, rolloutMaxSeconds, snapshotMaxBytes }`, all
+    /// numbers. The front end reads them here instead of keeping copies.
+    pub fn limits() -> Result<SimLimits, JsError> {
+        let l = sim::Sim::limits();
+        let o = js_sys::Object::new();
+        let entries: [(&str, f64); 10] = [
+            ("maxLinks", l.max_links as f64),
+            ("maxContacts", l.max_contacts as f64),
+            ("maxMappings", l.max_mappings as f64),
+            ("mappingNameBytes", l.mapping_name_bytes as f64),
+            ("mappingGridMax", l.mapping_grid_max as f64),
+            ("gainScaleMin", l.gain_scale_min),
+            ("gainScaleMax", l.gain_scale_max),
+            ("rolloutHeader", l.rollout_header as f64),
+            ("rolloutMaxSeconds", l.rollout_max_seconds),
+            ("snapshotMaxBytes", l.snapshot_max_bytes as f64),
+        ];
+        for (k, v) in entries {
+            js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v)).map_err(|_| JsError::new(&format!("limits: could not set {k}")))?;
+        }
+        Ok(o.unchecked_into())
     }
 
     /// The character's JSON as embedded.

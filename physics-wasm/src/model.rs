@@ -1,10 +1,15 @@
 //! Model: the constant description of a character and its world (MuJoCo's mjModel).
 //!
-//! Built once from a character's JSON (see `characters/README.md` for the format). Angles in the
-//! JSON are degrees; everything here is SI (metres, kilograms, seconds, radians).
+//! Built once from a character's JSON by `spec.rs` (the format is in `characters/README.md`) and
+//! never changed after: what a performer changes at run time lives in `State` (input, mirror, gain
+//! scale, gravity) or in the Sim's `MappingTable` (custom mappings). Angles in the JSON are
+//! degrees; everything here is SI (metres, kilograms, seconds, radians).
+//!
+//! The derived Debug text of `Link`, `Joint`, `ContactPoint` and `Ground` is part of the
+//! identity (`physics`): a field added, renamed or reordered there changes every snapshot header
+//! and golden hash.
 
 use glam::DVec2;
-use serde::Deserialize;
 
 /// Upper bounds that size the fixed arrays of `State` and the step's workspace.
 /// Fixed sizes keep the hot loop free of heap traffic.
@@ -12,6 +17,7 @@ pub const MAX_LINKS: usize = 12;
 /// Generalised coordinates besides the COM translation: root angle (if floating) + one per joint.
 pub const MAX_COORDS: usize = MAX_LINKS;
 pub const MAX_CONTACTS: usize = 24;
+/// Mappings a Sim holds, the character's own and custom ones together (`MappingTable`).
 pub const MAX_MAPPINGS: usize = 9;
 
 #[derive(Clone, Debug)]
@@ -84,22 +90,10 @@ pub struct Failure {
     pub max_tilt: f64,
 }
 
-/// A grid of key poses over the input square, interpolated bilinearly.
-#[derive(Clone, Debug)]
-pub struct Mapping {
-    pub name: String,
-    /// grid points along u (columns) and v (rows); poses[row * nu + col], each `dof` angles in rad
-    pub nu: usize,
-    pub nv: usize,
-    pub poses: Vec<Vec<f64>>,
-    /// joint index pairs swapped by the mirror switch (the paper's Tab)
-    pub mirror: Vec<(usize, usize)>,
-}
-
 #[derive(Clone, Debug)]
 pub struct Model {
     pub name: String,
-    /// the character's JSON exactly as embedded
+    /// the character's JSON exactly as given (embedded, or to `Sim::from_json`)
     pub spec: String,
     /// fixed step, s
     pub dt: f64,
@@ -121,19 +115,16 @@ pub struct Model {
     pub initial: Vec<f64>,
     /// the input (u, v) that holds the initial pose under the first mapping
     pub neutral_input: [f64; 2],
-    pub mappings: Vec<Mapping>,
     /// total mass, kg
     pub mass: f64,
     /// the rotational coordinates that move each link (its own and its ancestors'), ascending
     pub moving: Vec<Vec<usize>>,
     /// the links each rotational coordinate moves (itself and its descendants), ascending
     pub moved_by: Vec<Vec<usize>>,
-    /// 64-bit identity of everything that shapes the motion (not the drawing, descriptions or
-    /// control objectives); snapshots of another character are refused by it. It covers the
-    /// mappings, so a snapshot from a Sim with a custom mapping needs that mapping to restore.
-    pub identity: u64,
-    /// the text of the physics the identity hashes, less the mappings
-    physics: String,
+    /// The text of everything that shapes the motion except the mappings (not the drawing,
+    /// descriptions or control objectives): the identity hashes it with the Sim's mapping table
+    /// (`MappingTable::identity`), so snapshots of another character are refused.
+    pub physics: String,
 }
 
 impl Model {
@@ -155,420 +146,5 @@ impl Model {
 
     pub fn link_index(&self, name: &str) -> Option<usize> {
         self.links.iter().position(|l| l.name == name)
-    }
-
-    pub fn mapping_index(&self, name: &str) -> Option<usize> {
-        self.mappings.iter().position(|m| m.name == name)
-    }
-
-    fn refresh_identity(&mut self) {
-        self.identity = identity_of(&format!("{}|{:?}", self.physics, self.mappings));
-    }
-
-    /// Adds a mapping given as JSON in the same form as a character's `mappings[]` entry
-    /// (`name`, `nu`, `nv`, `posesDeg`, optional `mirror`); a mapping of the same name is replaced.
-    pub fn add_mapping(&mut self, json: &str) -> Result<usize, String> {
-        let m: SpecMapping = serde_json::from_str(json).map_err(|e| format!("addMapping: {e}"))?;
-        if m.name.is_empty() || m.name.len() > 40 {
-            return Err("addMapping: the name must have 1 to 40 characters".into());
-        }
-        let mirror = m.mirror.iter().map(|[a, b]| {
-            let ia = self.joints.iter().position(|j| &j.name == a).ok_or_else(|| format!("addMapping: mirror: no joint '{a}'"))?;
-            let ib = self.joints.iter().position(|j| &j.name == b).ok_or_else(|| format!("addMapping: mirror: no joint '{b}'"))?;
-            Ok((ia, ib))
-        }).collect::<Result<Vec<_>, String>>()?;
-        let mapping = Mapping::from_grid(&m.name, m.nu, m.nv, &m.poses_deg, self.dof(), &mirror).map_err(|e| format!("addMapping: {e}"))?;
-        let at = match self.mapping_index(&m.name) {
-            Some(i) => {
-                self.mappings[i] = mapping;
-                i
-            }
-            None => {
-                if self.mappings.len() >= MAX_MAPPINGS {
-                    return Err(format!("addMapping: '{}' has {MAX_MAPPINGS} mappings already", self.name));
-                }
-                self.mappings.push(mapping);
-                self.mappings.len() - 1
-            }
-        };
-        self.refresh_identity();
-        Ok(at)
-    }
-}
-
-// ---- the JSON format ----
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecFile {
-    name: String,
-    #[serde(default)]
-    description: String,
-    dt: f64,
-    gravity: [f64; 2],
-    root: SpecRoot,
-    links: Vec<SpecLink>,
-    joints: Vec<SpecJoint>,
-    contacts: Vec<SpecContact>,
-    ground: SpecGround,
-    joint_limits: SpecLimits,
-    #[serde(default)]
-    failure: Option<SpecFailure>,
-    #[serde(default)]
-    highlight: Option<SpecHighlight>,
-    initial_deg: Vec<f64>,
-    /// the input that holds the initial pose under the first mapping
-    #[serde(default = "centre")]
-    neutral_input: [f64; 2],
-    mappings: Vec<SpecMapping>,
-    /// drawing data, read by the front end only
-    #[serde(default)]
-    #[allow(dead_code)]
-    display: serde_json::Value,
-    /// automatic-control objectives (paper §4), read by the front end only
-    #[serde(default)]
-    #[allow(dead_code)]
-    control: serde_json::Value,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecRoot {
-    link: String,
-    position: [f64; 2],
-    angle_deg: f64,
-    floating: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecLink {
-    name: String,
-    mass: f64,
-    inertia: f64,
-    #[serde(default)]
-    #[allow(dead_code)]
-    length: f64,
-    #[serde(default)]
-    #[allow(dead_code)]
-    shape: serde_json::Value,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecJoint {
-    name: String,
-    parent: String,
-    child: String,
-    parent_anchor: [f64; 2],
-    child_anchor: [f64; 2],
-    min_deg: f64,
-    max_deg: f64,
-    ks: f64,
-    kd: f64,
-    torque_limit: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecContact {
-    name: String,
-    link: String,
-    point: [f64; 2],
-    #[serde(default)]
-    fails: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecGround {
-    kn: f64,
-    cn: f64,
-    kt: f64,
-    ct: f64,
-    mu: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecLimits {
-    ks: f64,
-    kd: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecFailure {
-    link: String,
-    max_tilt_deg: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SpecHighlight {
-    link: String,
-    max_tilt_deg: f64,
-    #[serde(default)]
-    grounded: Vec<String>,
-    #[serde(default)]
-    com_over_support: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-pub(crate) struct SpecMapping {
-    name: String,
-    #[serde(default)]
-    #[allow(dead_code)]
-    description: String,
-    nu: usize,
-    nv: usize,
-    /// poses[row][col] in degrees, rows along v from v = 0 (bottom of the input square) up
-    poses_deg: Vec<Vec<Vec<f64>>>,
-    #[serde(default)]
-    mirror: Vec<[String; 2]>,
-}
-
-fn centre() -> [f64; 2] {
-    [0.5, 0.5]
-}
-
-fn finite(what: &str, x: f64) -> Result<f64, String> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("{what} must be finite, got {x}"))
-    }
-}
-
-fn positive(what: &str, x: f64) -> Result<f64, String> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("{what} must be positive, got {x}"))
-    }
-}
-
-fn vec2(what: &str, v: [f64; 2]) -> Result<DVec2, String> {
-    Ok(DVec2::new(finite(what, v[0])?, finite(what, v[1])?))
-}
-
-/// 64-bit FNV-1a of a text: the character's identity, from the text of its physics.
-fn identity_of(text: &str) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
-impl Model {
-    /// Parses and validates a character. Links must list the root first and every parent before
-    /// its children; each non-root link has exactly one joint.
-    pub fn from_json(text: &str) -> Result<Model, String> {
-        let s: SpecFile = serde_json::from_str(text).map_err(|e| format!("character JSON: {e}"))?;
-        let name = s.name.clone();
-        let err = |m: String| format!("character '{name}': {m}");
-        let _ = &s.description;
-
-        let dt = positive("dt", s.dt).map_err(err)?;
-        if dt > 0.05 {
-            return Err(err(format!("dt {dt} s is too large")));
-        }
-        if s.links.is_empty() || s.links.len() > MAX_LINKS {
-            return Err(err(format!("needs 1..={MAX_LINKS} links, got {}", s.links.len())));
-        }
-        if s.links[0].name != s.root.link {
-            return Err(err(format!("the root '{}' must be the first link", s.root.link)));
-        }
-        let mut links: Vec<Link> = Vec::with_capacity(s.links.len());
-        for l in &s.links {
-            if links.iter().any(|o| o.name == l.name) {
-                return Err(err(format!("link '{}' is listed twice", l.name)));
-            }
-            links.push(Link {
-                name: l.name.clone(),
-                mass: positive(&format!("link '{}' mass", l.name), l.mass).map_err(err)?,
-                inertia: positive(&format!("link '{}' inertia", l.name), l.inertia).map_err(err)?,
-                parent: None,
-                parent_anchor: DVec2::ZERO,
-                child_anchor: DVec2::ZERO,
-            });
-        }
-        let names: Vec<String> = links.iter().map(|l| l.name.clone()).collect();
-        let find = |n: &str| names.iter().position(|l| l == n);
-        let mut joints = Vec::with_capacity(s.joints.len());
-        let mut parent_of: Vec<Option<(usize, DVec2, DVec2)>> = vec![None; links.len()];
-        for j in &s.joints {
-            let p = find(&j.parent).ok_or_else(|| err(format!("joint '{}': no link '{}'", j.name, j.parent)))?;
-            let c = find(&j.child).ok_or_else(|| err(format!("joint '{}': no link '{}'", j.name, j.child)))?;
-            if c == 0 {
-                return Err(err(format!("joint '{}' moves the root", j.name)));
-            }
-            if p >= c {
-                return Err(err(format!("joint '{}': parent '{}' must be listed before child '{}'", j.name, j.parent, j.child)));
-            }
-            if parent_of[c].is_some() {
-                return Err(err(format!("link '{}' has two joints", j.child)));
-            }
-            if joints.len() + 1 != c {
-                return Err(err(format!("joint '{}' must be listed in the order of its child links", j.name)));
-            }
-            parent_of[c] = Some((p, vec2("parentAnchor", j.parent_anchor).map_err(err)?, vec2("childAnchor", j.child_anchor).map_err(err)?));
-            let min = finite("minDeg", j.min_deg).map_err(err)?.to_radians();
-            let max = finite("maxDeg", j.max_deg).map_err(err)?.to_radians();
-            if min >= max {
-                return Err(err(format!("joint '{}': minDeg must be below maxDeg", j.name)));
-            }
-            let nonneg = |w: &str, x: f64| if x.is_finite() && x >= 0.0 { Ok(x) } else { Err(err(format!("joint '{}' {w} must be ≥ 0, got {x}", j.name))) };
-            joints.push(Joint {
-                name: j.name.clone(),
-                child: c,
-                min,
-                max,
-                ks: nonneg("ks", j.ks)?,
-                kd: nonneg("kd", j.kd)?,
-                torque_limit: positive("torqueLimit", j.torque_limit).map_err(err)?,
-            });
-        }
-        for (i, po) in parent_of.iter().enumerate().skip(1) {
-            let (p, pa, ca) = po.ok_or_else(|| err(format!("link '{}' has no joint", links[i].name)))?;
-            links[i].parent = Some(p);
-            links[i].parent_anchor = pa;
-            links[i].child_anchor = ca;
-        }
-        if s.contacts.len() > MAX_CONTACTS {
-            return Err(err(format!("at most {MAX_CONTACTS} contact points")));
-        }
-        let mut contacts = Vec::with_capacity(s.contacts.len());
-        for c in &s.contacts {
-            let link = find(&c.link).ok_or_else(|| err(format!("contact '{}': no link '{}'", c.name, c.link)))?;
-            contacts.push(ContactPoint { name: c.name.clone(), link, point: vec2("contact point", c.point).map_err(err)?, fails: c.fails });
-        }
-        let g = &s.ground;
-        let ground = Ground {
-            kn: positive("ground.kn", g.kn).map_err(err)?,
-            cn: finite("ground.cn", g.cn).map_err(err)?.max(0.0),
-            kt: positive("ground.kt", g.kt).map_err(err)?,
-            ct: finite("ground.ct", g.ct).map_err(err)?.max(0.0),
-            mu: finite("ground.mu", g.mu).map_err(err)?.max(0.0),
-        };
-        let failure = match &s.failure {
-            None => None,
-            Some(f) => Some(Failure {
-                link: find(&f.link).ok_or_else(|| err(format!("failure: no link '{}'", f.link)))?,
-                max_tilt: finite("failure.maxTiltDeg", f.max_tilt_deg).map_err(err)?.to_radians(),
-            }),
-        };
-        let highlight = match &s.highlight {
-            None => None,
-            Some(h) => Some(Highlight {
-                link: find(&h.link).ok_or_else(|| err(format!("highlight: no link '{}'", h.link)))?,
-                max_tilt: finite("highlight.maxTiltDeg", h.max_tilt_deg).map_err(err)?.to_radians(),
-                grounded: h.grounded.iter().map(|n| contacts.iter().position(|c| &c.name == n).ok_or_else(|| err(format!("highlight: no contact '{n}'")))).collect::<Result<_, _>>()?,
-                com_over_support: h.com_over_support,
-            }),
-        };
-        let dof = joints.len();
-        if s.initial_deg.len() != dof {
-            return Err(err(format!("initialDeg needs {dof} angles, got {}", s.initial_deg.len())));
-        }
-        let initial = s.initial_deg.iter().map(|a| finite("initialDeg", *a).map(f64::to_radians)).collect::<Result<Vec<_>, _>>().map_err(err)?;
-        if s.mappings.is_empty() || s.mappings.len() > MAX_MAPPINGS {
-            return Err(err(format!("needs 1..={MAX_MAPPINGS} mappings")));
-        }
-        let jfind = |n: &str| joints.iter().position(|j: &Joint| j.name == n);
-        let mut mappings = Vec::with_capacity(s.mappings.len());
-        for m in &s.mappings {
-            mappings.push(Mapping::from_grid(&m.name, m.nu, m.nv, &m.poses_deg, dof, &m.mirror.iter().map(|[a, b]| {
-                let ia = jfind(a).ok_or_else(|| format!("mirror: no joint '{a}'"))?;
-                let ib = jfind(b).ok_or_else(|| format!("mirror: no joint '{b}'"))?;
-                Ok((ia, ib))
-            }).collect::<Result<Vec<_>, String>>().map_err(err)?).map_err(err)?);
-        }
-        let mass = links.iter().map(|l| l.mass).sum();
-        let floating = s.root.floating;
-        let gravity = vec2("gravity", s.gravity).map_err(err)?;
-        let root_position = vec2("root.position", s.root.position).map_err(err)?;
-        let root_angle = finite("root.angleDeg", s.root.angle_deg).map_err(err)?.to_radians();
-        let limit_ks = finite("jointLimits.ks", s.joint_limits.ks).map_err(err)?.max(0.0);
-        let limit_kd = finite("jointLimits.kd", s.joint_limits.kd).map_err(err)?.max(0.0);
-        let [nu_, nv_] = s.neutral_input;
-        if !(0.0..=1.0).contains(&nu_) || !(0.0..=1.0).contains(&nv_) {
-            return Err(err(format!("neutralInput ({nu_}, {nv_}) must lie in [0, 1]²")));
-        }
-        let neutral_input = [nu_, nv_];
-        // Debug formatting of f64 is exact and platform-independent, so this text pins the physics
-        let physics = format!("{}|{dt:?}|{gravity:?}|{floating}|{root_position:?}|{root_angle:?}|{links:?}|{joints:?}|{contacts:?}|{ground:?}|{limit_ks:?}|{limit_kd:?}|{initial:?}|{neutral_input:?}", s.name);
-        let coord_of_link = |i: usize| if floating { Some(i) } else { i.checked_sub(1) };
-        let mut moving: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
-        for i in 0..links.len() {
-            if let Some(p) = links[i].parent {
-                moving[i] = moving[p].clone();
-            }
-            if let Some(k) = coord_of_link(i) {
-                moving[i].push(k);
-            }
-        }
-        let coords = joints.len() + usize::from(floating);
-        let moved_by: Vec<Vec<usize>> = (0..coords).map(|k| (0..links.len()).filter(|&i| moving[i].contains(&k)).collect()).collect();
-        let mut model = Model {
-            name: s.name.clone(),
-            spec: text.to_string(),
-            dt,
-            gravity,
-            floating,
-            root_position,
-            root_angle,
-            links,
-            joints,
-            contacts,
-            ground,
-            limit_ks,
-            limit_kd,
-            failure,
-            highlight,
-            initial,
-            neutral_input,
-            mappings,
-            mass,
-            moving,
-            moved_by,
-            identity: 0,
-            physics,
-        };
-        model.refresh_identity();
-        Ok(model)
-    }
-}
-
-impl Mapping {
-    /// Builds a mapping from a grid given in degrees, rows along v.
-    pub fn from_grid(name: &str, nu: usize, nv: usize, poses_deg: &[Vec<Vec<f64>>], dof: usize, mirror: &[(usize, usize)]) -> Result<Mapping, String> {
-        if !(1..=16).contains(&nu) || !(1..=16).contains(&nv) {
-            return Err(format!("mapping '{name}': grid must be 1..16 × 1..16, got {nu} × {nv}"));
-        }
-        if poses_deg.len() != nv || poses_deg.iter().any(|r| r.len() != nu) {
-            return Err(format!("mapping '{name}': posesDeg must be {nv} rows of {nu} poses"));
-        }
-        let mut poses = Vec::with_capacity(nu * nv);
-        for row in poses_deg {
-            for pose in row {
-                if pose.len() != dof {
-                    return Err(format!("mapping '{name}': each pose needs {dof} angles, got {}", pose.len()));
-                }
-                if pose.iter().any(|a| !a.is_finite()) {
-                    return Err(format!("mapping '{name}': angles must be finite"));
-                }
-                poses.push(pose.iter().map(|a| a.to_radians()).collect());
-            }
-        }
-        for &(a, b) in mirror {
-            if a >= dof || b >= dof || a == b {
-                return Err(format!("mapping '{name}': bad mirror pair ({a}, {b})"));
-            }
-        }
-        Ok(Mapping { name: name.to_string(), nu, nv, poses, mirror: mirror.to_vec() })
     }
 }

@@ -5,7 +5,7 @@
 //! This stays stable for any gain on the lightest link at the chosen dt; the price is extra
 //! damping dt·ks (at the biped's hip, 300 N·m/rad × 1/180 s ≈ 1.7 N·m·s/rad).
 //! Torque limits bound the drive, ks (θd − θ − dt θ̇'): a joint whose drive at the solved rates
-//! passes its limit is re-solved with the limit as a constant drive (integrate.rs). The damper
+//! passes its limit is re-solved with the limit as a constant drive (solve.rs). The damper
 //! −kd θ̇' always acts, so a saturated light link (a foot in the air) cannot chatter at the step
 //! rate, which an exactly clamped total torque did at high gain scales (it blew up).
 //! Joint limits are stiff one-sided springs, implicit in the same way.

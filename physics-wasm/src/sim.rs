@@ -1,17 +1,22 @@
-//! The simulator as a plain Rust value: model + state + scratch. lib.rs only wraps this for JS,
-//! so every behaviour is tested natively and under wasm alike.
+//! The simulator as a plain Rust value: the constant model, the mapping table, the state and
+//! scratch. lib.rs only wraps this for JS, so every behaviour is tested natively and under wasm
+//! alike.
 
 use crate::forces::ContactRows;
 use crate::kinematics::Workspace;
-use crate::model::{Model, MAX_COORDS};
+use crate::mapping::{MappingTable, MAX_GRID, MAX_NAME_BYTES};
+use crate::model::{Model, MAX_CONTACTS, MAX_COORDS, MAX_LINKS, MAX_MAPPINGS};
 use crate::state::State;
-use crate::{hash, mapping, snapshot, step};
+use crate::{hash, mapping, snapshot, spec, step};
 use glam::DVec2;
 
 include!(concat!(env!("OUT_DIR"), "/characters.rs"));
 
 pub struct Sim {
+    /// never changed after it is built from the JSON
     pub model: Model,
+    /// the character's own mappings then the custom ones; `state.mapping` indexes it
+    mappings: MappingTable,
     pub state: State,
     ws: Workspace,
     rows: Box<ContactRows>,
@@ -22,6 +27,42 @@ pub struct Sim {
 ///   [0] steps taken   [1] failed (0/1)   [2] frames F   [3] links L   [4] good (0/1)
 ///   then F strobe frames of L × (x, y, angle), then the final pose, L × (x, y, angle).
 pub const ROLLOUT_HEADER: usize = 5;
+/// the longest rollout, s
+pub const ROLLOUT_MAX_SECONDS: f64 = 60.0;
+
+/// The limits the front end checks its input against, so that it refuses what the physics
+/// would (and says why) before asking. `Sim.limits()` hands them to JS.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    pub max_links: usize,
+    pub max_contacts: usize,
+    /// the character's own and custom mappings together
+    pub max_mappings: usize,
+    /// a custom mapping's name, UTF-8 bytes
+    pub mapping_name_bytes: usize,
+    /// grid points per side of a mapping
+    pub mapping_grid_max: usize,
+    pub gain_scale_min: f64,
+    pub gain_scale_max: f64,
+    /// numbers before the first strobe frame in `rollout`'s output
+    pub rollout_header: usize,
+    pub rollout_max_seconds: f64,
+    /// the largest snapshot `restore` accepts, bytes
+    pub snapshot_max_bytes: usize,
+}
+
+pub const LIMITS: Limits = Limits {
+    max_links: MAX_LINKS,
+    max_contacts: MAX_CONTACTS,
+    max_mappings: MAX_MAPPINGS,
+    mapping_name_bytes: MAX_NAME_BYTES,
+    mapping_grid_max: MAX_GRID,
+    gain_scale_min: snapshot::GAIN_SCALE_MIN,
+    gain_scale_max: snapshot::GAIN_SCALE_MAX,
+    rollout_header: ROLLOUT_HEADER,
+    rollout_max_seconds: ROLLOUT_MAX_SECONDS,
+    snapshot_max_bytes: snapshot::MAX_BYTES,
+};
 
 impl Sim {
     pub fn characters() -> Vec<String> {
@@ -38,13 +79,50 @@ impl Sim {
         Sim::from_json(Sim::character_spec(name)?)
     }
 
+    /// A character given as JSON (the embedded ones are `new`'s), with the same checks.
     pub fn from_json(json: &str) -> Result<Sim, String> {
-        let model = Model::from_json(json)?;
-        let state = State::initial(&model);
-        let mut sim = Sim { model, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), scratch: Vec::new() };
-        let (u, v) = (sim.state.input[0], sim.state.input[1]);
-        sim.set_input(u, v)?;
+        let spec::Character { model, mappings } = spec::parse(json)?;
+        let mappings = MappingTable::new(&model, mappings);
+        let state = State::zeroed(&model);
+        let mut sim = Sim { model, mappings, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), scratch: Vec::new() };
+        sim.reset();
         Ok(sim)
+    }
+
+    pub fn limits() -> Limits {
+        LIMITS
+    }
+
+    /// Back to the character at rest in its initial pose, its lowest contact point on the ground,
+    /// at its neutral input under its first mapping. The mapping table is kept.
+    pub fn reset(&mut self) {
+        let model = &self.model;
+        let mut s = State::zeroed(model);
+        s.input = model.neutral_input;
+        let off = usize::from(model.floating);
+        if model.floating {
+            s.q[0] = model.root_angle;
+        }
+        for j in 0..model.dof() {
+            s.q[off + j] = model.initial[j];
+            s.targets[j] = model.initial[j];
+        }
+        if model.floating {
+            s.com = [model.root_position.x, model.root_position.y];
+            crate::kinematics::positions(model, &s, &mut self.ws);
+            let lowest = (0..model.contacts.len()).map(|c| self.ws.contact_point(model, c).y).fold(f64::INFINITY, f64::min);
+            if lowest.is_finite() {
+                s.com[1] -= lowest;
+            }
+        }
+        self.state = s;
+        // the neutral input lies in [0, 1]² (the spec checks it), so this is set_input's work
+        self.reapply_input();
+    }
+
+    /// the mappings and the identity a snapshot carries
+    pub fn mapping_table(&self) -> &MappingTable {
+        &self.mappings
     }
 
     pub fn dof(&self) -> usize {
@@ -72,11 +150,11 @@ impl Sim {
     }
 
     pub fn mappings(&self) -> Vec<String> {
-        self.model.mappings.iter().map(|m| m.name.clone()).collect()
+        self.mappings.names()
     }
 
     pub fn set_mapping(&mut self, name: &str) -> Result<(), String> {
-        let i = self.model.mapping_index(name).ok_or_else(|| {
+        let i = self.mappings.index(name).ok_or_else(|| {
             format!("setMapping: '{}' has no mapping '{name}'; the choices are: {}", self.model.name, self.mappings().join(", "))
         })?;
         self.state.mapping = i as u32;
@@ -84,19 +162,22 @@ impl Sim {
         Ok(())
     }
 
-    /// Adds (or replaces) a mapping from JSON; see `Model::add_mapping`. Changes the identity, so
+    /// Adds (or replaces) a mapping from JSON in the form of a character's `mappings[]` entry
+    /// (`spec::mapping`); a bad one is refused and nothing changes. Changes the identity, so
     /// snapshots taken before no longer restore, and ones taken after need the same mapping.
     pub fn add_mapping(&mut self, json: &str) -> Result<String, String> {
-        let before = self.model.mappings.get(self.state.mapping as usize).map(|m| m.name.clone());
-        let at = self.model.add_mapping(json)?;
-        if before.as_deref() == Some(self.model.mappings[at].name.as_str()) {
+        let mapping = spec::mapping(&self.model, json)?;
+        let active = self.state.mapping as usize;
+        let at = self.mappings.insert(&self.model, mapping)?;
+        // replacing the active mapping changes the targets it gave
+        if at == active {
             self.reapply_input();
         }
-        Ok(self.model.mappings[at].name.clone())
+        Ok(self.mappings.get(at).name.clone())
     }
 
     pub fn mapping(&self) -> &str {
-        &self.model.mappings[self.state.mapping as usize].name
+        &self.mappings.get(self.state.mapping as usize).name
     }
 
     pub fn set_mirror(&mut self, on: bool) {
@@ -115,7 +196,7 @@ impl Sim {
     }
 
     fn reapply_input(&mut self) {
-        let m = &self.model.mappings[self.state.mapping as usize];
+        let m = self.mappings.get(self.state.mapping as usize);
         let mut t = [0.0; MAX_COORDS];
         mapping::evaluate(m, self.state.input[0], self.state.input[1], self.state.mirror, self.model.dof(), &mut t);
         let dof = self.model.dof();
@@ -132,17 +213,17 @@ impl Sim {
 
     pub fn snapshot(&mut self) -> Vec<u8> {
         let mut out = Vec::new();
-        snapshot::write(&self.model, &self.state, &mut out);
+        snapshot::write(&self.model, &self.mappings, &self.state, &mut out);
         out
     }
 
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        snapshot::read_into(&self.model, bytes, &mut self.state).map_err(|e| format!("restore: {e}"))
+        snapshot::read_into(&self.model, &self.mappings, bytes, &mut self.state).map_err(|e| format!("restore: {e}"))
     }
 
     pub fn state_hash(&mut self) -> u64 {
         let mut buf = std::mem::take(&mut self.scratch);
-        snapshot::write(&self.model, &self.state, &mut buf);
+        snapshot::write(&self.model, &self.mappings, &self.state, &mut buf);
         let h = hash::hash64(&buf);
         self.scratch = buf;
         h
@@ -238,8 +319,8 @@ impl Sim {
     /// From the current state, holds input (u, v) and steps until `seconds` have passed or the
     /// character fails. Returns the layout of ROLLOUT_HEADER; the Sim is left at the end.
     pub fn rollout(&mut self, u: f64, v: f64, seconds: f64, strobe_every: u32) -> Result<Vec<f64>, String> {
-        if !seconds.is_finite() || seconds < 0.0 || seconds > 60.0 {
-            return Err(format!("rollout: seconds must be in [0, 60], got {seconds}"));
+        if !seconds.is_finite() || seconds < 0.0 || seconds > ROLLOUT_MAX_SECONDS {
+            return Err(format!("rollout: seconds must be in [0, {ROLLOUT_MAX_SECONDS}], got {seconds}"));
         }
         self.set_input(u, v)?;
         let steps = (seconds / self.model.dt).round() as u64;
@@ -294,15 +375,14 @@ impl Sim {
         let dof = self.dof();
         s.q[off..off + dof].copy_from_slice(&self.state.targets[..dof]);
         crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
-        let root = (self.ws.pos[0], self.ws.angle[0]);
+        let root = self.ws.pos[0];
         crate::kinematics::positions(&self.model, &s, &mut self.ws);
-        let shift = root.0 - self.ws.pos[0];
+        let shift = root - self.ws.pos[0];
         let mut out = Vec::with_capacity(3 * self.model.links.len());
         for i in 0..self.model.links.len() {
             let p = self.ws.pos[i] + shift;
             out.extend_from_slice(&[p.x, p.y, self.ws.angle[i]]);
         }
-        let _ = root.1;
         out
     }
 

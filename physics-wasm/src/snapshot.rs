@@ -3,13 +3,17 @@
 //!
 //! Layout, little-endian, 8-byte words:
 //!   0  magic "GLMS"   4  version u16   6  coords u8   7  contacts u8
-//!   8  character identity u64 (hash of its JSON)       16  payload length u32, dof u32
-//!   24 payload: step u64, then f64s — gravity 2, com 2, com momentum 2, q coords, p coords,
-//!      targets dof, contact flags contacts, anchors contacts, input 2, mapping 1, mirror 1,
-//!      gain scale 1
+//!   8  identity u64 (the character's physics and the Sim's mapping table, `MappingTable::identity`)
+//!   16 payload length u32, dof u32
+//!   24 payload: step u64, then one f64 word per entry of each `FIELDS` row, in the table's order
 //!   .. checksum u64 = hash64 of everything before it
+//!
+//! `FIELDS` is the one place the payload is described: writing, reading, the field names in
+//! error messages and the sizes all walk it. A State field added means its row here; the size
+//! check below trips until it has one.
 
 use crate::hash::hash64;
+use crate::mapping::MappingTable;
 use crate::model::{Model, MAX_CONTACTS, MAX_COORDS};
 use crate::state::State;
 
@@ -24,17 +28,163 @@ pub const BOUND: f64 = 1.0e6;
 pub const GAIN_SCALE_MIN: f64 = 0.1;
 pub const GAIN_SCALE_MAX: f64 = 4.0;
 
-/// the largest payload of any character the model limits allow, in f64 words
-const MAX_PAYLOAD: usize = 1 + 2 + 2 + 2 + 2 * MAX_COORDS + MAX_COORDS + 2 * MAX_CONTACTS + 2 + 3;
+/// How many payload words a field takes.
+#[derive(Clone, Copy, Debug)]
+pub enum Len {
+    Fixed(usize),
+    /// one per generalised coordinate besides the COM (root angle if floating, then the joints)
+    Coords,
+    /// one per actuated joint
+    Dof,
+    /// one per contact point
+    Contacts,
+}
+
+impl Len {
+    #[must_use]
+    pub fn of(self, model: &Model) -> usize {
+        match self {
+            Len::Fixed(n) => n,
+            Len::Coords => model.coords(),
+            Len::Dof => model.dof(),
+            Len::Contacts => model.contacts.len(),
+        }
+    }
+
+    /// for any character the model limits allow (dof ≤ coords ≤ MAX_COORDS)
+    const fn max(self) -> usize {
+        match self {
+            Len::Fixed(n) => n,
+            Len::Coords | Len::Dof => MAX_COORDS,
+            Len::Contacts => MAX_CONTACTS,
+        }
+    }
+}
+
+/// One row of the payload.
+pub struct Field {
+    /// in error messages, with the index when the field has more than one word: "q[3]"
+    pub name: &'static str,
+    pub len: Len,
+    /// the field's words from the state
+    save: fn(&State, &mut [f64]),
+    /// the field's words into the state; called only once every field has passed its check
+    load: fn(&mut State, &[f64]),
+    /// what the words must hold besides being finite and within BOUND
+    check: fn(&[f64], &Payload) -> Result<(), String>,
+}
+
+/// A decoded payload being checked: the words of every field, for checks that span two fields.
+struct Payload<'a> {
+    model: &'a Model,
+    mappings: usize,
+    words: &'a [f64],
+}
+
+impl Payload<'_> {
+    /// the words of the field named `name`
+    fn field(&self, name: &str) -> &[f64] {
+        let mut at = 0;
+        for f in FIELDS {
+            let n = f.len.of(self.model);
+            if f.name == name {
+                return &self.words[at..at + n];
+            }
+            at += n;
+        }
+        &[]
+    }
+}
+
+fn any(_: &[f64], _: &Payload) -> Result<(), String> {
+    Ok(())
+}
+
+/// The payload after the step count, in order. Every row's words are f64 (flags and indices
+/// too), so that one bound check covers every word and names the bad one.
+pub const FIELDS: &[Field] = &[
+    Field { name: "gravity", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.gravity), load: |s, w| s.gravity.copy_from_slice(w), check: any },
+    Field { name: "com", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.com), load: |s, w| s.com.copy_from_slice(w), check: any },
+    Field { name: "com momentum", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.com_momentum), load: |s, w| s.com_momentum.copy_from_slice(w), check: any },
+    Field { name: "q", len: Len::Coords, save: |s, w| w.copy_from_slice(&s.q[..w.len()]), load: |s, w| s.q[..w.len()].copy_from_slice(w), check: any },
+    Field { name: "p", len: Len::Coords, save: |s, w| w.copy_from_slice(&s.p[..w.len()]), load: |s, w| s.p[..w.len()].copy_from_slice(w), check: any },
+    Field { name: "target", len: Len::Dof, save: |s, w| w.copy_from_slice(&s.targets[..w.len()]), load: |s, w| s.targets[..w.len()].copy_from_slice(w), check: any },
+    Field { name: "contact flag", len: Len::Contacts, save: |s, w| w.copy_from_slice(&s.contact_active[..w.len()]), load: |s, w| s.contact_active[..w.len()].copy_from_slice(w), check: contact_flags },
+    Field { name: "anchor", len: Len::Contacts, save: |s, w| w.copy_from_slice(&s.anchors[..w.len()]), load: |s, w| s.anchors[..w.len()].copy_from_slice(w), check: any },
+    Field { name: "input", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.input), load: |s, w| s.input.copy_from_slice(w), check: input },
+    Field { name: "mapping", len: Len::Fixed(1), save: |s, w| w[0] = f64::from(s.mapping), load: |s, w| s.mapping = w[0] as u32, check: mapping },
+    Field { name: "mirror", len: Len::Fixed(1), save: |s, w| w[0] = if s.mirror { 1.0 } else { 0.0 }, load: |s, w| s.mirror = w[0] == 1.0, check: mirror },
+    Field { name: "gain scale", len: Len::Fixed(1), save: |s, w| w[0] = s.gain_scale, load: |s, w| s.gain_scale = w[0], check: gain_scale },
+];
+
+/// Contact by contact: the flag is 0 or 1, and a point off the ground (0) has no anchor.
+fn contact_flags(flags: &[f64], p: &Payload) -> Result<(), String> {
+    let anchors = p.field("anchor");
+    for (c, (&flag, &anchor)) in flags.iter().zip(anchors).enumerate() {
+        if flag != 0.0 && flag != 1.0 {
+            return Err(format!("snapshot contact flag {c} is {flag}, not 0 or 1"));
+        }
+        if flag == 0.0 && anchor != 0.0 {
+            return Err(format!("snapshot anchor {c} is set on a point off the ground"));
+        }
+    }
+    Ok(())
+}
+
+fn input(w: &[f64], _: &Payload) -> Result<(), String> {
+    if !(0.0..=1.0).contains(&w[0]) || !(0.0..=1.0).contains(&w[1]) {
+        return Err("snapshot input lies outside [0, 1]²".into());
+    }
+    Ok(())
+}
+
+fn mapping(w: &[f64], p: &Payload) -> Result<(), String> {
+    let m = w[0];
+    if m.fract() != 0.0 || m < 0.0 || m as usize >= p.mappings {
+        return Err(format!("snapshot mapping {m} is not one of the character's {}", p.mappings));
+    }
+    Ok(())
+}
+
+fn mirror(w: &[f64], _: &Payload) -> Result<(), String> {
+    if w[0] != 0.0 && w[0] != 1.0 {
+        return Err(format!("snapshot mirror flag is {}, not 0 or 1", w[0]));
+    }
+    Ok(())
+}
+
+fn gain_scale(w: &[f64], _: &Payload) -> Result<(), String> {
+    if !(GAIN_SCALE_MIN..=GAIN_SCALE_MAX).contains(&w[0]) {
+        return Err(format!("snapshot gain scale {} lies outside [{GAIN_SCALE_MIN}, {GAIN_SCALE_MAX}]", w[0]));
+    }
+    Ok(())
+}
+
+/// the largest payload of any character the model limits allow, in words (the step count and
+/// every row at its largest)
+const MAX_PAYLOAD: usize = {
+    let mut n = 1;
+    let mut i = 0;
+    while i < FIELDS.len() {
+        n += FIELDS[i].len.max();
+        i += 1;
+    }
+    n
+};
+
+// Box2D's tripwire: a State field added or resized changes the size, and then it needs its row
+// in FIELDS (and VERSION a bump) before this number is updated.
+const _: () = assert!(std::mem::size_of::<State>() == 760, "State changed: give the new field a row in snapshot::FIELDS, bump VERSION, then update this size");
+// every snapshot the limits allow fits the buffer the boundary accepts
+const _: () = assert!(HEADER + 8 * MAX_PAYLOAD + 8 <= MAX_BYTES);
 
 /// the name of f64 payload word w (after the step count), for error messages
 fn field_name(model: &Model, w: usize) -> String {
-    let (nc, dof, nct) = (model.coords(), model.dof(), model.contacts.len());
-    let spans = [("gravity", 2), ("com", 2), ("com momentum", 2), ("q", nc), ("p", nc), ("target", dof), ("contact flag", nct), ("anchor", nct), ("input", 2), ("mapping", 1), ("mirror", 1), ("gain scale", 1)];
     let mut start = 0;
-    for (name, len) in spans {
+    for f in FIELDS {
+        let len = f.len.of(model);
         if w < start + len {
-            return if len == 1 { name.to_string() } else { format!("{name}[{}]", w - start) };
+            return if len == 1 { f.name.to_string() } else { format!("{}[{}]", f.name, w - start) };
         }
         start += len;
     }
@@ -42,45 +192,47 @@ fn field_name(model: &Model, w: usize) -> String {
 }
 
 pub fn payload_words(model: &Model) -> usize {
-    1 + 2 + 2 + 2 + 2 * model.coords() + model.dof() + 2 * model.contacts.len() + 2 + 1 + 1 + 1
+    1 + FIELDS.iter().map(|f| f.len.of(model)).sum::<usize>()
 }
 
 pub fn size(model: &Model) -> usize {
     HEADER + 8 * payload_words(model) + 8
 }
 
-pub fn write(model: &Model, s: &State, out: &mut Vec<u8>) {
+pub fn write(model: &Model, mappings: &MappingTable, s: &State, out: &mut Vec<u8>) {
     out.clear();
     out.reserve(size(model));
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&VERSION.to_le_bytes());
     out.push(model.coords() as u8);
     out.push(model.contacts.len() as u8);
-    out.extend_from_slice(&model.identity.to_le_bytes());
+    out.extend_from_slice(&mappings.identity().to_le_bytes());
     out.extend_from_slice(&((8 * payload_words(model)) as u32).to_le_bytes());
     out.extend_from_slice(&(model.dof() as u32).to_le_bytes());
     out.extend_from_slice(&s.step.to_le_bytes());
-    let mut put = |x: f64| out.extend_from_slice(&x.to_le_bytes());
-    let (nc, dof, nct) = (model.coords(), model.dof(), model.contacts.len());
-    s.gravity.iter().chain(&s.com).chain(&s.com_momentum).for_each(|&x| put(x));
-    s.q[..nc].iter().chain(&s.p[..nc]).chain(&s.targets[..dof]).for_each(|&x| put(x));
-    s.contact_active[..nct].iter().chain(&s.anchors[..nct]).chain(&s.input).for_each(|&x| put(x));
-    put(f64::from(s.mapping));
-    put(if s.mirror { 1.0 } else { 0.0 });
-    put(s.gain_scale);
+    let mut v = [0.0f64; MAX_PAYLOAD];
+    let mut at = 0;
+    for f in FIELDS {
+        let n = f.len.of(model);
+        (f.save)(s, &mut v[at..at + n]);
+        at += n;
+    }
+    for x in &v[..at] {
+        out.extend_from_slice(&x.to_le_bytes());
+    }
     let sum = hash64(out);
     out.extend_from_slice(&sum.to_le_bytes());
 }
 
-/// Decodes a snapshot of `model`, checking everything before anything is kept.
-pub fn read(model: &Model, bytes: &[u8]) -> Result<State, String> {
+/// Decodes a snapshot of `model` with `mappings`, checking everything before anything is kept.
+pub fn read(model: &Model, mappings: &MappingTable, bytes: &[u8]) -> Result<State, String> {
     let mut s = State::zeroed(model);
-    read_into(model, bytes, &mut s)?;
+    read_into(model, mappings, bytes, &mut s)?;
     Ok(s)
 }
 
 /// Like `read`, into an existing state, which is written only once every check has passed.
-pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), String> {
+pub fn read_into(model: &Model, mappings: &MappingTable, bytes: &[u8], out: &mut State) -> Result<(), String> {
     let expected = size(model);
     if bytes.len() < HEADER + 8 {
         return Err(format!("snapshot is {} bytes, too short for a header (character '{}' needs {expected})", bytes.len(), model.name));
@@ -93,7 +245,7 @@ pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), Str
         return Err(format!("snapshot version {version} is not supported (this build reads version {VERSION})"));
     }
     let word = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap_or([0; 8]));
-    if word(8) != model.identity {
+    if word(8) != mappings.identity() {
         return Err(format!("snapshot is of another character, not '{}'", model.name));
     }
     if bytes.len() != expected {
@@ -103,10 +255,9 @@ pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), Str
     if hash64(&bytes[..expected - 8]) != sum {
         return Err("snapshot is corrupt (checksum mismatch)".into());
     }
-    let (nc, dof, nct) = (model.coords(), model.dof(), model.contacts.len());
-    if usize::from(bytes[6]) != nc || usize::from(bytes[7]) != nct
+    if usize::from(bytes[6]) != model.coords() || usize::from(bytes[7]) != model.contacts.len()
         || u32::from_le_bytes(bytes[16..20].try_into().unwrap_or([0; 4])) as usize != 8 * payload_words(model)
-        || u32::from_le_bytes(bytes[20..24].try_into().unwrap_or([0; 4])) as usize != dof
+        || u32::from_le_bytes(bytes[20..24].try_into().unwrap_or([0; 4])) as usize != model.dof()
     {
         return Err("snapshot layout does not match the character".into());
     }
@@ -114,7 +265,7 @@ pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), Str
     if step > (1u64 << 40) {
         return Err(format!("snapshot step count {step} is out of range"));
     }
-    // every f64 field in one pass; fields are named only when one is bad
+    // every word in one pass, named only when one is bad; then each row's own check
     let count = payload_words(model) - 1;
     let mut v = [0.0f64; MAX_PAYLOAD];
     for (w, chunk) in bytes[HEADER + 8..HEADER + 8 + 8 * count].chunks_exact(8).enumerate() {
@@ -124,43 +275,19 @@ pub fn read_into(model: &Model, bytes: &[u8], out: &mut State) -> Result<(), Str
         }
         v[w] = x;
     }
-    let (q, p, t) = (6, 6 + nc, 6 + 2 * nc);
-    let (flags, anchors) = (t + dof, t + dof + nct);
-    let input = anchors + nct;
-    let (mapping, mirror, gain) = (v[input + 2], v[input + 3], v[input + 4]);
-    for c in 0..nct {
-        let flag = v[flags + c];
-        if flag != 0.0 && flag != 1.0 {
-            return Err(format!("snapshot contact flag {c} is {flag}, not 0 or 1"));
-        }
-        if flag == 0.0 && v[anchors + c] != 0.0 {
-            return Err(format!("snapshot anchor {c} is set on a point off the ground"));
-        }
-    }
-    if !(0.0..=1.0).contains(&v[input]) || !(0.0..=1.0).contains(&v[input + 1]) {
-        return Err("snapshot input lies outside [0, 1]²".into());
-    }
-    if mapping.fract() != 0.0 || mapping < 0.0 || mapping as usize >= model.mappings.len() {
-        return Err(format!("snapshot mapping {mapping} is not one of the character's {}", model.mappings.len()));
-    }
-    if mirror != 0.0 && mirror != 1.0 {
-        return Err(format!("snapshot mirror flag is {mirror}, not 0 or 1"));
-    }
-    if !(GAIN_SCALE_MIN..=GAIN_SCALE_MAX).contains(&gain) {
-        return Err(format!("snapshot gain scale {gain} lies outside [{GAIN_SCALE_MIN}, {GAIN_SCALE_MAX}]"));
+    let payload = Payload { model, mappings: mappings.len(), words: &v[..count] };
+    let mut at = 0;
+    for f in FIELDS {
+        let n = f.len.of(model);
+        (f.check)(&v[at..at + n], &payload)?;
+        at += n;
     }
     out.step = step;
-    out.gravity.copy_from_slice(&v[0..2]);
-    out.com.copy_from_slice(&v[2..4]);
-    out.com_momentum.copy_from_slice(&v[4..6]);
-    out.q[..nc].copy_from_slice(&v[q..q + nc]);
-    out.p[..nc].copy_from_slice(&v[p..p + nc]);
-    out.targets[..dof].copy_from_slice(&v[t..t + dof]);
-    out.contact_active[..nct].copy_from_slice(&v[flags..flags + nct]);
-    out.anchors[..nct].copy_from_slice(&v[anchors..anchors + nct]);
-    out.input.copy_from_slice(&v[input..input + 2]);
-    out.mapping = mapping as u32;
-    out.mirror = mirror == 1.0;
-    out.gain_scale = gain;
+    let mut at = 0;
+    for f in FIELDS {
+        let n = f.len.of(model);
+        (f.load)(out, &v[at..at + n]);
+        at += n;
+    }
     Ok(())
 }

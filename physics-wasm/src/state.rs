@@ -7,8 +7,15 @@
 //! link's absolute angle, and one relative angle per joint (`q`, coords). COM coordinates decouple
 //! translation from the rest of the mass matrix, so linear momentum and angular momentum about
 //! the COM are integrated exactly (see integrate.rs). A fixed-root character has joints only.
+//!
+//! Plain data: nothing here computes physics, so this file imports only the model's sizes (the
+//! initial pose, which needs kinematics, is `Sim::reset`'s). A field added here needs its row in
+//! `snapshot::FIELDS`; the size check there trips until it has one.
 
 use crate::model::{Model, MAX_CONTACTS, MAX_COORDS, MAX_MAPPINGS};
+
+// `mapping` indexes the Sim's mapping table
+const _: () = assert!(MAX_MAPPINGS <= u32::MAX as usize);
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct State {
@@ -39,33 +46,8 @@ pub struct State {
 }
 
 impl State {
-    /// The character at rest in its initial pose, its lowest contact point on the ground.
-    pub fn initial(model: &Model) -> State {
-        let mut s = State::zeroed(model);
-        s.input = model.neutral_input;
-        let off = usize::from(model.floating);
-        if model.floating {
-            s.q[0] = model.root_angle;
-        }
-        for j in 0..model.dof() {
-            s.q[off + j] = model.initial[j];
-            s.targets[j] = model.initial[j];
-        }
-        if model.floating {
-            let mut ws = crate::kinematics::Workspace::new();
-            s.com = [model.root_position.x, model.root_position.y];
-            crate::kinematics::positions(model, &s, &mut ws);
-            let lowest = (0..model.contacts.len()).map(|c| ws.contact_point(model, c).y).fold(f64::INFINITY, f64::min);
-            if lowest.is_finite() {
-                s.com[1] -= lowest;
-            }
-        }
-        s
-    }
-
     /// All zeros but gravity and a centred input: the blank that restore fills in.
     pub fn zeroed(model: &Model) -> State {
-        debug_assert!(MAX_MAPPINGS <= u32::MAX as usize);
         State {
             step: 0,
             gravity: [model.gravity.x, model.gravity.y],

@@ -1,11 +1,17 @@
-//! One fixed step, as a table of contents of its stages, in a fixed order.
+//! One fixed step, as a table of contents of its stages, in a fixed order:
+//!   derive (positions → Jacobians → mass matrix → q̇ = M⁻¹p → velocities)
+//!   → ∂T/∂q → gravity → PD and joint limits → contact rows
+//!   → the kick's system → active-set velocity solve → settle the contact forces → kick and drift
+//!   → check (finite, within BOUND).
+//! Each stage reads the model and the state only, so two equal states give equal next steps.
 
-use crate::dynamics::{cholesky, mass_matrix, solve, velocity_forces, Matrix};
-use crate::forces::{ContactRows, Forces};
+use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
+use crate::forces::{ContactRows, Forces, MAX_ROWS};
 use crate::kinematics::{jacobians, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
 use crate::snapshot::BOUND;
 use crate::state::State;
+use crate::{integrate, solve};
 use glam::DVec2;
 
 /// Stages shared by the step and by read-outs that need velocities (energy, momentum).
@@ -23,7 +29,7 @@ pub fn derive(model: &Model, s: &State, ws: &mut Workspace) -> Result<Derived, S
     let mut l = mass;
     cholesky(&mut l, nc)?;
     let mut qd = s.p;
-    solve(&l, nc, &mut qd);
+    cholesky_solve(&l, nc, &mut qd);
     ws.qd = qd;
     ws.com_vel = if model.floating { DVec2::new(s.com_momentum[0], s.com_momentum[1]) / model.mass } else { DVec2::ZERO };
     velocities(model, ws);
@@ -57,7 +63,11 @@ pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut Contact
     gravity(model, &next, ws, &mut f);
     crate::pd::actuators(model, &next, &mut f);
     crate::contact::ground(model, &mut next, ws, &mut f, rows);
-    crate::integrate::kick_drift(model, &mut next, ws, &d.mass, &dtdq, &f, rows).map_err(|e| blown(model, s, &e))?;
+    let kick = integrate::system(model, &next, &d.mass, &dtdq, &f);
+    let (rates, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs).map_err(|e| blown(model, s, &e))?;
+    let mut contact = [0.0; MAX_ROWS];
+    solve::settle(model, &mut next, ws, &f, rows, &rates, &set.mode, &mut contact);
+    integrate::kick_drift(model, &mut next, &kick, &f, rows, &rates, &set.drive, &contact);
     check(model, &next).map_err(|e| blown(model, s, &e))?;
     *s = next;
     Ok(())

@@ -3,17 +3,19 @@
 
 mod support;
 use physics_wasm::sim::Sim;
+use support::{every_character, Character};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const GOLDEN: &str = include_str!("golden.json");
 
-/// Plays a character's scripted sequence from golden.json; returns the final hash.
-fn play_script(name: &str) -> String {
-    let doc: serde_json::Value = serde_json::from_str(GOLDEN).unwrap();
-    let script = &doc["scripts"][name];
-    let mirror_at: Vec<u64> = script["mirrorAt"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap()).collect();
-    let mut sim = Sim::new(name).unwrap();
+/// The script a new character's golden row starts from, when it has none yet.
+const NEW_ROW_STEPS: &str = "[[0.5, 0.5, 120], [0.5, 0.0, 60], [0.6, 1.0, 40], [0.5, 0.5, 200], [0.2, 0.1, 90], [0.9, 0.9, 120], [0.5, 0.5, 240]]";
+
+/// Plays a scripted sequence (golden.json's form: `steps` of [u, v, n], `mirrorAt` the segments
+/// before which the mirror flips); returns the final state hash.
+fn play_script(mut sim: Sim, script: &serde_json::Value) -> String {
+    let mirror_at: Vec<u64> = script["mirrorAt"].as_array().map(|a| a.iter().map(|x| x.as_u64().unwrap()).collect()).unwrap_or_default();
     let mut mirror = false;
     for (i, seg) in script["steps"].as_array().unwrap().iter().enumerate() {
         if mirror_at.contains(&(i as u64)) {
@@ -27,18 +29,39 @@ fn play_script(name: &str) -> String {
     physics_wasm::hash::hex(sim.state_hash())
 }
 
+/// golden.json's table for a character: shipped ones under "scripts" (tests/determinism.test.ts
+/// plays those through JS too), test-only ones under "testOnly"
+fn table(c: &Character) -> &'static str {
+    if c.shipped() { "scripts" } else { "testOnly" }
+}
+
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
-fn golden_hash_after_a_scripted_sequence() {
+fn golden_hash_per_character_after_its_scripted_sequence() {
     let doc: serde_json::Value = serde_json::from_str(GOLDEN).unwrap();
     let mut wrong = Vec::new();
-    for name in ["luxo", "biped"] {
-        let expected = doc["scripts"][name]["hash"].as_str().unwrap();
-        let actual = play_script(name);
+    let all = every_character();
+    for c in &all {
+        let Some(script) = doc[table(c)].get(&c.name) else {
+            let steps: serde_json::Value = serde_json::from_str(NEW_ROW_STEPS).unwrap();
+            let actual = play_script(c.sim(), &serde_json::json!({ "steps": steps, "mirrorAt": [] }));
+            println!("golden {}: no row; under \"{}\" add \"{}\": {{ \"steps\": {NEW_ROW_STEPS}, \"mirrorAt\": [], \"hash\": \"{actual}\" }}", c.name, table(c), c.name);
+            wrong.push(format!("{}: no golden row in tests/golden.json \"{}\"", c.name, table(c)));
+            continue;
+        };
+        let expected = script["hash"].as_str().unwrap();
+        let actual = play_script(c.sim(), script);
         // printed before asserting, so a deliberate physics change can update golden.json
-        println!("golden {name}: {actual}");
+        println!("golden {}: {actual}", c.name);
         if actual != expected {
-            wrong.push(format!("{name}: expected {expected}, got {actual}"));
+            wrong.push(format!("{}: expected {expected}, got {actual}", c.name));
+        }
+    }
+    for t in ["scripts", "testOnly"] {
+        for name in doc[t].as_object().map(|o| o.keys().collect::<Vec<_>>()).unwrap_or_default() {
+            if !all.iter().any(|c| &c.name == name && table(c) == t) {
+                wrong.push(format!("golden.json \"{t}\" has a row for '{name}', which is not a character there"));
+            }
         }
     }
     assert!(wrong.is_empty(), "golden hashes changed (update physics-wasm/tests/golden.json if intended): {wrong:?}");
@@ -47,8 +70,8 @@ fn golden_hash_after_a_scripted_sequence() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn get_step_set_step_is_equal() {
-    for name in ["luxo", "biped"] {
-        let mut sim = Sim::new(name).unwrap();
+    for c in every_character() {
+        let mut sim = c.sim();
         sim.set_input(0.3, 0.2).unwrap();
         sim.step(50).unwrap();
         let saved = sim.snapshot();
@@ -58,18 +81,18 @@ fn get_step_set_step_is_equal() {
         sim.restore(&saved).unwrap();
         sim.set_input(0.8, 0.9).unwrap();
         sim.step(300).unwrap();
-        assert_eq!(first, sim.state_hash(), "{name}: stepping from a restored snapshot diverged");
+        assert_eq!(first, sim.state_hash(), "{}: stepping from a restored snapshot diverged", c.name);
     }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn restored_and_original_stay_in_lockstep_for_1000_steps() {
-    for name in ["luxo", "biped"] {
-        let mut a = Sim::new(name).unwrap();
+    for c in every_character() {
+        let mut a = c.sim();
         a.set_input(0.2, 0.0).unwrap();
         a.step(100).unwrap();
-        let mut b = Sim::new(name).unwrap();
+        let mut b = c.sim();
         b.restore(&a.snapshot()).unwrap();
         for i in 0..1000u32 {
             // a moving input, so contacts make and break and anchors slide
@@ -79,7 +102,7 @@ fn restored_and_original_stay_in_lockstep_for_1000_steps() {
             b.set_input(u, v).unwrap();
             a.step(1).unwrap();
             b.step(1).unwrap();
-            assert_eq!(a.state_hash(), b.state_hash(), "{name}: diverged at step {i}");
+            assert_eq!(a.state_hash(), b.state_hash(), "{}: diverged at step {i}", c.name);
         }
     }
 }
@@ -87,8 +110,10 @@ fn restored_and_original_stay_in_lockstep_for_1000_steps() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn every_mutated_snapshot_is_rejected_and_the_state_kept() {
-    for name in ["luxo", "biped"] {
-        let mut sim = Sim::new(name).unwrap();
+    let all = every_character();
+    for (ci, c) in all.iter().enumerate() {
+        let name = &c.name;
+        let mut sim = c.sim();
         sim.set_input(0.1, 0.9).unwrap();
         sim.step(200).unwrap();
         let good = sim.snapshot();
@@ -116,8 +141,8 @@ fn every_mutated_snapshot_is_rejected_and_the_state_kept() {
         let mut other_version = good.clone();
         other_version[4] = 2;
         check(&other_version, "version 2", &mut sim);
-        let other = if name == "luxo" { "biped" } else { "luxo" };
-        check(&Sim::new(other).unwrap().snapshot(), "another character's snapshot", &mut sim);
+        let other = &all[(ci + 1) % all.len()];
+        check(&other.sim().snapshot(), &format!("{}'s snapshot", other.name), &mut sim);
         // NaN, infinities and huge values in each f64 field, with a valid checksum so that the
         // field checks, not the checksum, must catch them
         let words = (good.len() - 24 - 8) / 8;
@@ -141,24 +166,69 @@ fn every_mutated_snapshot_is_rejected_and_the_state_kept() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_snapshot_carries_every_state_field() {
+    // every field set to a value of its own, within what restore accepts: a field missing from
+    // snapshot::FIELDS would come back as the blank's
+    for c in every_character() {
+        let mut sim = c.sim();
+        let (nc, dof, nct) = (sim.model.coords(), sim.dof(), sim.model.contacts.len());
+        let last_mapping = (sim.mappings().len() - 1) as u32;
+        let s = &mut sim.state;
+        let mut x = 0.0;
+        let mut next = || {
+            x += 0.125;
+            x
+        };
+        s.step = 12345;
+        s.gravity = [next(), -next()];
+        s.com = [next(), next()];
+        s.com_momentum = [next(), next()];
+        s.q[..nc].iter_mut().chain(s.p[..nc].iter_mut()).chain(s.targets[..dof].iter_mut()).for_each(|v| *v = next());
+        for k in 0..nct {
+            s.contact_active[k] = (k % 2) as f64;
+            s.anchors[k] = if k % 2 == 1 { next() } else { 0.0 };
+        }
+        s.input = [0.25, 0.75];
+        s.mapping = last_mapping;
+        s.mirror = true;
+        s.gain_scale = 2.5;
+        let bytes = sim.snapshot();
+        let mut other = c.sim();
+        other.restore(&bytes).unwrap();
+        assert_eq!(other.state, sim.state, "{}: a field did not survive the snapshot", c.name);
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn a_blow_up_is_reported_and_the_last_good_state_kept() {
-    let mut sim = Sim::new("biped").unwrap();
-    sim.step(10).unwrap();
-    let before = sim.state_hash();
-    // an absurd state: a momentum that throws the body past any bound within one step
-    sim.state.com_momentum[1] = 1e12;
-    let poisoned = sim.state_hash();
-    let err = sim.step(1).expect_err("a blow-up must be an error");
-    assert!(err.contains("blew up") && err.contains("last good state"), "unclear error: {err}");
-    assert_eq!(sim.state_hash(), poisoned, "the state before the failing step must be kept");
-    assert_ne!(before, poisoned);
-    // NaN targets are refused at the boundary, state unchanged
-    let mut sim = Sim::new("luxo").unwrap();
-    let h = sim.state_hash();
-    assert!(sim.set_targets(&[f64::NAN, 0.0, 0.0]).is_err());
-    assert!(sim.set_targets(&[0.0, 0.0]).is_err());
-    assert!(sim.set_input(f64::INFINITY, 0.5).is_err());
-    assert_eq!(sim.state_hash(), h);
+    for c in every_character() {
+        let mut sim = c.sim();
+        sim.step(10).unwrap();
+        let before = sim.state_hash();
+        // an absurd state: a momentum that throws the body past any bound within one step
+        if sim.model.floating {
+            sim.state.com_momentum[1] = 1e12;
+        } else {
+            sim.state.p[0] = 1e12;
+        }
+        let poisoned = sim.state_hash();
+        let err = sim.step(1).expect_err("a blow-up must be an error");
+        assert!(err.contains("blew up") && err.contains("last good state"), "{}: unclear error: {err}", c.name);
+        assert_eq!(sim.state_hash(), poisoned, "{}: the state before the failing step must be kept", c.name);
+        assert_ne!(before, poisoned);
+        // NaN targets are refused at the boundary, state unchanged
+        let mut sim = c.sim();
+        let h = sim.state_hash();
+        let dof = sim.dof();
+        let mut nan = vec![0.0; dof];
+        nan[0] = f64::NAN;
+        assert!(sim.set_targets(&nan).is_err());
+        assert!(sim.set_targets(&vec![0.0; dof - 1]).is_err());
+        assert!(sim.set_targets(&vec![0.0; dof + 1]).is_err());
+        assert!(sim.set_input(f64::INFINITY, 0.5).is_err());
+        assert_eq!(sim.state_hash(), h);
+    }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -171,11 +241,12 @@ fn unknown_character_names_the_choices() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn rollout_matches_stepping_the_main_simulation() {
-    for name in ["luxo", "biped"] {
-        let mut main = Sim::new(name).unwrap();
+    for c in every_character() {
+        let name = &c.name;
+        let mut main = c.sim();
         main.step(60).unwrap();
         let snap = main.snapshot();
-        let mut worker = Sim::new(name).unwrap();
+        let mut worker = c.sim();
         worker.restore(&snap).unwrap();
         let out = worker.rollout(0.3, 0.2, 0.35, 12).unwrap();
         let steps = out[0] as u32;
@@ -215,4 +286,63 @@ fn custom_mappings_drive_the_character_and_guard_snapshots() {
         assert!(sim.add_mapping(bad).is_err(), "{bad} was accepted");
     }
     assert_eq!(sim.mappings().len(), 2);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn custom_mappings_keep_their_pinned_hashes() {
+    // Mappings moved out of the Model into the Sim's MappingTable; these values were measured
+    // before the move, so they pin that a custom mapping's identity, and with it the snapshot
+    // bytes, is what it was (the golden scripts pin it for the characters' own mappings).
+    let mut sim = Sim::new("luxo").unwrap();
+    sim.step(30).unwrap();
+    sim.add_mapping(r#"{"name": "nod", "nu": 2, "nv": 1, "posesDeg": [[[30, -70, -60], [30, -70, 60]]], "mirror": [["hinge", "neck"]]}"#).unwrap();
+    sim.set_mapping("nod").unwrap();
+    sim.set_input(1.0, 0.0).unwrap();
+    sim.step(180).unwrap();
+    let added = physics_wasm::hash::hex(sim.state_hash());
+    println!("golden custom mapping added: {added}");
+    assert_eq!(added, "2c92806c0fafe7ea");
+    // replacing the active mapping re-evaluates the input under the new grid
+    sim.add_mapping(r#"{"name": "nod", "nu": 1, "nv": 2, "posesDeg": [[[10, -50, -20]], [[20, -60, 30]]]}"#).unwrap();
+    sim.set_input(0.3, 0.7).unwrap();
+    sim.step(60).unwrap();
+    let replaced = physics_wasm::hash::hex(sim.state_hash());
+    println!("golden custom mapping replaced: {replaced}");
+    assert_eq!(replaced, "43786ec5e069fcb4");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn every_character_refuses_a_snapshot_taken_with_other_mappings() {
+    for c in every_character() {
+        let mut sim = c.sim();
+        let plain = sim.snapshot();
+        let model_before = format!("{:?}", sim.model);
+        let hold = format!(r#"{{"name": "hold", "nu": 1, "nv": 1, "posesDeg": [[{:?}]]}}"#, vec![0.0; sim.dof()]);
+        sim.add_mapping(&hold).unwrap();
+        assert_eq!(format!("{:?}", sim.model), model_before, "{}: adding a mapping changed the model", c.name);
+        let with_custom = sim.snapshot();
+        let mut other = c.sim();
+        assert!(other.restore(&with_custom).is_err(), "{}: a snapshot with a custom mapping restored without it", c.name);
+        other.add_mapping(&hold).unwrap();
+        other.restore(&with_custom).unwrap();
+        assert_eq!(other.state_hash(), sim.state_hash());
+        assert!(other.restore(&plain).is_err(), "{}: a snapshot from before the mapping restored after it", c.name);
+        // the same name with other poses is another table
+        let mut third = c.sim();
+        third.add_mapping(&hold.replace("0.0", "1.0")).unwrap();
+        assert!(third.restore(&with_custom).is_err(), "{}: a snapshot restored under a different mapping of the same name", c.name);
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn test_only_characters_do_not_ship() {
+    for (name, json) in support::TEST_CHARACTERS {
+        assert!(!Sim::characters().iter().any(|n| n == name), "{name} is embedded in the shipped build");
+        assert!(Sim::new(name).is_err(), "{name} can be built by name");
+        assert_eq!(Sim::from_json(json).unwrap().model.name, *name, "tests/characters/{name}.json names another character");
+    }
+    assert!(!support::TEST_CHARACTERS.is_empty(), "tests/characters/ holds no character");
 }

@@ -58,8 +58,9 @@ fn passive_pendulum_keeps_its_energy() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn characters_rest_on_the_ground_without_sinking_or_creeping() {
-    for name in ["luxo", "biped"] {
-        let mut sim = Sim::new(name).unwrap();
+    for c in every_character() {
+        let name = &c.name;
+        let mut sim = c.sim();
         sim.step(steps_for(&sim, 1.0)).unwrap();
         let feet = grounded_x(&mut sim);
         assert!(feet.len() >= 2, "{name} should stand on at least two contact points, has {}", feet.len());
@@ -133,8 +134,9 @@ fn pd_joint_settles_with_the_damping_its_gains_predict() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn characters_stand_ten_seconds_in_their_neutral_pose() {
-    for name in ["luxo", "biped"] {
-        let mut sim = Sim::new(name).unwrap();
+    for c in every_character() {
+        let name = &c.name;
+        let mut sim = c.sim();
         for _ in 0..steps_for(&sim, 10.0) {
             sim.step(1).unwrap();
             assert!(!sim.failed(), "{name} failed at t = {:.3} s", sim.time());
@@ -192,10 +194,11 @@ fn high_gains_and_wild_inputs_never_blow_up() {
         seed ^= seed << 17;
         (seed % 1_000_000) as f64 / 1e6
     };
-    for name in ["biped", "luxo"] {
+    for c in every_character() {
+        let name = &c.name;
         for gs in [2.0, 3.0, 4.0] {
             for _ in 0..6 {
-                let mut sim = Sim::new(name).unwrap();
+                let mut sim = c.sim();
                 sim.set_gain_scale(gs).unwrap();
                 let (mut u, mut v) = (0.5, 0.5);
                 for i in 0..3000 {
@@ -275,12 +278,27 @@ fn ground_contact_never_adds_energy_at_impacts() {
     // negative), which reversed the slip and pumped energy into the feet: at ground ct 800 a hard
     // crouch took the biped from 193 J to 13.8 kJ in four steps, and random inputs gave kilojoules
     // in a step at ct 500 too. The random trials run on after falls (lying, kicking), where
-    // contacts come and go most.
+    // contacts come and go most. Every character runs as it is, and the biped also at the ground
+    // damping where it pumped.
+    let mut cases: Vec<(String, Box<dyn Fn() -> Sim>)> = Vec::new();
+    for c in every_character() {
+        cases.push((c.name.clone(), Box::new(move || c.sim())));
+    }
     for ct in [500.0, 800.0] {
-        let mut sim = biped_with_ground_ct(ct);
+        cases.push((format!("biped at ground ct {ct}"), Box::new(move || biped_with_ground_ct(ct))));
+    }
+    let mut worst = (f64::NEG_INFINITY, String::new());
+    let mut note = |rise: f64, what: String| {
+        eprintln!("{what}: energy rose {rise:.1} J beyond what the drives can do");
+        if rise > worst.0 {
+            worst = (rise, what);
+        }
+    };
+    for (name, make) in &cases {
+        let mut sim = make();
         let second = steps_for(&sim, 1.0);
         let (rise, at) = worst_unexplained_rise(&mut sim, &mut |_| (0.96, 0.93), second);
-        eprintln!("ct {ct}, a held crouch: energy rose {rise:.1} J in step {at} beyond what the drives can do");
+        note(rise, format!("{name}, a held crouch, step {at}"));
         // random jumps of the input, as in `high_gains_and_wild_inputs_never_blow_up`
         let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
         let mut rnd = move || {
@@ -291,7 +309,7 @@ fn ground_contact_never_adds_energy_at_impacts() {
         };
         for gs in [1.0, 2.0] {
             for trial in 0..3 {
-                let mut sim = biped_with_ground_ct(ct);
+                let mut sim = make();
                 sim.set_gain_scale(gs).unwrap();
                 let mut held = (0.5, 0.5);
                 let (rise, at) = worst_unexplained_rise(&mut sim, &mut |i| {
@@ -300,8 +318,9 @@ fn ground_contact_never_adds_energy_at_impacts() {
                     }
                     held
                 }, 3000);
-                eprintln!("ct {ct}, gain scale {gs}, random trial {trial}: energy rose {rise:.1} J in step {at} beyond what the drives can do");
+                note(rise, format!("{name}, gain scale {gs}, random trial {trial}, step {at}"));
             }
         }
     }
+    assert!(worst.0 < 2.0, "{}: energy rose {:.2} J in a step beyond what the drives can do", worst.1, worst.0);
 }

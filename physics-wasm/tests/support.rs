@@ -1,7 +1,45 @@
-//! Shared by the test files: characters built for tests, and helpers.
+//! Shared by the test files: the characters every test runs over, characters built for tests,
+//! and helpers.
 #![allow(dead_code)]
 
 use physics_wasm::sim::Sim;
+
+// tests/characters/*.json, embedded by build.rs for the tests only
+include!(concat!(env!("OUT_DIR"), "/test_characters.rs"));
+
+/// A character the tests run over.
+pub struct Character {
+    pub name: String,
+    /// the JSON of a test-only character; shipped ones are built by name, as the front end does
+    json: Option<&'static str>,
+}
+
+impl Character {
+    pub fn sim(&self) -> Sim {
+        match self.json {
+            None => Sim::new(&self.name),
+            Some(json) => Sim::from_json(json),
+        }
+        .unwrap_or_else(|e| panic!("{}: {e}", self.name))
+    }
+
+    pub fn shipped(&self) -> bool {
+        self.json.is_none()
+    }
+
+    /// the character's JSON text
+    pub fn json(&self) -> &'static str {
+        self.json.unwrap_or_else(|| Sim::character_spec(&self.name).unwrap())
+    }
+}
+
+/// Every shipped character (`Sim::characters()`), then every test-only one: adding a file to
+/// characters/ or tests/characters/ adds it to every test that iterates these.
+pub fn every_character() -> Vec<Character> {
+    let mut all: Vec<Character> = Sim::characters().into_iter().map(|name| Character { name, json: None }).collect();
+    all.extend(TEST_CHARACTERS.iter().map(|(name, json)| Character { name: (*name).to_string(), json: Some(json) }));
+    all
+}
 
 /// A link hanging from a fixed pivot (the root link, which never moves).
 pub fn pendulum(ks: f64, kd: f64, gravity: f64) -> Sim {

@@ -108,8 +108,6 @@ describe('recording and sharing', () => {
     expect(await a.page.textContent('#share .share-status')).toMatch(shared.share!.outcome === 'copied' ? /Copied/ : /Could not copy/);
     const after = await a.state();
     // the take ends where the performer paused: its hash is the live hash now
-    const cost = await a.page.evaluate(() => window.glimpse!.debug.recordingCost());
-    console.log(`[e2e] recording overhead: ${((1000 * (cost.recorderMs + cost.keyframeMs)) / cost.frames).toFixed(2)} µs/frame over ${cost.frames} frames (Recorder ${((1000 * cost.recorderMs) / cost.frames).toFixed(2)} µs/frame in ${cost.recorderCalls} calls, keyframes ${((1000 * cost.keyframeMs) / Math.max(1, cost.keyframes)).toFixed(1)} µs each × ${cost.keyframes}; performance.now() in this page is coarsened to 0.1 ms, so these are averages of coarse samples)`);
 
     const b = await open(suite.browser(), { hash: new URL(url).hash });
     try {

@@ -45,7 +45,7 @@ fn main() {
         let mut rate_ = 0.0;
         let mut peak: f64 = 0.0;
         for _ in 0..((2.0 / dt) as u32) {
-            // the same stable-PD update as pd.rs / integrate.rs for a single coordinate
+            // the same stable-PD update as pd.rs / solve.rs / integrate.rs for a single coordinate
             let r = ks * (1.0 - theta);
             let d = kd + dt * ks;
             rate_ = (inertia * rate_ + dt * r) / (inertia + dt * d);

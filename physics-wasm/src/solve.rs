@@ -1,0 +1,235 @@
+//! The velocity solve and its active set: which bounded forces act, and how, at the end-of-step
+//! rates x' = (ċ', q̇').
+//!
+//! The kick (integrate.rs) is linear in x' once every bounded force is either implicit in x' or a
+//! constant: (A + Σ dt·c·g hᵀ) x' = b + Σ dt·f0·g. The bounds are
+//!   - a PD drive's torque limit: a drive past it becomes the limit, a constant;
+//!   - a normal contact row never pulls: one that would leaves the solve;
+//!   - friction within the cone μ·Fn': sticking friction is the implicit spring-damper to its
+//!     anchor; past the cone it slides, its force ±μ·Fn' at the same end-of-step rates.
+//!
+//! Sliding rows make the matrix unsymmetric, so it is solved by LU with partial pivoting.
+//!
+//! Whether a point pushes, sticks or slides is decided at the solved rates, not from the explicit
+//! forces at the step's start: those, at an impact (ẏ large and negative), give a cone far wider
+//! than the step's, reverse the slip and pump energy into the feet. A sliding row stays sliding
+//! only while the slip at those rates goes on against it, so friction can stop a slip but not
+//! reverse it.
+//!
+//! The loop solves, re-sorts every bounded force at the solved rates in a fixed order, and
+//! re-solves, MAX_ROUNDS solves at most: a step's cost stays bounded and the result is
+//! deterministic. `settle` turns the last solve into forces, clamped where the capped rounds left
+//! them out of bounds, and drags the anchors of sliding points.
+
+use crate::dynamics::lu_solve;
+use crate::forces::{ContactRows, Forces, Row, MAX_RATES, MAX_ROWS};
+use crate::kinematics::Workspace;
+use crate::model::{Model, MAX_COORDS};
+use crate::state::State;
+
+/// the velocity system's matrix, over x' (COM translation, then the rotational coordinates)
+pub type Big = [[f64; MAX_RATES]; MAX_RATES];
+
+/// velocity solves per step at most while sorting out which actuators saturate and which
+/// contact rows push, stick or slide (under random inputs 0.3 % of the biped's steps reach the
+/// last one)
+const MAX_ROUNDS: usize = 6;
+
+/// How a contact row takes part in the velocity solve.
+#[derive(Clone, Copy, PartialEq, Debug)]
+pub enum Mode {
+    /// no force: a normal row that would pull, and its tangential row
+    Off,
+    /// the implicit spring-damper f0 − c·(g·x'): a pushing normal row, a sticking tangential row
+    Implicit,
+    /// a sliding tangential row: the cone's force ±μ·Fn(x') (the sign given), Fn its normal row's
+    Slide(f64),
+}
+
+/// Where each stiff force stands in the velocity solve.
+pub struct ActiveSet {
+    /// per coordinate: 0 for an implicit drive, else its torque limit with the drive's sign
+    pub drive: [f64; MAX_COORDS],
+    /// per contact row
+    pub mode: [Mode; MAX_ROWS],
+}
+
+impl ActiveSet {
+    /// The first guess: every drive implicit, every contact that pushed at the step's start in
+    /// the solve with its friction sticking.
+    fn first_guess(f: &Forces, rows: &ContactRows) -> ActiveSet {
+        let mut set = ActiveSet { drive: [0.0; MAX_COORDS], mode: [Mode::Off; MAX_ROWS] };
+        for (i, r) in rows.0[..f.rows].iter().enumerate() {
+            set.mode[i] = if r.pushing { Mode::Implicit } else { Mode::Off };
+        }
+        set
+    }
+}
+
+/// Solves `a·x' = rhs` with the bounded forces of `f` and `rows` sorted out by the active set;
+/// returns the end-of-step rates of the last solve and the set it was solved with.
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES]) -> Result<([f64; MAX_RATES], ActiveSet), String> {
+    let mut set = ActiveSet::first_guess(f, rows);
+    let mut rates = [0.0; MAX_RATES];
+    for round in 0..MAX_ROUNDS {
+        rates = solve_with(model, f, rows, a, rhs, &set)?;
+        if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, &mut set) {
+            break;
+        }
+    }
+    Ok((rates, set))
+}
+
+/// One velocity solve: the system matrix with the active set's implicit forces added, the
+/// constants of the rest on the right-hand side.
+fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], set: &ActiveSet) -> Result<[f64; MAX_RATES], String> {
+    let dt = model.dt;
+    let off = if model.floating { 2 } else { 0 };
+    let n = off + model.coords();
+    let mut l = *a;
+    let mut x = *rhs;
+    for k in 0..model.coords() {
+        // the damper always acts; only the drive saturates
+        l[off + k][off + k] += dt * f.pd_kd[k];
+        if set.drive[k] == 0.0 {
+            l[off + k][off + k] += dt * f.pd_stiff[k];
+            x[off + k] += dt * f.pd_r[k];
+        } else {
+            x[off + k] += dt * set.drive[k];
+        }
+    }
+    for (i, r) in rows.0[..f.rows].iter().enumerate() {
+        match set.mode[i] {
+            Mode::Off => {}
+            // f = f0 − c·(g·x') along g
+            Mode::Implicit => add_force(&mut l, &mut x, n, dt, &r.g, &r.g, r.f0, r.c),
+            // f = ±μ·(f0n − cn·(gn·x')) along g, its normal row's force (the row before)
+            Mode::Slide(sign) => {
+                let normal = &rows.0[i - 1];
+                let mu = sign * model.ground.mu;
+                add_force(&mut l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c);
+            }
+        }
+    }
+    lu_solve(&mut l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
+    Ok(x)
+}
+
+/// Adds a force f0 − c·(h·x') acting along g: dt·c·g hᵀ to the matrix, dt·f0·g to the right side.
+#[allow(clippy::too_many_arguments)]
+fn add_force(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64) {
+    let w = dt * c;
+    for p in 0..n {
+        let gp = g[p];
+        if gp == 0.0 {
+            continue;
+        }
+        x[p] += dt * f0 * gp;
+        for q in 0..n {
+            l[p][q] += w * gp * h[q];
+        }
+    }
+}
+
+/// Re-sorts the active set at the solved rates; true if anything changed, and then the next
+/// solve follows.
+fn reclassify(model: &Model, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], set: &mut ActiveSet) -> bool {
+    let off = if model.floating { 2 } else { 0 };
+    let mut changed = false;
+    for k in 0..model.coords() {
+        let limit = f.pd_limit[k];
+        if limit <= 0.0 {
+            continue;
+        }
+        let wanted = f.pd_r[k] - f.pd_stiff[k] * rates[off + k];
+        let now = if wanted.abs() > limit { limit.copysign(wanted) } else { 0.0 };
+        if now != set.drive[k] {
+            set.drive[k] = now;
+            changed = true;
+        }
+    }
+    // rows come in pairs, a contact's normal row then its tangential row; the tangential row is
+    // sorted with its normal row's mode in this solve
+    let mut normal_force = 0.0;
+    let mut normal_was = Mode::Off;
+    for (i, r) in rows.0[..f.rows].iter().enumerate() {
+        let now = if r.normal {
+            normal_was = set.mode[i];
+            normal_force = row_force(model, r, rates);
+            if normal_force > 0.0 { Mode::Implicit } else { Mode::Off }
+        } else {
+            friction_mode(model, r, rates, set.mode[i], normal_was, normal_force)
+        };
+        if now != set.mode[i] {
+            set.mode[i] = now;
+            changed = true;
+        }
+    }
+    changed
+}
+
+/// A tangential row's next mode, from the solved rates and its normal row's mode and force there.
+fn friction_mode(model: &Model, r: &Row, rates: &[f64; MAX_RATES], was: Mode, normal_was: Mode, normal_force: f64) -> Mode {
+    if normal_was != Mode::Implicit {
+        // The normal row was not in this solve, so its "force" at these rates is that of a point
+        // moving freely into the ground: no cone to judge friction by. A returning contact comes
+        // back without friction, and the next solve's Fn decides; coming back sticking, it
+        // cycled: friction made the normal pull, without it the point pressed in.
+        return Mode::Off;
+    }
+    if normal_force <= 0.0 {
+        return Mode::Off;
+    }
+    let limit = model.ground.mu * normal_force;
+    // what the spring-damper to the anchor would give at these rates
+    let wanted = row_force(model, r, rates);
+    match was {
+        // a sliding row keeps sliding while the spring-damper would still ask for more than the
+        // cone in the same direction, i.e. while the slip goes on against the friction
+        Mode::Slide(sign) if sign * wanted > limit => was,
+        _ if wanted.abs() > limit => Mode::Slide(1f64.copysign(wanted)),
+        _ => Mode::Implicit,
+    }
+}
+
+/// A row's implicit force at the rates x': f0 − c·(g·x'), unclamped.
+pub fn row_force(model: &Model, r: &Row, rates: &[f64; MAX_RATES]) -> f64 {
+    let n = model.coords() + if model.floating { 2 } else { 0 };
+    let speed: f64 = (0..n).map(|k| r.g[k] * rates[k]).sum();
+    r.f0 - r.c * speed
+}
+
+/// The contact forces of the last solve, so that the momenta get the forces the solve saw, each
+/// clamped to its bound at the solved rates (all that a capped active set may have left out of
+/// bounds). A normal row gives its implicit force if it was in the solve, never a pull, and nothing
+/// if it was not: recomputing a dropped row pushes a foot with (cn + dt·kn)·ẏ', a force nothing
+/// balanced. A sticking row gives its spring-damper force clamped to the cone of that normal
+/// force, a sliding row the cone's force. Every tangential row that ends at its cone slides: its
+/// anchor is dragged to x + Ft/kt, so that the spring alone holds the cone's force.
+/// Returns each row's force in `out` (rows in order, a tangential row right after its normal).
+#[allow(clippy::too_many_arguments)]
+pub fn settle(model: &Model, s: &mut State, ws: &Workspace, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], mode: &[Mode], out: &mut [f64]) {
+    let mut normal_force = 0.0;
+    for i in 0..f.rows {
+        let r = &rows.0[i];
+        let force = if r.normal {
+            normal_force = if mode[i] == Mode::Implicit { row_force(model, r, rates).max(0.0) } else { 0.0 };
+            normal_force
+        } else {
+            let limit = model.ground.mu * normal_force;
+            let (force, slides) = match mode[i] {
+                Mode::Off => (0.0, true),
+                Mode::Slide(sign) => (sign * limit, true),
+                Mode::Implicit => {
+                    let wanted = row_force(model, r, rates);
+                    (wanted.clamp(-limit, limit), wanted.abs() > limit)
+                }
+            };
+            if slides {
+                s.anchors[r.contact] = ws.contact_point(model, r.contact).x + force / model.ground.kt;
+            }
+            force
+        };
+        out[i] = force;
+    }
+}

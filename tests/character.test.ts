@@ -1,7 +1,9 @@
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { characterExtent, parseCharacterDrawing, toWorld } from '../web/core/character';
 import { Sim } from '../web/physics';
-import { mapAround } from '../web/ui/character-painter';
+import { drawCharacter, mapAround, styleFor } from '../web/ui/character-painter';
+import { recordingContext } from './support/recording-context';
 import { loadWasm } from './wasm';
 
 beforeAll(loadWasm);
@@ -60,5 +62,54 @@ describe('character drawing data', () => {
     expect(m.oy - 0.5 * m.scale).toBeCloseTo(200, 12);
     // a point 0.1 m higher in the world is 10 px higher (smaller y) on screen
     expect(m.oy - 0.6 * m.scale).toBeCloseTo(190, 12);
+  });
+
+  test('malformed style names are refused, naming the ones there are', () => {
+    const spec = JSON.parse(Sim.characterSpec('luxo')) as { display: { style: string } };
+    spec.display.style = 'chrome';
+    expect(() => parseCharacterDrawing(JSON.stringify(spec))).toThrow(/character "luxo".*"chrome".*paper, skin/);
+  });
+});
+
+// A character the build does not ship, drawn from its JSON alone: the painter needs nothing named
+// after a character to put the body, both stilts and the hips where the simulation has them.
+describe('a test-only character, from its JSON', () => {
+  const json = readFileSync(new URL('../physics-wasm/tests/characters/stilts.json', import.meta.url), 'utf8');
+
+  test('settles standing on its stilt tips and is drawn where its links are', () => {
+    const drawing = parseCharacterDrawing(json);
+    const sim = Sim.fromJson(json);
+    try {
+      sim.setInput(0.5, 0.5);
+      sim.step(180);
+      const poses = sim.linkPoses();
+      expect(drawing.links.map((l) => l.name)).toEqual(['body', 'stiltL', 'stiltR']);
+      const e = characterExtent(drawing, poses);
+      // the tips carry it (capsule ends reach 12 mm past them), the body is ~0.8 m up
+      expect(e.minY).toBeGreaterThan(-0.03);
+      expect(e.minY).toBeLessThan(0.005);
+      expect(poses[1]).toBeGreaterThan(0.6);
+
+      const map = mapAround([poses[0]!, poses[1]!], { x: 200, y: 150 }, 100);
+      const { ctx, marks } = recordingContext();
+      const style = styleFor(drawing);
+      drawCharacter(ctx, drawing, poses, map, style);
+      // the far stilt first, in the far colour; then the near one and the body box
+      const strokes = marks.filter((m) => m.op === 'stroke' && m.color !== style.outline);
+      expect(strokes.map((m) => m.color)).toEqual([style.far, style.body]);
+      const box = marks.find((m) => m.op === 'fill' && m.points.length === 4)!;
+      const cx = box.points.reduce((a, p) => a + p[0], 0) / 4, cy = box.points.reduce((a, p) => a + p[1], 0) / 4;
+      expect(cx).toBeCloseTo(200, 6);
+      expect(cy).toBeCloseTo(150, 6);
+      // a stilt's drawn segment ends at its contact point, on the ground line (screen y = oy), within 2 mm
+      const tipY = Math.max(...strokes.flatMap((m) => m.points.map((p) => p[1])));
+      expect(Math.abs(tipY - map.oy)).toBeLessThan(0.2);
+      // one pin per joint the display names, drawn at the hips
+      expect(drawing.pins).toHaveLength(2);
+      const pinMarks = marks.filter((m) => m.op === 'fill' && m.points.length === 1);
+      expect(pinMarks).toHaveLength(2);
+    } finally {
+      sim.free();
+    }
   });
 });

@@ -37,7 +37,7 @@ export const pump = (u: number) => (t: number) => ({ u, v: (t * 0.6) % 1 < 0.6 ?
 async function liveUntilPaused(r: LiveRig, maxFrames: number): Promise<{ frames: number; slowest: number }> {
   let frames = 0;
   let slowest = r.session.tempo;
-  while (!r.session.paused && !r.session.failed() && frames < maxFrames) {
+  while (!r.session.paused && !r.session.sim.failed() && frames < maxFrames) {
     await r.frame();
     frames++;
     slowest = Math.min(slowest, r.session.runningTempo);
@@ -48,7 +48,7 @@ async function liveUntilPaused(r: LiveRig, maxFrames: number): Promise<{ frames:
 describe('automatic control waits for the predictions of the state it acts on', () => {
   it('control points come every 1/60 s of simulated time, each applying an input chosen from the predictions of the point before', async () => {
     const r = await rig({ character: 'biped', objective: 'balance', script: squat, tempo: 1 });
-    const period = Math.round(CONTROL_PERIOD_SECONDS / r.session.dt);
+    const period = Math.round(CONTROL_PERIOD_SECONDS / r.session.sim.dt);
     expect(period).toBe(3);
     await r.advance({ seconds: 1 });
     const events = r.session.timeline.recording().events.filter((e) => e.kind === 'input');
@@ -58,7 +58,7 @@ describe('automatic control waits for the predictions of the state it acts on', 
     // the sets it asks are of control points' states, one period before the last one applied
     const shown = r.driver.displayed()!;
     expect(shown.source.steps % period).toBe(0);
-    expect(shown.source.steps).toBeGreaterThanOrEqual(r.session.stepCount() - 2 * period);
+    expect(shown.source.steps).toBeGreaterThanOrEqual(r.session.sim.stepCount() - 2 * period);
     expect(r.live.gate.chosen).not.toBeNull();
   });
 
@@ -66,23 +66,23 @@ describe('automatic control waits for the predictions of the state it acts on', 
     const steps = 1800; // 10 s
     const fast = await rig({ character: 'biped', objective: 'balance', script: squat, tempo: 1 });
     await fast.advance({ steps });
-    const hash = fast.session.hash();
-    expect(fast.session.failed()).toBe(false);
+    const hash = fast.session.sim.stateHash();
+    expect(fast.session.sim.failed()).toBe(false);
 
     const rand = random(11);
     const slow = await rig({ character: 'biped', objective: 'balance', script: squat, tempo: 1, delay: () => Math.floor(rand() * 4) });
     const a = await slow.advance({ steps });
     expect(a.waits).toBeGreaterThan(100);
-    expect(slow.session.hash()).toBe(hash);
+    expect(slow.session.sim.stateHash()).toBe(hash);
 
     // live frames at 60 Hz, answers 0–2 frames late: the gate holds, frames drop their steps,
     // adaptive tempo slows the simulation down; the state at step 1800 is the same
     const rand2 = random(12);
     const live = await rig({ character: 'biped', objective: 'balance', script: squat, tempo: 1, delay: () => Math.floor(rand2() * 3) });
-    live.session.pauseAtStep(steps);
+    live.session.stepper.pauseAtStep(steps);
     const run = await liveUntilPaused(live, 20_000);
-    expect(live.session.stepCount()).toBe(steps);
-    expect(live.session.hash()).toBe(hash);
+    expect(live.session.sim.stepCount()).toBe(steps);
+    expect(live.session.sim.stateHash()).toBe(hash);
     expect(run.slowest).toBeLessThan(1);
     // and the take, performed at whatever tempo adaptive tempo ran it, replays to it exactly,
     // also through the link's codec
@@ -102,24 +102,24 @@ describe('the paper\'s tasks, with and without automatic control', () => {
   it('the biped\'s 0.5 Hz squat stays up for 30 s with balance, and falls without it', async () => {
     const on = await rig({ character: 'biped', objective: 'balance', script: squat, tempo: 1 });
     await on.advance({ seconds: 30 });
-    expect(on.session.failed()).toBe(false);
+    expect(on.session.sim.failed()).toBe(false);
     // it really steers: the automatic u moves about, and mostly finds a bracket
     const us = on.session.timeline.recording().events.flatMap((e) => (e.kind === 'input' ? [e.u] : []));
     expect(Math.max(...us) - Math.min(...us)).toBeGreaterThan(0.1);
 
     const off = await rig({ character: 'biped', objective: null, script: squat, tempo: 1 });
     await expect(off.advance({ seconds: 30 })).resolves.toBeDefined();
-    expect(off.session.failed()).toBe(true);
+    expect(off.session.sim.failed()).toBe(true);
   }, 120_000);
 
   for (const u of [0.6, 0.65]) {
     it(`Luxo pumping hops at u = ${u} keeps hopping for 30 s with balance, and falls without it`, async () => {
       const on = await rig({ character: 'luxo', objective: 'balance', script: pump(u), tempo: 1 });
       await on.advance({ seconds: 30 });
-      expect(on.session.failed()).toBe(false);
+      expect(on.session.sim.failed()).toBe(false);
       const off = await rig({ character: 'luxo', objective: null, script: pump(u), tempo: 1 });
       await off.advance({ seconds: 30 });
-      expect(off.session.failed()).toBe(true);
+      expect(off.session.sim.failed()).toBe(true);
     }, 120_000);
   }
 });
@@ -136,7 +136,7 @@ describe('when the workers fail', () => {
     crashed.pool.run = (job) =>
       run(job).then((a) => (broken-- > 0 ? { ...a, answers: a.answers.map(() => ({ status: 'error' as const, message: 'worker error: boom' })) } : a));
     await crashed.advance({ steps: 150 });
-    expect(crashed.session.hash()).toBe(clean.session.hash());
+    expect(crashed.session.sim.stateHash()).toBe(clean.session.sim.stateHash());
     expect(crashed.stopped).toEqual([]);
   });
 
@@ -149,6 +149,6 @@ describe('when the workers fail', () => {
     expect(r.stopped).toHaveLength(1);
     expect(r.stopped[0]).toMatch(/Automatic control stopped: its predictions failed 3 times in a row \(a rollout worker missed its deadline\)/);
     expect(r.autopilot.choice).toBeNull();
-    expect(r.session.stepCount()).toBe(60);
+    expect(r.session.sim.stepCount()).toBe(60);
   });
 });

@@ -9,7 +9,7 @@ import { loadWasm } from './wasm';
 import { Sim } from '../web/physics';
 import { MappingDraft, gridInput, nearestGridPoint } from '../web/core/mapping/draft';
 import { dragAngle, grabOffset, jointAngleIn, jointPivot, keyPosePoses, nearestJoint, pickJoint } from '../web/core/mapping/posing';
-import { MAX_MAPPINGS, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, type EditorSpec } from '../web/core/mapping/spec';
+import { maxMappings, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, type EditorSpec } from '../web/core/mapping/spec';
 import { CustomMappings } from '../web/core/mapping/store';
 import { startRecording } from '../web/core/recording';
 import type { KeyValueStore } from '../web/core/preferences';
@@ -309,8 +309,8 @@ describe('the store', () => {
   test('a character holds at most 9 mappings, built in and custom', () => {
     const store = new CustomMappings(new FakeStorage(), specOf);
     const s = spec('biped');
-    expect(store.room('biped')).toBe(MAX_MAPPINGS - 2);
-    for (let i = 0; i < MAX_MAPPINGS - 2; i++) {
+    expect(store.room('biped')).toBe(maxMappings() - 2);
+    for (let i = 0; i < maxMappings() - 2; i++) {
       const d = MappingDraft.blank(s);
       d.name = `m${i}`;
       store.save(d);

@@ -64,7 +64,7 @@ describe('performing', () => {
 
   test('the biped squats and rises in its squat mapping: the hip goes down and comes back up', () => {
     session = new Session(physics, new Preferences({ ...defaultSettings(), character: 'biped' }));
-    expect(session.mapping).toBe('squat');
+    expect(session.sim.mapping()).toBe('squat');
     const clock = { ms: 0 };
     session.frame(clock.ms);
     const spec = JSON.parse(Sim.characterSpec('biped')) as { joints: { name: string; parentAnchor: [number, number] }[] };
@@ -86,7 +86,7 @@ describe('performing', () => {
     expect(standing - lowest).toBeGreaterThan(0.25); // a deep crouch, not a nod
     expect(standing - squatting).toBeGreaterThan(0.25);
     expect(risen).toBeGreaterThan(standing - 0.05); // back up
-    expect(session.failed()).toBe(false);
+    expect(session.sim.failed()).toBe(false);
     expect(Math.abs(session.state().root.angle)).toBeLessThan(0.3); // upright, not fallen over
   });
 });

@@ -84,7 +84,7 @@ describe('a session keeps its prediction choices', () => {
     const s = new Session(simPhysics, new Preferences(defaultSettings()));
     s.setPaused(true);
     s.stepHolding(0.2, 0.8, 37);
-    expect(s.stepCount()).toBe(37);
+    expect(s.sim.stepCount()).toBe(37);
     expect(s.input()).toEqual({ u: 0.2, v: 0.8 });
     expect(s.paused).toBe(true);
     s.dispose();

@@ -1,7 +1,11 @@
 // The predictions model alone: which generation is displayed, how old it is, what state() shows.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { PredictionScheduler, decodeRollout, type GenerationAnswer, type RolloutResult, type SampleAnswer } from '../web/core/predictions/predictions';
 import { samplesFor } from '../web/core/sampling';
+import { loadWasm } from './wasm';
+
+// the rollout's layout is the physics' own (Sim.limits().rolloutHeader)
+beforeAll(loadWasm);
 
 const area = { x: 0, y: 0, width: 400, height: 400 };
 const samples = samplesFor('line3h', { x: 200, y: 200 }, 75, area);

@@ -62,7 +62,7 @@ function bipedSession() {
       s.setInput(0.5 + 0.04 * Math.sin(f / 9 + phase), 0.75 + 0.2 * Math.sin(f / 23 + phase));
       s.frame(clock.ms);
       clock.ms += FRAME_MS;
-      seen.set(s.stepCount(), Array.from(s.poses().poses));
+      seen.set(s.sim.stepCount(), Array.from(s.poses().poses));
     }
   };
   return { s, perform, seen, clock };
@@ -81,31 +81,31 @@ describe('the session records what the Sim receives', () => {
     s.setGainScale(1.5);
     perform(20);
     const rec = s.timeline.recording();
-    expect(rec.endStep).toBe(s.stepCount());
-    expect(rec.finalHash).toBe(s.hash());
+    expect(rec.endStep).toBe(s.sim.stepCount());
+    expect(rec.finalHash).toBe(s.sim.stateHash());
     expect(rec.events.some((e) => e.kind === 'mapping')).toBe(true);
     expect(rec.events.some((e) => e.kind === 'mirror')).toBe(true);
     expect(rec.events.some((e) => e.kind === 'gain')).toBe(true);
     expect(replays(rec)).toMatchObject({ matched: true });
     const back = await decode(await encode(rec));
-    expect(replays(back)).toMatchObject({ matched: true, hash: s.hash() });
+    expect(replays(back)).toMatchObject({ matched: true, hash: s.sim.stateHash() });
   });
 
   test('automatic input is recorded as automatic, and the performer\'s input takes over when it stops', () => {
     const { s, perform } = bipedSession();
     perform(10);
     // a gate that controls: its input applies at the control points instead of the performer's
-    s.setGate({ controls: true, at: () => ({ u: 0.42, v: 0.8 }), limit: () => Infinity, restart: () => {} });
+    s.stepper.gate = { controls: true, at: () => ({ u: 0.42, v: 0.8 }), limit: () => Infinity, restart: () => {} };
     perform(10);
     const auto = s.timeline.recording().events.filter((e) => e.kind === 'input' && e.auto);
     expect(auto.length).toBeGreaterThan(0);
     expect(s.input().u).toBeCloseTo(0.42, 4);
-    expect(s.performerInput().u).not.toBeCloseTo(0.42, 3);
-    s.setGate(null);
+    expect(s.stepper.performerInput().u).not.toBeCloseTo(0.42, 3);
+    s.stepper.gate = null;
     s.frame(1e9);
     const last = s.timeline.recording().events.at(-1)!;
     expect(last).toMatchObject({ kind: 'input', auto: false });
-    expect(s.input().u).toBeCloseTo(s.performerInput().u, 4);
+    expect(s.input().u).toBeCloseTo(s.stepper.performerInput().u, 4);
     expect(replays(s.timeline.recording()).matched).toBe(true);
   });
 
@@ -113,10 +113,10 @@ describe('the session records what the Sim receives', () => {
     const { s, perform, seen } = bipedSession();
     perform(30);
     s.timeline.mark('in');
-    const inStep = s.stepCount();
+    const inStep = s.sim.stepCount();
     perform(30);
     s.timeline.mark('out');
-    const outStep = s.stepCount();
+    const outStep = s.sim.stepCount();
     perform(30);
     const whole = s.timeline.recording();
     expect(whole.marks).toEqual({ in: inStep, out: outStep });
@@ -134,29 +134,29 @@ describe('scrubbing back and re-taking', () => {
   test('scrubbing shows exactly the past state, and back at the head nothing changed', () => {
     const { s, perform, seen } = bipedSession();
     perform(200);
-    const head = { step: s.stepCount(), hash: s.hash(), take: s.timeline.recording() };
+    const head = { step: s.sim.stepCount(), hash: s.sim.stateHash(), take: s.timeline.recording() };
     for (const at of [0, 3, 91, 95, 180, 301, head.step - 3]) {
       if (!seen.has(at)) continue;
       s.scrubTo(at);
       expect(s.paused).toBe(true);
-      expect(s.stepCount()).toBe(at);
+      expect(s.sim.stepCount()).toBe(at);
       expect(posesNow(s), `step ${at}`).toEqual(seen.get(at));
-      expect(s.hash(), `step ${at}`).toBe(replayedAt(head.take, at).hash);
+      expect(s.sim.stateHash(), `step ${at}`).toBe(replayedAt(head.take, at).hash);
       expect(s.timeline.state()).toMatchObject({ scrub: at, steps: head.step });
     }
     // scrubbing does not record, even with the pointer moving and frames going by
     s.setInput(0.1, 0.1);
     s.frame(1e6);
     s.endScrub();
-    expect(s.stepCount()).toBe(head.step);
-    expect(s.hash()).toBe(head.hash);
+    expect(s.sim.stepCount()).toBe(head.step);
+    expect(s.sim.stateHash()).toBe(head.hash);
     expect(s.timeline.recording().events).toEqual(head.take.events);
   });
 
   test('resuming from a past moment re-takes from there; the replaced take stays reachable', () => {
     const { s, perform, seen } = bipedSession();
     perform(150);
-    const first = { id: s.timeline.takes.live, step: s.stepCount(), hash: s.hash(), take: s.timeline.recording() };
+    const first = { id: s.timeline.takes.live, step: s.sim.stepCount(), hash: s.sim.stateHash(), take: s.timeline.recording() };
     const at = [...seen.keys()].find((k) => k > 200)!;
     s.scrubTo(at);
     s.setPaused(false);
@@ -171,18 +171,18 @@ describe('scrubbing back and re-taking', () => {
     // the first take, taken up again: exactly where it was left, and still replayable
     s.switchTake(first.id);
     expect(s.timeline.takes.live).toBe(first.id);
-    expect(s.stepCount()).toBe(first.step);
-    expect(s.hash()).toBe(first.hash);
+    expect(s.sim.stepCount()).toBe(first.step);
+    expect(s.sim.stateHash()).toBe(first.hash);
     expect(s.paused).toBe(true);
     expect(replays(s.timeline.recording()).matched).toBe(true);
     // and it can be scrubbed: its keyframes were rebuilt
     s.scrubTo(at);
     expect(posesNow(s)).toEqual(seen.get(at));
-    expect(s.hash()).toBe(replayedAt(first.take, at).hash);
+    expect(s.sim.stateHash()).toBe(replayedAt(first.take, at).hash);
     s.endScrub();
     // the second one is still there
     s.switchTake(takes[1]!.id);
-    expect(s.hash()).toBe(second.finalHash);
+    expect(s.sim.stateHash()).toBe(second.finalHash);
   });
 
   test('a reset keeps the take before it (unless it is a stray moment)', () => {
@@ -199,10 +199,10 @@ describe('scrubbing back and re-taking', () => {
     const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character: 'luxo', tempo: 1 }));
     session = s;
     s.stepHolding(0.5, 0.5, LIMITS.steps + 500);
-    expect(s.stepCount()).toBe(LIMITS.steps);
+    expect(s.sim.stepCount()).toBe(LIMITS.steps);
     s.frame(0);
     s.frame(100);
-    expect(s.stepCount()).toBe(LIMITS.steps);
+    expect(s.sim.stepCount()).toBe(LIMITS.steps);
     expect(s.paused).toBe(true);
     expect(s.error).toMatch(/limit of a recording/);
     // still a valid recording, and sharable
@@ -215,14 +215,14 @@ describe('scrubbing back and re-taking', () => {
     // the thinned keyframes still cover it: scrub into the first minute
     s.setPaused(true);
     s.scrubTo(1000);
-    expect(s.stepCount()).toBe(1000);
+    expect(s.sim.stepCount()).toBe(1000);
   });
 
   test('keyframes are taken every half second of simulated time', () => {
     const { s, perform } = bipedSession();
     perform(120); // 2 s
-    const every = Math.round(KEYFRAME_SECONDS / s.dt);
-    expect(s.timeline.state().keyframes).toBe(Math.floor(s.stepCount() / every) + 1);
+    const every = Math.round(KEYFRAME_SECONDS / s.sim.dt);
+    expect(s.timeline.state().keyframes).toBe(Math.floor(s.sim.stepCount() / every) + 1);
     expect(s.timeline.costs().keyframes).toBe(s.timeline.state().keyframes - 1);
   });
 });
@@ -255,19 +255,19 @@ describe('custom mappings and the mapping editor', () => {
 
   test('every main Sim holds the saved mappings; takes with and without them replay in a plain Sim', () => {
     const { s, store, perform } = nodSession();
-    expect(s.mappings).toEqual(['hop', 'nod']);
+    expect(s.sim.mappings()).toEqual(['hop', 'nod']);
     expect(s.customMappings).toEqual([store.json('luxo', 'nod')]);
     perform(40);
     // never used, still listed: the Sim's identity covers it, so the replay must hold it too
     const unused = s.timeline.recording();
     expect(unused.mappings.map((m) => [m.name, m.custom !== undefined])).toEqual([['hop', false], ['nod', true]]);
-    expect(replays(unused)).toMatchObject({ matched: true, hash: s.hash() });
+    expect(replays(unused)).toMatchObject({ matched: true, hash: s.sim.stateHash() });
     expect(s.selectMapping('nod')).toBe(true);
     perform(120, 1, 0);
     // the mapping drives the character: the neck is near 60°
     // (the pointer wobbles 0.03 in u about the corner: the target is 58.5–60°)
     expect(Math.abs(s.state().jointAngles[2]! - Math.PI / 3)).toBeLessThan(0.1);
-    expect(replays(s.timeline.recording())).toMatchObject({ matched: true, hash: s.hash() });
+    expect(replays(s.timeline.recording())).toMatchObject({ matched: true, hash: s.sim.stateHash() });
     s.timeline.mark('out');
     perform(10);
     const cut = s.timeline.shareable();
@@ -275,7 +275,7 @@ describe('custom mappings and the mapping editor', () => {
     // a reset keeps the mapping chosen; taking the earlier take up again keeps its mappings
     const first = s.timeline.state().take;
     s.reset();
-    expect(s.mapping).toBe('nod');
+    expect(s.sim.mapping()).toBe('nod');
     perform(5);
     s.switchTake(first);
     expect(s.timeline.state().take).toBe(first);
@@ -289,7 +289,7 @@ describe('custom mappings and the mapping editor', () => {
     const { s, perform } = nodSession();
     perform(120);
     const before = s.timeline.state().take;
-    const hashThen = s.hash();
+    const hashThen = s.sim.stateHash();
     s.beginEditing();
     expect(s.editing).toBe(true);
     expect(s.state().editing).toBe(true);
@@ -301,9 +301,9 @@ describe('custom mappings and the mapping editor', () => {
     perform(30, 0.2, 0.9);
     expect(s.input()).toEqual({ u: 1, v: 0 });
     expect(s.selectMapping('nod')).toBe(false);
-    const steps = s.stepCount();
+    const steps = s.sim.stepCount();
     s.stepHolding(0.5, 0.5, 10);
-    expect(s.stepCount()).toBe(steps);
+    expect(s.sim.stepCount()).toBe(steps);
     s.scrubTo(10);
     expect(s.timeline.scrubStep).toBeNull();
     expect(() => s.timeline.recording()).toThrow(/mapping editor is open/);
@@ -315,7 +315,7 @@ describe('custom mappings and the mapping editor', () => {
     expect(s.timeline.state().takes.length).toBe(takes);
     s.endEditing();
     expect(s.editing).toBe(false);
-    expect(s.stepCount()).toBe(0);
+    expect(s.sim.stepCount()).toBe(0);
     const after = s.timeline.state().takes;
     expect(after.map((t) => t.live)).toEqual([false, true]);
     expect(after[0]!.id).toBe(before);

@@ -50,11 +50,11 @@ describe('Session with the real physics', () => {
     session = new Session(physics, new Preferences(defaultSettings()));
     const clock = { ms: 0 };
     frames(session, 61, clock); // 1 s of frames after the first
-    expect(session.time()).toBeCloseTo(1 / 3, 2);
-    session.setTempo(1);
-    const t0 = session.time();
+    expect(session.sim.time()).toBeCloseTo(1 / 3, 2);
+    session.preferences.setTempo(1);
+    const t0 = session.sim.time();
     frames(session, 60, clock);
-    expect(session.time() - t0).toBeCloseTo(1, 2);
+    expect(session.sim.time() - t0).toBeCloseTo(1, 2);
   });
 
   test('pause stops time; single step advances one 1/60 s frame; resume goes on', () => {
@@ -63,16 +63,16 @@ describe('Session with the real physics', () => {
     const clock = { ms: 0 };
     frames(session, 30, clock);
     session.togglePause();
-    const t = session.time();
+    const t = session.sim.time();
     frames(session, 60, clock);
-    expect(session.time()).toBe(t);
+    expect(session.sim.time()).toBe(t);
     session.stepOnce();
-    const oneFrame = Math.round(SINGLE_STEP_SECONDS / session.dt) * session.dt;
-    expect(session.time()).toBeCloseTo(t + oneFrame, 9);
+    const oneFrame = Math.round(SINGLE_STEP_SECONDS / session.sim.dt) * session.sim.dt;
+    expect(session.sim.time()).toBeCloseTo(t + oneFrame, 9);
     expect(session.paused).toBe(true);
     session.togglePause();
     frames(session, 30, clock);
-    expect(session.time()).toBeGreaterThan(t + SINGLE_STEP_SECONDS);
+    expect(session.sim.time()).toBeGreaterThan(t + SINGLE_STEP_SECONDS);
   });
 
   test('the pointer input reaches the simulation at the next frame', () => {
@@ -105,11 +105,11 @@ describe('Session with the real physics', () => {
     const { physics } = countingPhysics();
     session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
-    expect(session.mappings).toEqual(['squat', 'cossack']);
+    expect(session.sim.mappings()).toEqual(['squat', 'cossack']);
     expect(session.selectMapping(1)).toBe(true);
-    expect(session.mapping).toBe('cossack');
+    expect(session.sim.mapping()).toBe('cossack');
     expect(session.selectMapping(8)).toBe(false);
-    expect(session.mapping).toBe('cossack');
+    expect(session.sim.mapping()).toBe('cossack');
     expect(session.settings.mappings.biped).toBe('cossack');
   });
 
@@ -122,7 +122,7 @@ describe('Session with the real physics', () => {
     session.frame(0);
     const before = session.poses().target;
     session.toggleMirror();
-    expect(session.mirror).toBe(true);
+    expect(session.sim.mirror()).toBe(true);
     const after = session.poses().target;
     // link order: torso, thighL, shinL, footL, thighR, shinR, footR — thighL's angle moves to thighR
     expect(after[3 * 4 + 2]).toBeCloseTo(before[3 * 1 + 2], 9);
@@ -134,26 +134,26 @@ describe('Session with the real physics', () => {
     const { physics, live } = countingPhysics();
     session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
-    const fresh = session.hash();
+    const fresh = session.sim.stateHash();
     session.selectMapping('cossack');
     session.setGainScale(2);
     session.setMirror(true);
     session.setInput(0.3, 0.2);
     frames(session, 40, { ms: 0 });
-    expect(session.hash()).not.toBe(fresh);
+    expect(session.sim.stateHash()).not.toBe(fresh);
     session.reset();
     expect(live.size).toBe(1);
-    expect(session.time()).toBe(0);
-    expect(session.mapping).toBe('cossack');
+    expect(session.sim.time()).toBe(0);
+    expect(session.sim.mapping()).toBe('cossack');
     expect(session.settings.gainScale).toBe(2);
-    expect(session.mirror).toBe(false);
+    expect(session.sim.mirror()).toBe(false);
     // same as a fresh sim with the same choices, its start input quantised as a replay applies it
     const ref = new Sim('biped');
     ref.setMapping('cossack');
     ref.setGainScale(2);
     const neutral = ref.input();
     ref.setInput(quantise(neutral[0]), quantise(neutral[1]));
-    expect(session.hash()).toBe(ref.stateHash());
+    expect(session.sim.stateHash()).toBe(ref.stateHash());
     ref.free();
   });
 
@@ -241,7 +241,7 @@ describe('Session when the simulation throws', () => {
     expect(() => session!.setCharacter('biped')).not.toThrow();
     expect(session.character).toBe('luxo');
     expect(session.error).toMatch(/no such character/);
-    expect(session.time()).toBe(0);
+    expect(session.sim.time()).toBe(0);
     session.reset();
     expect(session.error).toBeNull();
   });

@@ -4,6 +4,9 @@ import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValu
 import { simPhysics as physics } from '../web/core/sim-physics';
 import { loadWasm } from './wasm';
 
+// the gain range is the physics' own (Sim.limits())
+beforeAll(loadWasm);
+
 /** In-memory Web Storage. */
 class FakeStorage implements KeyValueStore {
   readonly data = new Map<string, string>();
@@ -78,7 +81,6 @@ describe('settings persistence', () => {
 });
 
 describe('a session keeps its settings across page loads', () => {
-  beforeAll(loadWasm);
 
   test('character, mapping, tempo, gains and display options come back', () => {
     const store = new FakeStorage();
@@ -86,7 +88,7 @@ describe('a session keeps its settings across page loads', () => {
     first.preferences.onChange(() => saveSettings(store, first.settings));
     first.setCharacter('biped');
     expect(first.selectMapping('cossack')).toBe(true);
-    first.tempoUp();
+    first.preferences.tempoUp();
     first.setGainScale(1.5);
     first.preferences.setDisplay('hash', true);
     expect(store.writes).toBeGreaterThan(0);
@@ -94,7 +96,7 @@ describe('a session keeps its settings across page loads', () => {
 
     const second = new Session(physics, new Preferences(loadSettings(store)));
     expect(second.character).toBe('biped');
-    expect(second.mapping).toBe('cossack');
+    expect(second.sim.mapping()).toBe('cossack');
     expect(second.tempo).toBeCloseTo(1 / 2, 12);
     expect(second.settings.gainScale).toBe(1.5);
     expect(second.settings.display.hash).toBe(true);
@@ -106,7 +108,7 @@ describe('a session keeps its settings across page loads', () => {
     store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'dragon', mappings: { luxo: 'nope' } }));
     const s = new Session(physics, new Preferences(loadSettings(store)));
     expect(s.character).toBe('luxo');
-    expect(s.mapping).toBe('hop');
+    expect(s.sim.mapping()).toBe('hop');
     s.dispose();
   });
 });

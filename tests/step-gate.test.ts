@@ -39,9 +39,9 @@ function gate(decide: (p: ControlPoint) => { u: number; v: number } | 'wait' | n
 describe('the session steps through its gate', () => {
   it('control points every 3 steps (1/60 s at 1/180 s); each point\'s input is applied and recorded there', () => {
     const s = session(1);
-    expect(s.controlPeriod).toBe(3);
+    expect(s.stepper.controlPeriod).toBe(3);
     const { g, asked } = gate((p) => ({ u: 0.4 + (p.step % 9) / 90, v: 0.7 }));
-    s.setGate(g);
+    s.stepper.gate = g;
     let ms = 0;
     for (let f = 0; f < 20; f++) s.frame((ms += FRAME_MS));
     expect(asked.map((p) => p.step)).toEqual(Array.from({ length: asked.length }, (_, i) => 3 * i));
@@ -56,19 +56,19 @@ describe('the session steps through its gate', () => {
     const s = session(1);
     let ready = true;
     const { g, asked } = gate(() => (ready ? { u: 0.5, v: 0.5 } : 'wait'));
-    s.setGate(g);
+    s.stepper.gate = g;
     let ms = 0;
     s.frame(ms);
     for (let f = 0; f < 4; f++) s.frame((ms += FRAME_MS));
-    const at = s.stepCount();
+    const at = s.sim.stepCount();
     expect(at % 3).toBe(0);
     ready = false;
     const held = s.frame((ms += FRAME_MS));
     expect(held).toMatchObject({ steps: 0, held: 'control', heldSteps: 3 });
-    expect(s.stepCount()).toBe(at);
+    expect(s.sim.stepCount()).toBe(at);
     // a slow machine: ten frames later it is still there, and nothing was owed meanwhile
     for (let f = 0; f < 10; f++) s.frame((ms += FRAME_MS));
-    expect(s.stepCount()).toBe(at);
+    expect(s.sim.stepCount()).toBe(at);
     const again = asked.filter((p) => p.step === at);
     expect(new Set(again.map((p) => JSON.stringify([p.stateHash, p.performer]))).size).toBe(1);
     ready = true;
@@ -78,17 +78,17 @@ describe('the session steps through its gate', () => {
   it('the limit holds the simulation at its step, wherever that is', () => {
     const s = session(1);
     const { g } = gate(() => null, () => 7);
-    s.setGate(g);
+    s.stepper.gate = g;
     let ms = 0;
     s.frame(ms);
     const ticks = Array.from({ length: 5 }, () => s.frame((ms += FRAME_MS)));
-    expect(s.stepCount()).toBe(7);
+    expect(s.sim.stepCount()).toBe(7);
     expect(ticks.at(-1)).toMatchObject({ steps: 0, held: 'predictions' });
   });
 
   it('a scripted performer acts at control points only, on simulated time', () => {
     const s = session(1 / 3);
-    s.perform((t) => ({ u: 0.25, v: t }));
+    s.stepper.perform((t) => ({ u: 0.25, v: t }));
     let ms = 0;
     s.frame(ms);
     for (let f = 0; f < 30; f++) s.frame((ms += FRAME_MS));
@@ -97,22 +97,22 @@ describe('the session steps through its gate', () => {
     for (const e of inputs) {
       if (e.kind !== 'input') continue;
       expect(e.step % 3).toBe(0);
-      expect(e.v).toBeCloseTo((e.step * s.dt), 4);
+      expect(e.v).toBeCloseTo((e.step * s.sim.dt), 4);
     }
     // the pointer waits while the script performs
     s.setInput(0.9, 0.9);
-    expect(s.performerInput().u).toBe(0.25);
+    expect(s.stepper.performerInput().u).toBe(0.25);
   });
 
   it('pauses exactly at the step asked for; resuming restarts the gate', () => {
     const s = session(1);
     const { g, restarts } = gate(() => ({ u: 0.5, v: 0.5 }));
-    s.setGate(g);
-    s.pauseAtStep(10);
+    s.stepper.gate = g;
+    s.stepper.pauseAtStep(10);
     let ms = 0;
     s.frame(ms);
     for (let f = 0; f < 10; f++) s.frame((ms += FRAME_MS));
-    expect(s.stepCount()).toBe(10);
+    expect(s.sim.stepCount()).toBe(10);
     expect(s.paused).toBe(true);
     const before = restarts();
     s.setPaused(false);
@@ -123,19 +123,19 @@ describe('the session steps through its gate', () => {
     const s = session(1);
     let ready = false;
     const { g } = gate(() => (ready ? { u: 0.5, v: 0.5 } : 'wait'));
-    s.setGate(g);
+    s.stepper.gate = g;
     s.setPaused(true);
     s.stepOnce();
-    expect(s.stepCount()).toBe(0);
+    expect(s.sim.stepCount()).toBe(0);
     let ms = 0;
     s.frame(ms);
     s.frame((ms += FRAME_MS));
-    expect(s.stepCount()).toBe(0);
+    expect(s.sim.stepCount()).toBe(0);
     ready = true;
     s.frame((ms += FRAME_MS));
-    expect(s.stepCount()).toBe(3);
+    expect(s.sim.stepCount()).toBe(3);
     s.frame((ms += FRAME_MS));
-    expect(s.stepCount()).toBe(3);
+    expect(s.sim.stepCount()).toBe(3);
   });
 });
 

@@ -63,7 +63,7 @@ describe('takes across a reload', () => {
     await archive.flush();
     const before = s.timeline.state().takes;
     expect(before.map((t) => t.live)).toEqual([false, false, true]);
-    const liveHash = s.hash();
+    const liveHash = s.sim.stateHash();
 
     const loaded = await loadTakes(store, Sim.characters());
     expect(loaded.problems).toEqual([]);
@@ -79,11 +79,11 @@ describe('takes across a reload', () => {
     // the live take from before, taken up again, is where it was left
     again.switchTake(before[2]!.id);
     expect(again.error).toBeNull();
-    expect(again.hash()).toBe(liveHash);
+    expect(again.sim.stateHash()).toBe(liveHash);
     // and the first one replays to its own end
     again.switchTake(before[0]!.id);
     expect(again.error).toBeNull();
-    expect(again.stepCount()).toBe(before[0]!.steps);
+    expect(again.sim.stepCount()).toBe(before[0]!.steps);
   });
 
   test('the live take is written at most every few seconds, and only once it is long enough to keep', async () => {

@@ -1,8 +1,19 @@
 // The only importer of physics-wasm/pkg. One compiled WebAssembly.Module serves the main thread and
 // every worker (workers receive it by postMessage); Node tests pass the .wasm bytes instead.
-import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
+import init, { Sim, type SimLimits } from '../physics-wasm/pkg/physics_wasm.js';
 
-export { Sim };
+export { Sim, type SimLimits };
+
+let limits: SimLimits | null = null;
+
+/**
+ * The physics' own limits (Sim.limits(): mappings, grid size, name bytes, gain range, rollout
+ * header …), read once: the front end checks against these, never against copies of them. The
+ * physics must be initialised first.
+ */
+export function physicsLimits(): SimLimits {
+  return (limits ??= Sim.limits());
+}
 
 let initialised: Promise<void> | null = null;
 

@@ -57,7 +57,7 @@ async function nodeHash(o: { character: string; objective: string | null; script
   const r = await liveRig(module, { character: o.character, objective: o.objective, script: o.script, tempo: 1, square: o.square });
   disposers.push(() => r.dispose());
   await r.advance({ steps: o.steps });
-  return { hash: r.session.hash(), failed: r.session.failed() };
+  return { hash: r.session.sim.stateHash(), failed: r.session.sim.failed() };
 }
 
 describe('automatic control', () => {

@@ -70,7 +70,7 @@ export async function liveRig(module: WebAssembly.Module, o: RigOptions): Promis
   });
   live.square = o.square ?? DESKTOP_SQUARE;
   if (o.objective) autopilot.choose(o.objective);
-  if (o.script) session.perform(o.script);
+  if (o.script) session.stepper.perform(o.script);
   const present = () => void live.ask(live.cursor(null), clock.ms);
   return {
     session,

@@ -24,8 +24,14 @@ export interface Pin {
   at: Vec2;
 }
 
+/** The looks a character's data may ask for; the painter has one palette per name. */
+export const CHARACTER_STYLES = ['paper', 'skin'] as const;
+export type CharacterStyleName = (typeof CHARACTER_STYLES)[number];
+
 export interface CharacterDrawing {
   name: string;
+  /** the painter's style, display.style in the JSON; 'paper' when the JSON names none */
+  style: CharacterStyleName;
   /** in the simulation's link order, so index i matches poses[3i .. 3i+2] */
   links: readonly LinkDrawing[];
   /** link indices, back to front */
@@ -98,7 +104,11 @@ export function parseCharacterDrawing(json: string): CharacterDrawing {
     if (link < 0) fail(name, `joint ${String(j.name)}: unknown child`);
     pins.push({ link, at: vec(name, j.childAnchor, `joint ${String(j.name)}.childAnchor`) });
   }
-  return { name, links, order, pins };
+  const style = display.style ?? 'paper';
+  if (!CHARACTER_STYLES.includes(style as CharacterStyleName)) {
+    fail(name, `display.style ${JSON.stringify(style)} is not one of ${CHARACTER_STYLES.join(', ')}`);
+  }
+  return { name, style: style as CharacterStyleName, links, order, pins };
 }
 
 /** World position of link-local point `p` of link `i` in `poses` ([x, y, angle] per link). */

@@ -92,9 +92,9 @@ export class LiveLoop {
         stopped: (m) => o.onProblem(m),
         now: () => o.now(),
       },
-      () => session.controlPeriod,
+      () => session.stepper.controlPeriod,
     );
-    session.setGate(this.gate);
+    session.stepper.gate = this.gate;
     const t = session.timeline;
     this.ghost = new GhostTrack({
       finished: () => t.state().takes.filter((x) => !x.live),
@@ -103,7 +103,7 @@ export class LiveLoop {
         if (!o.ghostSims) throw new Error('this page shows no ghosts');
         return o.ghostSims(c);
       },
-      dt: () => session.dt,
+      dt: () => session.sim.dt,
     });
   }
 
@@ -130,7 +130,7 @@ export class LiveLoop {
 
   /** Fixed steps of one 60 Hz frame at the tempo chosen (a control period is one such frame at tempo 1). */
   stepsPerFrame(): number {
-    return this.o.session.tempo * this.o.session.controlPeriod;
+    return this.o.session.tempo * this.o.session.stepper.controlPeriod;
   }
 
   /** The predictions' question about a state, its samples centred at `at` (CSS px). */
@@ -140,7 +140,7 @@ export class LiveLoop {
     return {
       on,
       // a reset, another character, mapping or mirror makes every earlier prediction wrong
-      epoch: `${session.generation}|${session.mapping}|${session.mirror}`,
+      epoch: `${session.generation}|${session.sim.mapping()}|${session.sim.mirror()}`,
       character: session.character,
       stateHash: from.stateHash,
       steps: from.steps,
@@ -161,7 +161,7 @@ export class LiveLoop {
    * its control points see it, so its questions and the frame's are one question.
    */
   cursor(pointer: Point | null): Point {
-    return pointer && !this.gate.controls ? pointer : inputToPoint(this.o.session.performerInput(), this.square);
+    return pointer && !this.gate.controls ? pointer : inputToPoint(this.o.session.stepper.performerInput(), this.square);
   }
 
   /** The frame's steps at the running tempo, through the gate (none under the manual clock). */
@@ -170,7 +170,7 @@ export class LiveLoop {
     // while an objective is on, it picks the pattern (three samples along its axis), and the
     // predictions run even when the performer has hidden them
     predictions.patternOverride = autopilot.pattern(session.character);
-    if (this.manual.on) session.applyPending();
+    if (this.manual.on) session.stepper.applyPending();
     const tick = this.manual.on ? { steps: 0, heldSteps: 0, held: null, realSeconds: 0 } : session.frame(nowMs);
     this.afterSteps(tick.held);
     return tick;
@@ -186,7 +186,7 @@ export class LiveLoop {
     const p = session.settings.predictions;
     // while the editor is open the live Sim holds its preview mapping, which no worker has
     const on = (p.on || predictions.patternOverride !== null) && !session.editing;
-    const q = { ...this.questionFor(cursor, { stateHash: session.hash(), steps: session.stepCount(), snapshot: () => session.snapshot() }, on), clocked: this.gate.controls && !session.paused };
+    const q = { ...this.questionFor(cursor, { stateHash: session.sim.stateHash(), steps: session.sim.stepCount(), snapshot: () => session.sim.snapshot() }, on), clocked: this.gate.controls && !session.paused };
     predictions.frame(q, nowMs);
     if (alternates) {
       // the same question with the switch one key away made first
@@ -201,7 +201,7 @@ export class LiveLoop {
   lag(): Lag | null {
     const shown = this.o.predictions.displayed();
     if (!shown) return null;
-    const steps = this.o.session.stepCount() - shown.source.steps;
+    const steps = this.o.session.sim.stepCount() - shown.source.steps;
     return { steps, frames: steps / Math.max(1e-9, this.stepsPerFrame()) };
   }
 
@@ -225,7 +225,7 @@ export class LiveLoop {
           return session.stepBy(n);
         },
         tempo: () => session.tempo,
-        dt: () => session.dt,
+        dt: () => session.sim.dt,
         blocked: () => (session.error ? `simulation error: ${session.error}` : session.paused ? 'paused' : blocked()),
         present: (held) => {
           this.afterSteps(held);
@@ -241,7 +241,7 @@ export class LiveLoop {
   setClock(mode: 'manual' | 'real'): void {
     this.manual.on = mode === 'manual';
     this.manual.reset();
-    this.o.session.resyncClock();
+    this.o.session.stepper.resyncClock();
   }
 
   // the switch one key away now (mode-change previews), null while none is to be shown
@@ -249,7 +249,7 @@ export class LiveLoop {
     const { session } = this.o;
     const p = session.settings.predictions;
     if (!this.o.alternates || !p.on || !p.modePreviews || session.editing) return null;
-    return alternateMode(session.mappings, session.mapping, session.mirror, this.mirroredNow());
+    return alternateMode(session.sim.mappings(), session.sim.mapping(), session.sim.mirror(), this.mirroredNow());
   }
 
   // the mappings that mirror (Tab previews), built in and custom, for the mappings the Sim holds now
@@ -270,7 +270,7 @@ export class LiveLoop {
     const { session } = this.o;
     if (session.editing) return null;
     try {
-      const pose = this.ghost.at(session.stepCount());
+      const pose = this.ghost.at(session.sim.stepCount());
       return pose ? { drawing: session.catalog.get(this.ghost.shown()!.ghost.character).drawing, poses: pose.poses } : null;
     } catch (e) {
       this.o.onProblem(`The ghost of that take could not be shown: ${messageOf(e)}`);
@@ -283,10 +283,10 @@ export class LiveLoop {
     const { session, autopilot, predictions } = this.o;
     this.gate.frame(held);
     this.adaptive.setEnabled(session.settings.adaptiveTempo && !this.manual.on);
-    const load = this.gate.load(session.stepCount(), session.runningTempo, session.controlPeriod, session.dt);
+    const load = this.gate.load(session.sim.stepCount(), session.runningTempo, session.stepper.controlPeriod, session.sim.dt);
     const running = !session.paused && session.error === null;
-    session.runAt(this.adaptive.frame({ chosen: session.tempo, running, held, load: load?.load ?? null, loadOf: load?.of, epoch: session.generation }));
+    session.stepper.runAt(this.adaptive.frame({ chosen: session.tempo, running, held, load: load?.load ?? null, loadOf: load?.of, epoch: session.generation }));
     const objective = autopilot.objective(session.character);
-    this.autoNow = session.editing || !objective ? null : session.paused ? autopilot.solve(session.character, predictions.displayed(), session.performerInput()) : this.gate.chosen;
+    this.autoNow = session.editing || !objective ? null : session.paused ? autopilot.solve(session.character, predictions.displayed(), session.stepper.performerInput()) : this.gate.chosen;
   }
 }

@@ -13,7 +13,8 @@ import {
   stepSpacing,
   type PredictionSettings,
 } from './predictions/prediction-settings';
-import { clampTempo, TEMPO_DEFAULT } from './tempo';
+import { physicsLimits } from '../physics';
+import { clampTempo, TEMPO_DEFAULT, tempoDown, tempoUp } from './tempo';
 
 export interface DisplaySettings {
   /** the desired pose drawn over the character (the paper's Figure 2) */
@@ -51,8 +52,6 @@ export interface KeyValueStore {
 }
 
 export const SETTINGS_KEY = 'glimpse.settings.v1';
-export const GAIN_SCALE_MIN = 0.1;
-export const GAIN_SCALE_MAX = 4;
 
 export function defaultSettings(): Settings {
   return {
@@ -68,7 +67,8 @@ export function defaultSettings(): Settings {
 
 export function clampGainScale(s: number): number {
   if (!Number.isFinite(s)) return 1;
-  return Math.min(GAIN_SCALE_MAX, Math.max(GAIN_SCALE_MIN, s));
+  const { gainScaleMin, gainScaleMax } = physicsLimits();
+  return Math.min(gainScaleMax, Math.max(gainScaleMin, s));
 }
 
 const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
@@ -150,10 +150,21 @@ export class Preferences {
     this.changed();
   }
 
-  rememberTempo(tempo: number): void {
+  /** The tempo the performer chose (clamped to 1/8 … 1); the simulation may run slower (adaptive tempo). */
+  setTempo(t: number): void {
+    const tempo = clampTempo(t);
     if (this.settings.tempo === tempo) return;
     this.settings.tempo = tempo;
     this.changed();
+  }
+
+  /** `[` and `]`: the next stop down or up. */
+  tempoDown(): void {
+    this.setTempo(tempoDown(this.settings.tempo));
+  }
+
+  tempoUp(): void {
+    this.setTempo(tempoUp(this.settings.tempo));
   }
 
   rememberGainScale(scale: number): void {

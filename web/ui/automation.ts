@@ -324,7 +324,7 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
       live.setClock(mode);
     },
     advance: (req) => live.advance(req, () => a.screen.presentManual(), () => (a.player.active ? 'the player is showing a recording' : null)),
-    perform: (script) => session.perform(script),
-    pauseAt: (step) => session.pauseAtStep(step),
+    perform: (script) => session.stepper.perform(script),
+    pauseAt: (step) => session.stepper.pauseAtStep(step),
   };
 }

@@ -1,7 +1,7 @@
 // Draws a character — solid, or as the wireframe of a pose — from plain data: its drawing
 // (core/character.ts), poses ([x, y, angle] per link, world metres) and a world → screen map.
 // The same function draws the main character and, later, the prediction miniatures.
-import { toWorld, type CharacterDrawing, type Shape, type Vec2 } from '../core/character';
+import { toWorld, type CharacterDrawing, type CharacterStyleName, type Shape, type Vec2 } from '../core/character';
 
 /** World (metres, y up) → screen (CSS px, y down): sx = ox + x·scale, sy = oy − y·scale. */
 export interface ScreenMap {
@@ -40,7 +40,7 @@ export interface WireStyle {
   alpha: number;
 }
 
-export const LUXO_STYLE: CharacterStyle = {
+const PAPER_STYLE: CharacterStyle = {
   body: '#e7e3da',
   far: '#9c978c',
   outline: '#2a2d33',
@@ -51,7 +51,7 @@ export const LUXO_STYLE: CharacterStyle = {
   alpha: 1,
 };
 
-export const BIPED_STYLE: CharacterStyle = {
+const SKIN_STYLE: CharacterStyle = {
   body: '#e2b48f',
   far: '#9a765c',
   outline: '#2a2d33',
@@ -64,9 +64,12 @@ export const BIPED_STYLE: CharacterStyle = {
 
 export const WIRE_STYLE: WireStyle = { color: '#64e0ff', widthPx: 1.5, alpha: 0.9 };
 
-/** The main style per character; characters without one get the neutral lamp colours. */
-export function styleFor(character: string): CharacterStyle {
-  return character === 'biped' ? BIPED_STYLE : LUXO_STYLE;
+/** One palette per style a character's JSON may name (display.style). */
+const STYLES: Readonly<Record<CharacterStyleName, CharacterStyle>> = { paper: PAPER_STYLE, skin: SKIN_STYLE };
+
+/** The character's own palette, by the style its data names. */
+export function styleFor(drawing: Pick<CharacterDrawing, 'style'>): CharacterStyle {
+  return STYLES[drawing.style];
 }
 
 /** A single-colour translucent style (prediction miniatures, ghosts). */
@@ -111,64 +114,9 @@ export function drawCharacter(
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
   for (const i of drawing.order) {
-    const link = drawing.links[i];
+    const link = drawing.links[i]!;
     const fill = link.far ? style.far : style.body;
-    for (const s of byLayer(link.shapes)) {
-      switch (s.kind) {
-        case 'poly':
-          polyPath(ctx, map, poses, i, s.points);
-          ctx.fillStyle = fill;
-          ctx.fill();
-          ctx.strokeStyle = style.outline;
-          ctx.lineWidth = style.outlinePx;
-          ctx.stroke();
-          break;
-        case 'capsule': {
-          // a capsule is a fat round-capped segment: outline first, body over it
-          const a = screen(map, poses, i, s.a), b = screen(map, poses, i, s.b);
-          const w = 2 * s.r * map.scale;
-          segment(ctx, a, b);
-          ctx.strokeStyle = style.outline;
-          ctx.lineWidth = w + 2 * style.outlinePx;
-          ctx.stroke();
-          segment(ctx, a, b);
-          ctx.strokeStyle = fill;
-          ctx.lineWidth = Math.max(1, w);
-          ctx.stroke();
-          break;
-        }
-        case 'head':
-        case 'bulb': {
-          const [x, y] = screen(map, poses, i, s.c);
-          const r = s.r * map.scale;
-          if (s.kind === 'bulb' && style.halo) {
-            const g = ctx.createRadialGradient(x, y, r * 0.5, x, y, r * 3.2);
-            g.addColorStop(0, style.halo);
-            g.addColorStop(1, 'rgba(255, 226, 140, 0)');
-            ctx.fillStyle = g;
-            ctx.beginPath();
-            ctx.arc(x, y, r * 3.2, 0, Math.PI * 2);
-            ctx.fill();
-          }
-          ctx.beginPath();
-          ctx.arc(x, y, r, 0, Math.PI * 2);
-          ctx.fillStyle = s.kind === 'bulb' && style.bulb ? style.bulb : fill;
-          ctx.fill();
-          ctx.strokeStyle = style.outline;
-          ctx.lineWidth = style.outlinePx;
-          ctx.stroke();
-          if (s.kind === 'head' && r > 6) {
-            // characters face +x: an eye says which way, which a side view otherwise cannot
-            const [ex, ey] = screen(map, poses, i, [s.c[0] + s.r * 0.45, s.c[1] + s.r * 0.15]);
-            ctx.beginPath();
-            ctx.arc(ex, ey, Math.max(1.2, r * 0.11), 0, Math.PI * 2);
-            ctx.fillStyle = style.outline;
-            ctx.fill();
-          }
-          break;
-        }
-      }
-    }
+    for (const s of byLayer(link.shapes)) drawShape(ctx, s, { map, poses, link: i, fill, style });
   }
   for (const pin of drawing.pins) {
     const [x, y] = screen(map, poses, pin.link, pin.at);
@@ -179,6 +127,75 @@ export function drawCharacter(
     ctx.fill();
   }
   ctx.restore();
+}
+
+interface ShapeFrame {
+  map: ScreenMap;
+  poses: ArrayLike<number>;
+  link: number;
+  fill: string;
+  style: CharacterStyle;
+}
+
+function drawShape(ctx: CanvasRenderingContext2D, s: Shape, f: ShapeFrame): void {
+  const { map, poses, link: i, fill, style } = f;
+  switch (s.kind) {
+    case 'poly':
+      polyPath(ctx, map, poses, i, s.points);
+      ctx.fillStyle = fill;
+      ctx.fill();
+      ctx.strokeStyle = style.outline;
+      ctx.lineWidth = style.outlinePx;
+      ctx.stroke();
+      return;
+    case 'capsule': {
+      // a capsule is a fat round-capped segment: outline first, body over it
+      const a = screen(map, poses, i, s.a), b = screen(map, poses, i, s.b);
+      const w = 2 * s.r * map.scale;
+      segment(ctx, a, b);
+      ctx.strokeStyle = style.outline;
+      ctx.lineWidth = w + 2 * style.outlinePx;
+      ctx.stroke();
+      segment(ctx, a, b);
+      ctx.strokeStyle = fill;
+      ctx.lineWidth = Math.max(1, w);
+      ctx.stroke();
+      return;
+    }
+    case 'head':
+    case 'bulb':
+      return drawRound(ctx, s, f);
+  }
+}
+
+// a head (with an eye: characters face +x, which a side view otherwise cannot say) or a lamp's bulb (with its halo)
+function drawRound(ctx: CanvasRenderingContext2D, s: Extract<Shape, { kind: 'head' | 'bulb' }>, f: ShapeFrame): void {
+  const { map, poses, link: i, fill, style } = f;
+  const [x, y] = screen(map, poses, i, s.c);
+  const r = s.r * map.scale;
+  if (s.kind === 'bulb' && style.halo) {
+    const g = ctx.createRadialGradient(x, y, r * 0.5, x, y, r * 3.2);
+    g.addColorStop(0, style.halo);
+    g.addColorStop(1, 'rgba(255, 226, 140, 0)');
+    ctx.fillStyle = g;
+    ctx.beginPath();
+    ctx.arc(x, y, r * 3.2, 0, Math.PI * 2);
+    ctx.fill();
+  }
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, Math.PI * 2);
+  ctx.fillStyle = s.kind === 'bulb' && style.bulb ? style.bulb : fill;
+  ctx.fill();
+  ctx.strokeStyle = style.outline;
+  ctx.lineWidth = style.outlinePx;
+  ctx.stroke();
+  if (s.kind === 'head' && r > 6) {
+    const [ex, ey] = screen(map, poses, i, [s.c[0] + s.r * 0.45, s.c[1] + s.r * 0.15]);
+    ctx.beginPath();
+    ctx.arc(ex, ey, Math.max(1.2, r * 0.11), 0, Math.PI * 2);
+    ctx.fillStyle = style.outline;
+    ctx.fill();
+  }
 }
 
 /** The character's outline at `poses`, in thin lines: the desired pose, attached to the character. */

@@ -36,8 +36,8 @@ export function commands(t: CommandTargets): (a: Action) => void {
     switch (a.type) {
       case 'pause': return session.togglePause();
       case 'reset': return session.reset();
-      case 'tempoDown': return session.tempoDown();
-      case 'tempoUp': return session.tempoUp();
+      case 'tempoDown': return session.preferences.tempoDown();
+      case 'tempoUp': return session.preferences.tempoUp();
       case 'character': return session.nextCharacter();
       case 'mapping': return void (editor.isOpen || session.selectMapping(a.index));
       case 'mirror': return editor.isOpen ? undefined : session.toggleMirror();

@@ -5,7 +5,7 @@ import GUI, { type Controller } from 'lil-gui';
 import 'lil-gui/dist/lil-gui.css';
 import type { Session } from '../core/session';
 import type { DisplaySettings } from '../core/preferences';
-import { GAIN_SCALE_MAX, GAIN_SCALE_MIN } from '../core/preferences';
+import { physicsLimits } from '../physics';
 import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/predictions/prediction-settings';
 import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, PATTERNS, type PatternName } from '../core/sampling';
 import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
@@ -111,8 +111,8 @@ export class Panel {
     const s = session.settings;
     this.model = {
       character: s.character,
-      mapping: session.mapping,
-      mirror: session.mirror,
+      mapping: session.sim.mapping(),
+      mirror: session.sim.mirror(),
       paused: session.paused,
       tempo: s.tempo,
       adaptiveTempo: s.adaptiveTempo,
@@ -137,24 +137,44 @@ export class Panel {
       exportCsv: () => actions.recording.exportCsv(),
       exportJson: () => actions.recording.exportJson(),
     };
-    const m = this.model;
     this.gui = new GUI({ title: 'Settings', injectStyles: false, container, width: 250 });
-
     this.characterFolder = this.gui.addFolder('Character');
+    this.mappingCtl = this.addCharacter();
+    this.addPerformance();
+    this.addDisplay();
+    this.addPredictions();
+    this.autoFolder = this.gui.addFolder('Automatic control');
+    this.autoCtl = this.addAuto();
+    this.recordingFolder = this.gui.addFolder('Recording');
+    this.ghostCtl = this.addRecording();
+    this.galleryFolder = this.gui.addFolder('Gallery');
+    this.gui.add(this.model, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
+    session.onChange(() => this.sync());
+    session.preferences.onChange(() => this.sync());
+  }
+
+  private addCharacter(): Controller {
+    const { session, model: m } = this;
     this.characterFolder.add(m, 'character', session.characters).onChange((v: string) => session.setCharacter(v)).onFinishChange(release);
     this.characterFolder.add(m, 'mirror').name('mirror legs (Tab)').onChange((v: boolean) => session.setMirror(v)).onFinishChange(release);
     this.characterFolder.add(m, 'editor').name('mapping editor (E)').onFinishChange(release);
     // last in its folder: options() rebuilds the controller at the end of its parent
-    this.mappingCtl = this.addMapping();
+    return this.addMapping();
+  }
 
+  private addPerformance(): void {
+    const { session, model: m } = this;
     const perf = this.gui.addFolder('Performance');
     perf.add(m, 'paused').name('paused (Space)').onChange((v: boolean) => session.setPaused(v)).onFinishChange(release);
     perf.add(m, 'step').name('single step (.)').onFinishChange(release);
     perf.add(m, 'reset').name('reset (R)').onFinishChange(release);
-    perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.setTempo(v)).onFinishChange(release);
+    perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.preferences.setTempo(v)).onFinishChange(release);
     perf.add(m, 'adaptiveTempo').name('adaptive tempo').onChange((v: boolean) => session.preferences.setAdaptiveTempo(v)).onFinishChange(release);
-    perf.add(m, 'gainScale', GAIN_SCALE_MIN, GAIN_SCALE_MAX, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
+    perf.add(m, 'gainScale', physicsLimits().gainScaleMin, physicsLimits().gainScaleMax, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
+  }
 
+  private addDisplay(): void {
+    const { session, model: m } = this;
     // closed by default: set once, rarely changed, and the panel is long
     const display = this.gui.addFolder('Display').close();
     const toggle = (key: keyof DisplaySettings, name: string) =>
@@ -163,7 +183,10 @@ export class Panel {
     toggle('inputSquare', 'input square');
     toggle('hud', 'HUD');
     toggle('hash', 'state hash');
+  }
 
+  private addPredictions(): void {
+    const { session, model: m } = this;
     const pred = this.gui.addFolder('Predictions');
     pred.add(m, 'predictionsOn').name('predictions').onChange((v: boolean) => session.preferences.setPrediction('on', v)).onFinishChange(release);
     pred.add(m, 'pattern', patternOptions).name('pattern (P, ⇧P)').onChange((v: PatternName) => session.preferences.setPrediction('pattern', v)).onFinishChange(release);
@@ -173,11 +196,11 @@ export class Panel {
     pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.preferences.setPrediction('showFailed', v)).onFinishChange(release);
     pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.preferences.setPrediction('trails', v)).onFinishChange(release);
     pred.add(m, 'modePreviews').name('mode-change previews').onChange((v: boolean) => session.preferences.setPrediction('modePreviews', v)).onFinishChange(release);
+  }
 
-    this.autoFolder = this.gui.addFolder('Automatic control');
-    this.autoCtl = this.addAuto();
-
-    const rec = (this.recordingFolder = this.gui.addFolder('Recording'));
+  private addRecording(): Controller {
+    const { actions, model: m } = this;
+    const rec = this.recordingFolder;
     rec.add(m, 'takeName').name('take name').onFinishChange((v: string) => actions.recording.rename(v));
     rec.add(m, 'markIn').name('in mark here (I)').onFinishChange(release);
     rec.add(m, 'markOut').name('out mark here (O)').onFinishChange(release);
@@ -189,23 +212,18 @@ export class Panel {
     rec.add(m, 'exportCsv').name('export motion (CSV)').onFinishChange(release);
     rec.add(m, 'exportJson').name('export motion (JSON)').onFinishChange(release);
     // last in its folder: it is rebuilt whenever the takes change
-    this.ghostCtl = this.addGhost();
-
-    this.galleryFolder = this.gui.addFolder('Gallery');
-
-    this.gui.add(m, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
-    session.onChange(() => this.sync());
+    return this.addGhost();
   }
 
   // the dropdown is rebuilt when the character or its mapping list (saved custom ones) changes
   private mappingKey(): string {
-    return `${this.session.character}|${this.session.mappings.join('\u0000')}`;
+    return `${this.session.character}|${this.session.sim.mappings().join('\u0000')}`;
   }
 
   private addMapping(): Controller {
     this.mappingFor = this.mappingKey();
     return this.characterFolder
-      .add(this.model, 'mapping', mappingOptions(this.session.mappings))
+      .add(this.model, 'mapping', mappingOptions(this.session.sim.mappings()))
       .onChange((v: string) => this.session.selectMapping(v))
       .onFinishChange(release);
   }
@@ -264,8 +282,8 @@ export class Panel {
     const s = this.session;
     Object.assign(this.model, {
       character: s.character,
-      mapping: s.mapping,
-      mirror: s.mirror,
+      mapping: s.sim.mapping(),
+      mirror: s.sim.mirror(),
       paused: s.paused,
       tempo: s.tempo,
       adaptiveTempo: s.settings.adaptiveTempo,

@@ -138,7 +138,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   drawShadow(ctx, f);
   const map = cameraMap(f.camera);
   if (f.ghost) drawCharacter(ctx, f.ghost.drawing, f.ghost.poses, map, GHOST_STYLE);
-  drawCharacter(ctx, f.drawing, f.poses, map, styleFor(f.drawing.name));
+  drawCharacter(ctx, f.drawing, f.poses, map, styleFor(f.drawing));
   if (f.target) drawWireframe(ctx, f.drawing, f.target, map, WIRE_STYLE);
 }
 

@@ -67,8 +67,8 @@ export class Screen {
     p.view.draw(f, this.square, p.pointer().type, began);
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
-    this.showHud(now, { hash: display.hash ? p.session.hash() : null, failed: p.session.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud() });
-    p.timeline.update(p.session.timeline.state(), p.session.dt, now);
+    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud() });
+    p.timeline.update(p.session.timeline.state(), p.session.sim.dt, now);
     p.archive.update(p.session.timeline.takes.finished(), () => p.session.timeline.kept(), now);
   }
 
@@ -114,7 +114,7 @@ export class Screen {
     const { session, live } = this.p;
     if (session.editing) return '✎ mapping editor · not recording';
     const r = session.timeline.state();
-    const dt = session.dt;
+    const dt = session.sim.dt;
     const mark = (m: number | null) => (m === null ? '–' : (m * dt).toFixed(1));
     const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
     const shown = live.ghost.shown();
@@ -147,13 +147,13 @@ export class Screen {
         visible: session.settings.display.hud,
         fps: this.meter.fps,
         workMs: this.meter.workMs,
-        time: session.time(),
+        time: session.sim.time(),
         tempo: session.tempo,
         runningTempo: player.active ? session.tempo : session.runningTempo,
         behind: live.adaptive.reason,
         character: session.character,
-        mapping: session.mapping,
-        mirror: session.mirror,
+        mapping: session.sim.mapping(),
+        mirror: session.sim.mirror(),
         paused: session.paused,
         predictions: this.predictionHud(),
         ...own,

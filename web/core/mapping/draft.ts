@@ -1,6 +1,6 @@
 // The mapping being edited: a grid of key poses, one selected, each an angle per joint (degrees,
 // kept within the joint's limits), with columns and rows to add and remove. No DOM.
-import { MAX_GRID, mappingText, nameProblem, readMapping, roundAngle, syntaxProblem, type EditorSpec, type MappingJson } from './spec';
+import { maxGrid, mappingText, nameProblem, readMapping, roundAngle, syntaxProblem, type EditorSpec, type MappingJson } from './spec';
 
 export interface GridPoint {
   readonly col: number;
@@ -40,8 +40,8 @@ export class MappingDraft {
 
   /** Every key pose the character's initial pose; the mirror pairs of its first mapping, so Tab still works. */
   static blank(spec: EditorSpec, nu = 2, nv = 2, name = ''): MappingDraft {
-    if (!Number.isInteger(nu) || !Number.isInteger(nv) || nu < 1 || nv < 1 || nu > MAX_GRID || nv > MAX_GRID) {
-      throw new Error(`A mapping's grid is 1 to ${MAX_GRID} points per side, not ${nu} × ${nv}.`);
+    if (!Number.isInteger(nu) || !Number.isInteger(nv) || nu < 1 || nv < 1 || nu > maxGrid() || nv > maxGrid()) {
+      throw new Error(`A mapping's grid is 1 to ${maxGrid()} points per side, not ${nu} × ${nv}.`);
     }
     const pose = spec.initialDeg.slice();
     return new MappingDraft(spec, {
@@ -192,7 +192,7 @@ export class MappingDraft {
   }
 
   private checkInsert(at: number, n: number, what: string): void {
-    if (n >= MAX_GRID) throw new RangeError(`A mapping has at most ${MAX_GRID} ${what}s.`);
+    if (n >= maxGrid()) throw new RangeError(`A mapping has at most ${maxGrid()} ${what}s.`);
     if (!Number.isInteger(at) || at < 0 || at > n) throw new RangeError(`A ${what} goes in at 0 … ${n}, not ${String(at)}.`);
   }
 

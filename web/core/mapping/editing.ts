@@ -2,19 +2,18 @@
 // pose, pose the character by dragging its parts or typing angles, add and remove grid lines,
 // name, save or delete. The panel (ui/mapping-editor/panel.ts) shows this and calls it.
 //
-// While open, the draft is given to the live Sim under PREVIEW_NAME and the Sim's input is held
-// at the selected key pose, so the real character shows the pose being edited. That changes the
-// Sim's mappings and so its identity: whatever it does meanwhile is not a performance to record
-// or predict, and the app starts afresh when onClosed is called.
-import type { PhysicsSim } from '../physics-port';
+// While open, the draft is on the live Sim (preview.ts), so the real character shows the pose being
+// edited. That changes the Sim's mappings and so its identity: whatever it does meanwhile is not a
+// performance to record or predict, and the app starts afresh when onClosed is called.
 import { messageOf, utf8Bytes } from '../text';
 import { MappingDraft } from './draft';
-import { dragAngle, grabOffset, jointPivot, keyPosePoses, pickJoint } from './posing';
-import { MAX_MAPPINGS, NAME_MAX_BYTES, PREVIEW_NAME, type EditorSpec } from './spec';
+import { dragAngle, editorOverlay, grabOffset, keyPosePoses, pickJoint, type EditorOverlay } from './posing';
+import { safe, SimPreview, type EditorSim } from './preview';
+import { nameMaxBytes, PREVIEW_NAME, type EditorSpec } from './spec';
+
+export type { EditorOverlay, EditorSim };
 import type { CustomMappings } from './store';
 
-/** What the editor needs of the live Sim. */
-export type EditorSim = Pick<PhysicsSim, 'mappings' | 'mapping' | 'addMapping' | 'setMapping' | 'setInput' | 'targetPoses' | 'setMirror'>;
 
 export interface EditorHost {
   /** the character being performed */
@@ -33,25 +32,6 @@ export interface EditorHost {
    * reinstall it (a reset) so it holds exactly the built-in and stored mappings again.
    */
   onClosed?(saved: string | null): void;
-}
-
-/** Plain data for drawing the editor over the scene. */
-export interface EditorOverlay {
-  readonly character: string;
-  /** the edited key pose, [x, y, angle] per link, world metres, standing where the character is */
-  readonly poses: Float64Array;
-  /** each joint's hinge, world metres, in joint order */
-  readonly pivots: readonly (readonly [number, number])[];
-  /** the joint being dragged or last dragged, and the one under the pointer */
-  readonly selectedJoint: number | null;
-  readonly hoverJoint: number | null;
-  readonly grid: {
-    readonly nu: number;
-    readonly nv: number;
-    readonly points: readonly { readonly col: number; readonly row: number; readonly u: number; readonly v: number; readonly selected: boolean }[];
-  };
-  /** the selected key pose and the input the Sim is held at */
-  readonly selected: { readonly col: number; readonly row: number; readonly u: number; readonly v: number };
 }
 
 /** `open(BLANK)`: a mapping whose every key pose is the character's starting pose. */
@@ -82,10 +62,7 @@ export class EditorSession {
   private source = BLANK;
   /** the saved custom mapping the draft was opened from: saving it replaces it */
   private replacing: string | null = null;
-  private previewSim: EditorSim | null = null;
-  /** what the Sim was last given, so the per-frame re-assertion costs no parse when nothing changed */
-  private previewed = '';
-  private performing: string | null = null;
+  private readonly shown: SimPreview;
   private drag: { joint: number; offset: number } | null = null;
   private selectedJoint: number | null = null;
   private hoverJoint: number | null = null;
@@ -96,7 +73,9 @@ export class EditorSession {
   constructor(
     private readonly host: EditorHost,
     private readonly changed: () => void = () => {},
-  ) {}
+  ) {
+    this.shown = new SimPreview(() => host.sim());
+  }
 
   get isOpen(): boolean {
     return this.draftNow !== null;
@@ -278,24 +257,7 @@ export class EditorSession {
     }
     this.preview();
     const poses = this.editedPoses();
-    if (!poses) return null;
-    const points = [];
-    for (let row = 0; row < d.nv; row++) {
-      for (let col = 0; col < d.nu; col++) {
-        const [u, v] = d.inputOf(col, row);
-        points.push({ col, row, u, v, selected: col === d.selected.col && row === d.selected.row });
-      }
-    }
-    const [u, v] = d.inputOf();
-    return {
-      character: this.character,
-      poses,
-      pivots: s.joints.map((j) => jointPivot(s, poses, j.index)),
-      selectedJoint: this.selectedJoint,
-      hoverJoint: this.hoverJoint,
-      grid: { nu: d.nu, nv: d.nv, points },
-      selected: { col: d.selected.col, row: d.selected.row, u, v },
-    };
+    return poses ? editorOverlay(this.character, s, d, poses, this.selectedJoint, this.hoverJoint) : null;
   }
 
   // ---- internals
@@ -327,7 +289,7 @@ export class EditorSession {
     for (let k = 2; k < 100; k++) {
       let stem = base;
       const suffix = ` ${k}`;
-      while (utf8Bytes(stem + suffix) > NAME_MAX_BYTES) stem = [...stem].slice(0, -1).join('');
+      while (utf8Bytes(stem + suffix) > nameMaxBytes()) stem = [...stem].slice(0, -1).join('');
       const name = stem.trim() + suffix;
       if (this.host.store.nameProblem(this.character, name) === null) return name;
     }
@@ -360,34 +322,7 @@ export class EditorSession {
 
   /** Gives the live Sim the draft and holds its input at the selected key pose. */
   private preview(): void {
-    const draft = this.draftNow;
-    if (!draft) return;
-    const sim = this.host.sim();
-    if (sim !== this.previewSim) {
-      this.previewSim = sim;
-      this.previewed = '';
-      this.performing = safe(() => sim.mapping());
-      sim.setMirror(false);
-    }
-    const have = sim.mappings();
-    // the editor's slot needs room; when there is none, a saved mapping being changed previews as itself
-    const as = have.includes(PREVIEW_NAME) || have.length < MAX_MAPPINGS ? PREVIEW_NAME : this.replacing && have.includes(this.replacing) ? this.replacing : null;
-    if (as === null) {
-      this.say(`${this.character} holds ${MAX_MAPPINGS} mappings already, so the character cannot show this one; delete a custom mapping to make room.`);
-      return;
-    }
-    try {
-      const json = draft.jsonAs(as);
-      if (json !== this.previewed || sim.mapping() !== as) {
-        sim.addMapping(json);
-        this.previewed = json;
-      }
-      sim.setMapping(as);
-      const [u, v] = draft.inputOf();
-      sim.setInput(u, v);
-    } catch (e) {
-      this.say(`The character cannot show this pose: ${messageOf(e)}`);
-    }
+    if (this.draftNow) this.say(this.shown.show(this.draftNow, this.character, this.replacing) ?? '');
   }
 
   // an error found while previewing (every frame): the panel hears of it once
@@ -423,13 +358,9 @@ export class EditorSession {
   /** Closes; gives the Sim back its mapping (the app reinstalls it anyway) and tells the app. */
   private finish(saved: string | null, notify = true): void {
     if (!this.draftNow) return;
-    const sim = this.previewSim;
-    const performing = this.performing;
-    if (sim && sim === safe(() => this.host.sim()) && performing && performing !== PREVIEW_NAME) safe(() => sim.setMapping(performing));
+    this.shown.release();
     this.draftNow = null;
     this.spec = null;
-    this.previewSim = null;
-    this.previewed = '';
     this.drag = null;
     this.errorText = '';
     this.changed();
@@ -437,13 +368,5 @@ export class EditorSession {
       this.host.onClosed?.(saved);
       if (saved !== null) this.host.onSaved(saved);
     }
-  }
-}
-
-function safe<T>(f: () => T): T | null {
-  try {
-    return f();
-  } catch {
-    return null;
   }
 }

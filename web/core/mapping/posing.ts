@@ -1,6 +1,7 @@
 // Posing by dragging: the kinematics that turn a press and a drag on the canvas into a joint
 // angle, on the one link transform the drawing uses (character.ts toWorld). No DOM.
 import { toWorld } from '../character';
+import type { MappingDraft } from './draft';
 import { roundAngle, type EditorJoint, type EditorSpec } from './spec';
 
 /** [x, y, angle] per link, world metres, radians: the layout of Sim.linkPoses() and targetPoses(). */
@@ -132,3 +133,43 @@ function clampDeg(j: EditorJoint, deg: number): number {
 
 const wrap180 = (deg: number) => deg - 360 * Math.round(deg / 360);
 const wrapPi = (rad: number) => rad - 2 * Math.PI * Math.round(rad / (2 * Math.PI));
+
+/** Plain data for drawing the editor over the scene. */
+export interface EditorOverlay {
+  readonly character: string;
+  /** the edited key pose, [x, y, angle] per link, world metres, standing where the character is */
+  readonly poses: Float64Array;
+  /** each joint's hinge, world metres, in joint order */
+  readonly pivots: readonly (readonly [number, number])[];
+  /** the joint being dragged or last dragged, and the one under the pointer */
+  readonly selectedJoint: number | null;
+  readonly hoverJoint: number | null;
+  readonly grid: {
+    readonly nu: number;
+    readonly nv: number;
+    readonly points: readonly { readonly col: number; readonly row: number; readonly u: number; readonly v: number; readonly selected: boolean }[];
+  };
+  /** the selected key pose and the input the Sim is held at */
+  readonly selected: { readonly col: number; readonly row: number; readonly u: number; readonly v: number };
+}
+
+/** The overlay of the draft's selected key pose standing at `poses`, with its hinges and the grid. */
+export function editorOverlay(character: string, s: EditorSpec, d: MappingDraft, poses: Float64Array, selectedJoint: number | null, hoverJoint: number | null): EditorOverlay {
+  const points = [];
+  for (let row = 0; row < d.nv; row++) {
+    for (let col = 0; col < d.nu; col++) {
+      const [u, v] = d.inputOf(col, row);
+      points.push({ col, row, u, v, selected: col === d.selected.col && row === d.selected.row });
+    }
+  }
+  const [u, v] = d.inputOf();
+  return {
+    character,
+    poses,
+    pivots: s.joints.map((j) => jointPivot(s, poses, j.index)),
+    selectedJoint,
+    hoverJoint,
+    grid: { nu: d.nu, nv: d.nv, points },
+    selected: { col: d.selected.col, row: d.selected.row, u, v },
+  };
+}

@@ -5,16 +5,18 @@
 // (physics-wasm/src/mapping.rs). Everything here produces exactly the JSON Sim.addMapping takes,
 // and checks it at least as strictly as the physics and the recording format do, so a mapping
 // that saves also loads, records, travels in a link and replays.
+import { physicsLimits } from '../../physics';
 import { messageOf, UNSHOWABLE, utf8Bytes } from '../text';
 
 // ---- limits ----------------------------------------------------------------------------------
 
-/** Mappings a character can hold, built in and custom together (MAX_MAPPINGS in physics-wasm/src/model.rs). */
-export const MAX_MAPPINGS = 9;
-/** Grid points per side (Mapping::from_grid in physics-wasm/src/model.rs). */
-export const MAX_GRID = 16;
-/** Longest name, in UTF-8 bytes: the physics counts bytes (model.rs add_mapping). */
-export const NAME_MAX_BYTES = 40;
+// The physics' own limits (Sim.limits()), read when first needed: the physics is initialised by then.
+/** Mappings a character can hold, built in and custom together. */
+export const maxMappings = (): number => physicsLimits().maxMappings;
+/** Grid points per side. */
+export const maxGrid = (): number => physicsLimits().mappingGridMax;
+/** Longest name, in UTF-8 bytes: the physics counts bytes. */
+export const nameMaxBytes = (): number => physicsLimits().mappingNameBytes;
 /** Angles the editor produces are kept to this many degrees: far finer than a PD target is tracked, and short in a link. */
 export const ANGLE_STEP_DEG = 0.1;
 /** An angle on the editor's grid of ANGLE_STEP_DEG, as the shortest decimal (what the JSON carries). */
@@ -148,7 +150,7 @@ export function syntaxProblem(name: unknown): string | null {
   if (name.length === 0) return 'Give the mapping a name.';
   if (name.trim() !== name) return 'The name may not start or end with a space.';
   const bytes = utf8Bytes(name);
-  if (bytes > NAME_MAX_BYTES) return `The name is too long: at most ${NAME_MAX_BYTES} characters (letters outside plain ASCII count as 2 to 4).`;
+  if (bytes > nameMaxBytes()) return `The name is too long: at most ${nameMaxBytes()} characters (letters outside plain ASCII count as 2 to 4).`;
   if (UNSHOWABLE.test(name)) return 'The name may not contain control characters.';
   if (RESERVED.has(name) || name in Object.prototype) return `The name ${JSON.stringify(name)} is reserved; choose another.`;
   if (name === PREVIEW_NAME) return `The name ${JSON.stringify(name)} is the editor's own; choose another.`;
@@ -204,7 +206,7 @@ export function readMapping(spec: Pick<EditorSpec, 'joints'>, json: unknown, opt
   if (raw.description !== undefined && typeof raw.description !== 'string') fail('"description" must be text.');
   const grid = (key: 'nu' | 'nv'): number => {
     const n = raw[key];
-    return Number.isInteger(n) && (n as number) >= 1 && (n as number) <= MAX_GRID ? (n as number) : fail(`"${key}" must be a whole number from 1 to ${MAX_GRID}.`);
+    return Number.isInteger(n) && (n as number) >= 1 && (n as number) <= maxGrid() ? (n as number) : fail(`"${key}" must be a whole number from 1 to ${maxGrid()}.`);
   };
   const nu = grid('nu');
   const nv = grid('nv');

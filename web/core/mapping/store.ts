@@ -4,7 +4,7 @@ import type { PhysicsSim } from '../physics-port';
 import type { KeyValueStore } from '../preferences';
 import { messageOf } from '../text';
 import { MappingDraft } from './draft';
-import { editorSpec, isRecord, MAX_MAPPINGS, nameProblem, STORAGE_PREFIX, type EditorSpec } from './spec';
+import { editorSpec, isRecord, maxMappings, nameProblem, STORAGE_PREFIX, type EditorSpec } from './spec';
 
 export interface CustomMapping {
   readonly name: string;
@@ -84,7 +84,7 @@ export class CustomMappings {
 
   /** How many more custom mappings the character can hold. */
   room(character: string): number {
-    return MAX_MAPPINGS - this.spec(character).builtIns.length - this.list(character).length;
+    return maxMappings() - this.spec(character).builtIns.length - this.list(character).length;
   }
 
   /** Why `name` cannot be saved for the character, or null. */
@@ -111,7 +111,7 @@ export class CustomMappings {
     if (at >= 0) list[at] = saved;
     else {
       if (this.room(character) <= 0) {
-        throw new Error(`${character} holds at most ${MAX_MAPPINGS} mappings, built in and custom together; remove a custom one to make room.`);
+        throw new Error(`${character} holds at most ${maxMappings()} mappings, built in and custom together; remove a custom one to make room.`);
       }
       list.push(saved);
     }
@@ -230,8 +230,8 @@ export class CustomMappings {
         problems.push(`The saved mapping ${label} of ${character} cannot be used: ${clash} ${dropped}`);
         continue;
       }
-      if (builtIns.length + list.length >= MAX_MAPPINGS) {
-        problems.push(`The saved mapping ${label} of ${character} does not fit: ${character} holds at most ${MAX_MAPPINGS} mappings. ${dropped}`);
+      if (builtIns.length + list.length >= maxMappings()) {
+        problems.push(`The saved mapping ${label} of ${character} does not fit: ${character} holds at most ${maxMappings()} mappings. ${dropped}`);
         continue;
       }
       list.push({ name: d.name, json: d.toJSON() });

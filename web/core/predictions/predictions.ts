@@ -6,6 +6,7 @@
 // different states are never drawn together. An answer older than the displayed set is dropped.
 // A new generation is issued only when the last one has completed: when predictions cost more than
 // a frame they refresh less often, and the main animation never waits for them.
+import { physicsLimits } from '../../physics';
 import { CostMeter, Ema } from './budget';
 import type { Sample } from '../sampling';
 
@@ -70,10 +71,10 @@ export interface GenerationAnswer {
   wallMs: number;
 }
 
-const HEADER = 5;
 
 /** Decodes `Sim.rollout`'s Float64Array, checking every count against the length. */
 export function decodeRollout(raw: Float64Array): RolloutPoses {
+  const HEADER = physicsLimits().rolloutHeader;
   if (raw.length < HEADER) throw new RangeError(`decodeRollout: ${raw.length} numbers, the header alone is ${HEADER}`);
   const [steps, failed, frames, links, good] = [raw[0]!, raw[1]!, raw[2]!, raw[3]!, raw[4]!];
   const flag = (x: number) => x === 0 || x === 1;

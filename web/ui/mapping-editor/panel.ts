@@ -4,7 +4,7 @@
 // clicks and typing to it. Everything shown is set with textContent; the styles are classes of
 // style.css (the site's CSP forbids inline styles).
 import { BLANK, EditorSession, type EditorHost, type EditorView } from '../../core/mapping/editing';
-import { MAX_GRID, NAME_MAX_BYTES } from '../../core/mapping/spec';
+import { maxGrid, nameMaxBytes } from '../../core/mapping/spec';
 
 export interface MappingEditorPanel {
   readonly session: EditorSession;
@@ -14,203 +14,219 @@ export interface MappingEditorPanel {
 
 /** Mounts the (closed) editor panel in `container`, with its session. */
 export function mountMappingEditor(container: HTMLElement, host: EditorHost): MappingEditorPanel {
-  const doc = container.ownerDocument;
-  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (cls) e.className = cls;
-    if (text !== undefined) e.textContent = text;
-    return e;
-  };
-  // a clicked button keeps focus, and Space or Tab would then press it instead of reaching the app
-  const button = (text: string, role: string, onClick: () => void, title?: string): HTMLButtonElement => {
-    const b = el('button', 'me-button', text);
-    b.type = 'button';
-    b.setAttribute('data-role', role);
-    if (title) b.title = title;
-    b.addEventListener('click', () => {
-      onClick();
-      b.blur();
+  const panel = new Panel(container, host);
+  return { session: panel.session, destroy: () => panel.destroy() };
+}
+
+class Panel {
+  readonly session: EditorSession;
+  private readonly doc: Document;
+  private readonly root: HTMLElement;
+  private readonly heading: HTMLElement;
+  private readonly source: HTMLSelectElement;
+  private readonly grid: HTMLElement;
+  private readonly where: HTMLElement;
+  private readonly joints: HTMLElement;
+  private readonly nameInput: HTMLInputElement;
+  private readonly errorLine: HTMLElement;
+  private readonly tools: Record<'addColumn' | 'removeColumn' | 'addRow' | 'removeRow' | 'remove', HTMLButtonElement>;
+  private angleInputs: HTMLInputElement[] = [];
+  private jointsFor: unknown = null;
+  private nameFor: unknown = null;
+
+  constructor(container: HTMLElement, host: EditorHost) {
+    this.doc = container.ownerDocument;
+    this.session = new EditorSession(host, () => this.render());
+    const s = this.session;
+    this.root = this.el('section', 'mapping-editor');
+    this.root.setAttribute('role', 'dialog');
+    this.root.setAttribute('aria-label', 'Mapping editor');
+    this.root.setAttribute('data-role', 'mapping-editor');
+    this.root.hidden = true;
+    this.heading = this.el('strong', '');
+    this.source = this.roled(this.el('select', 'me-input'), 'source');
+    this.grid = this.roled(this.el('div', 'me-grid'), 'grid');
+    this.where = this.roled(this.el('div', 'me-note'), 'where');
+    this.joints = this.roled(this.el('div', 'me-joints'), 'joints');
+    this.nameInput = this.roled(this.el('input', 'me-input me-name'), 'name');
+    this.nameInput.type = 'text';
+    this.nameInput.maxLength = nameMaxBytes();
+    this.nameInput.spellcheck = false;
+    this.errorLine = this.roled(this.el('p', 'me-error'), 'error');
+    this.errorLine.setAttribute('role', 'alert');
+    this.tools = {
+      addColumn: this.button('+ column', 'add-column', () => s.addColumn(), 'Insert a column next to the selected key pose, halfway between its neighbours'),
+      removeColumn: this.button('− column', 'remove-column', () => s.removeColumn(), 'Remove the selected column'),
+      addRow: this.button('+ row', 'add-row', () => s.addRow(), 'Insert a row next to the selected key pose, halfway between its neighbours'),
+      removeRow: this.button('− row', 'remove-row', () => s.removeRow(), 'Remove the selected row'),
+      remove: this.button('Delete', 'delete', () => s.removeSaved(), 'Delete this saved mapping'),
+    };
+    this.layOut();
+    container.append(this.root);
+    this.listen();
+  }
+
+  destroy(): void {
+    this.session.close();
+    this.root.remove();
+  }
+
+  private layOut(): void {
+    const row = (cls = 'me-row') => this.el('div', cls);
+    const title = row('me-row me-title');
+    title.append(this.heading, this.button('×', 'cancel-x', () => this.session.close(), 'Close without saving (Esc)'));
+    const sourceRow = this.el('label', 'me-row', 'Start from ');
+    sourceRow.append(this.source);
+    const gridTools = row();
+    gridTools.append(this.tools.addColumn, this.tools.removeColumn, this.tools.addRow, this.tools.removeRow);
+    const nameRow = this.el('label', 'me-row', 'Name ');
+    nameRow.append(this.nameInput);
+    const actions = row();
+    actions.append(this.button('Save', 'save', () => this.save(), 'Save the mapping (Enter in the name)'), this.button('Cancel', 'cancel', () => this.session.close(), 'Close without saving (Esc)'), this.tools.remove);
+    const hint = this.el('div', 'me-note', 'Drag a part of the character to turn it at its joint, or type angles (degrees).');
+    this.root.append(title, sourceRow, this.el('div', 'me-label', 'Key poses (v up, u right)'), this.grid, gridTools, this.where, this.joints, hint, nameRow, actions, this.errorLine);
+  }
+
+  private listen(): void {
+    this.source.addEventListener('change', () => {
+      const v = this.source.value;
+      this.session.startFrom(v === BLANK ? BLANK : v.slice(2));
+      this.source.blur();
     });
-    return b;
-  };
+    this.nameInput.addEventListener('input', () => this.session.setName(this.nameInput.value));
+    this.root.addEventListener('keydown', (e: KeyboardEvent) => {
+      if (e.key === 'Enter' && e.target === this.nameInput) {
+        e.preventDefault();
+        this.save();
+      } else if (e.key === 'Escape') {
+        e.preventDefault();
+        e.stopPropagation();
+        this.session.close();
+      }
+    });
+  }
 
-  let angleInputs: HTMLInputElement[] = [];
-  let jointsFor: unknown = null;
-  let nameFor: unknown = null;
-  const render = () => {
-    const v = session.view();
-    root.hidden = v === null;
-    errorLine.textContent = session.error;
+  private save(): void {
+    this.session.setName(this.nameInput.value);
+    this.session.save();
+  }
+
+  private render(): void {
+    const v = this.session.view();
+    this.root.hidden = v === null;
+    this.errorLine.textContent = this.session.error;
     if (!v) return;
-    heading.textContent = `Mapping editor · ${v.character}`;
-    renderSources(v);
-    if (jointsFor !== v.spec) renderJoints(v);
-    renderGrid(v);
-    renderAngles(v, true);
-    renderTools(v);
-  };
-  const session = new EditorSession(host, render);
+    this.heading.textContent = `Mapping editor · ${v.character}`;
+    this.renderSources(v);
+    if (this.jointsFor !== v.spec) this.renderJoints(v);
+    this.renderGrid(v);
+    this.renderAngles(v, true);
+    this.renderTools(v);
+  }
 
-  const root = el('section', 'mapping-editor');
-  root.setAttribute('role', 'dialog');
-  root.setAttribute('aria-label', 'Mapping editor');
-  root.setAttribute('data-role', 'mapping-editor');
-  root.hidden = true;
-
-  const title = el('div', 'me-row me-title');
-  const heading = el('strong', '');
-  title.append(heading, button('×', 'cancel-x', () => session.close(), 'Close without saving (Esc)'));
-
-  const sourceRow = el('label', 'me-row', 'Start from ');
-  const source = el('select', 'me-input');
-  source.setAttribute('data-role', 'source');
-  sourceRow.append(source);
-
-  const gridLabel = el('div', 'me-label', 'Key poses (v up, u right)');
-  const grid = el('div', 'me-grid');
-  grid.setAttribute('data-role', 'grid');
-  const gridTools = el('div', 'me-row');
-  const tools = {
-    addColumn: button('+ column', 'add-column', () => session.addColumn(), 'Insert a column next to the selected key pose, halfway between its neighbours'),
-    removeColumn: button('− column', 'remove-column', () => session.removeColumn(), 'Remove the selected column'),
-    addRow: button('+ row', 'add-row', () => session.addRow(), 'Insert a row next to the selected key pose, halfway between its neighbours'),
-    removeRow: button('− row', 'remove-row', () => session.removeRow(), 'Remove the selected row'),
-  };
-  gridTools.append(tools.addColumn, tools.removeColumn, tools.addRow, tools.removeRow);
-  const where = el('div', 'me-note');
-  where.setAttribute('data-role', 'where');
-
-  const joints = el('div', 'me-joints');
-  joints.setAttribute('data-role', 'joints');
-  const hint = el('div', 'me-note', 'Drag a part of the character to turn it at its joint, or type angles (degrees).');
-
-  const nameRow = el('label', 'me-row', 'Name ');
-  const nameInput = el('input', 'me-input me-name');
-  nameInput.type = 'text';
-  nameInput.maxLength = NAME_MAX_BYTES;
-  nameInput.spellcheck = false;
-  nameInput.setAttribute('data-role', 'name');
-  nameRow.append(nameInput);
-
-  const save = () => {
-    session.setName(nameInput.value);
-    session.save();
-  };
-  const actions = el('div', 'me-row');
-  const deleteButton = button('Delete', 'delete', () => session.removeSaved(), 'Delete this saved mapping');
-  actions.append(button('Save', 'save', save, 'Save the mapping (Enter in the name)'), button('Cancel', 'cancel', () => session.close(), 'Close without saving (Esc)'), deleteButton);
-
-  const errorLine = el('p', 'me-error');
-  errorLine.setAttribute('role', 'alert');
-  errorLine.setAttribute('data-role', 'error');
-
-  root.append(title, sourceRow, gridLabel, grid, gridTools, where, joints, hint, nameRow, actions, errorLine);
-  container.append(root);
-
-  const renderSources = (v: EditorView) => {
+  private renderSources(v: EditorView): void {
     const options: [string, string][] = [[BLANK, 'blank (the starting pose)'], ...v.spec.builtIns.map((m): [string, string] => [`b:${m.name}`, `${m.name} (built in)`]), ...v.saved.map((n): [string, string] => [`c:${n}`, `${n} (saved)`])];
     const key = options.map((o) => o[0]).join('\u0000');
-    if (source.dataset.options !== key) {
-      source.replaceChildren(...options.map(([value, text]) => Object.assign(el('option', '', text), { value })));
-      source.dataset.options = key;
+    if (this.source.dataset.options !== key) {
+      this.source.replaceChildren(...options.map(([value, text]) => Object.assign(this.el('option', '', text), { value })));
+      this.source.dataset.options = key;
     }
-    source.value = v.source;
-    if (nameFor !== v.draft) {
-      nameInput.value = v.draft.name;
-      nameFor = v.draft;
+    this.source.value = v.source;
+    if (this.nameFor !== v.draft) {
+      this.nameInput.value = v.draft.name;
+      this.nameFor = v.draft;
     }
-  };
+  }
 
-  const renderGrid = (v: EditorView) => {
+  private renderGrid(v: EditorView): void {
     const d = v.draft;
-    grid.replaceChildren();
+    this.grid.replaceChildren();
     // top row first: v grows upwards, as in the input square
     for (let row = d.nv - 1; row >= 0; row--) {
-      const line = el('div', 'me-grid-row');
+      const line = this.el('div', 'me-grid-row');
       for (let col = 0; col < d.nu; col++) {
         const [u, vv] = d.inputOf(col, row);
         const on = col === d.selected.col && row === d.selected.row;
-        const b = button(on ? '●' : '○', 'grid-point', () => session.select(col, row), `key pose at u ${u.toFixed(2)}, v ${vv.toFixed(2)}`);
+        const b = this.button(on ? '●' : '○', 'grid-point', () => this.session.select(col, row), `key pose at u ${u.toFixed(2)}, v ${vv.toFixed(2)}`);
         b.classList.add('me-point');
         b.setAttribute('data-col', String(col));
         b.setAttribute('data-row', String(row));
         b.setAttribute('aria-pressed', String(on));
         line.append(b);
       }
-      grid.append(line);
+      this.grid.append(line);
     }
     const [u, vv] = d.inputOf();
-    where.textContent = `Editing the key pose at u ${u.toFixed(2)}, v ${vv.toFixed(2)} (column ${d.selected.col + 1} of ${d.nu}, row ${d.selected.row + 1} of ${d.nv}).`;
-  };
+    this.where.textContent = `Editing the key pose at u ${u.toFixed(2)}, v ${vv.toFixed(2)} (column ${d.selected.col + 1} of ${d.nu}, row ${d.selected.row + 1} of ${d.nv}).`;
+  }
 
-  const renderJoints = (v: EditorView) => {
-    jointsFor = v.spec;
-    joints.replaceChildren();
-    angleInputs = v.spec.joints.map((j) => {
-      const label = el('label', '', j.name);
-      const input = el('input', 'me-input me-angle');
+  private renderJoints(v: EditorView): void {
+    this.jointsFor = v.spec;
+    this.joints.replaceChildren();
+    this.angleInputs = v.spec.joints.map((j) => {
+      const label = this.el('label', '', j.name);
+      const input = this.roled(this.el('input', 'me-input me-angle'), 'angle');
       input.type = 'number';
       input.min = String(j.minDeg);
       input.max = String(j.maxDeg);
       input.step = 'any';
-      input.setAttribute('data-role', 'angle');
       input.setAttribute('data-joint', j.name);
       input.setAttribute('aria-label', `${j.name} angle, degrees`);
       label.htmlFor = input.id = `mapping-editor-${j.name}`;
       const commit = (final: boolean) => {
         const x = Number(input.value);
-        if (input.value.trim() !== '' && Number.isFinite(x)) session.setAngle(j.index, x, final);
+        if (input.value.trim() !== '' && Number.isFinite(x)) this.session.setAngle(j.index, x, final);
         // once the typing is done the field shows the angle as kept (clamped to the joint's limits)
-        if (final) renderAngles(session.view(), false);
+        if (final) this.renderAngles(this.session.view(), false);
       };
       input.addEventListener('input', () => commit(false));
       input.addEventListener('change', () => commit(true));
-      joints.append(label, input, el('span', 'me-range', `${j.minDeg}…${j.maxDeg}°`));
+      this.joints.append(label, input, this.el('span', 'me-range', `${j.minDeg}…${j.maxDeg}°`));
       return input;
     });
-  };
+  }
 
   // the field being typed in is left alone while it is typed in
-  const renderAngles = (v: EditorView | null, skipFocused: boolean) => {
+  private renderAngles(v: EditorView | null, skipFocused: boolean): void {
     if (!v) return;
     const pose = v.draft.pose();
-    angleInputs.forEach((input, i) => {
-      if (skipFocused && doc.activeElement === input) return;
+    this.angleInputs.forEach((input, i) => {
+      if (skipFocused && this.doc.activeElement === input) return;
       input.value = String(pose[i]);
     });
-  };
+  }
 
-  const renderTools = (v: EditorView) => {
-    tools.addColumn.disabled = v.draft.nu >= MAX_GRID;
-    tools.removeColumn.disabled = v.draft.nu <= 1;
-    tools.addRow.disabled = v.draft.nv >= MAX_GRID;
-    tools.removeRow.disabled = v.draft.nv <= 1;
-    deleteButton.hidden = v.replacing === null;
-    deleteButton.textContent = v.confirmDelete ? 'Really delete?' : 'Delete';
-  };
+  private renderTools(v: EditorView): void {
+    const t = this.tools;
+    t.addColumn.disabled = v.draft.nu >= maxGrid();
+    t.removeColumn.disabled = v.draft.nu <= 1;
+    t.addRow.disabled = v.draft.nv >= maxGrid();
+    t.removeRow.disabled = v.draft.nv <= 1;
+    t.remove.hidden = v.replacing === null;
+    t.remove.textContent = v.confirmDelete ? 'Really delete?' : 'Delete';
+  }
 
-  source.addEventListener('change', () => {
-    const v = source.value;
-    session.startFrom(v === BLANK ? BLANK : v.slice(2));
-    source.blur();
-  });
-  nameInput.addEventListener('input', () => session.setName(nameInput.value));
-  root.addEventListener('keydown', (e: KeyboardEvent) => {
-    if (e.key === 'Enter' && e.target === nameInput) {
-      e.preventDefault();
-      save();
-    } else if (e.key === 'Escape') {
-      e.preventDefault();
-      e.stopPropagation();
-      session.close();
-    }
-  });
+  private el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
+    const e = this.doc.createElement(tag);
+    if (cls) e.className = cls;
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
 
-  return {
-    session,
-    destroy() {
-      session.close();
-      root.remove();
-    },
-  };
+  private roled<E extends HTMLElement>(e: E, role: string): E {
+    e.setAttribute('data-role', role);
+    return e;
+  }
+
+  // a clicked button keeps focus, and Space or Tab would then press it instead of reaching the app
+  private button(text: string, role: string, onClick: () => void, title?: string): HTMLButtonElement {
+    const b = this.roled(this.el('button', 'me-button', text), role);
+    b.type = 'button';
+    if (title) b.title = title;
+    b.addEventListener('click', () => {
+      onClick();
+      b.blur();
+    });
+    return b;
+  }
 }

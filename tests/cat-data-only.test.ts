@@ -8,7 +8,7 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { characterExtent, parseCharacterDrawing } from '../web/core/character';
 import { measure, parseControlBody } from '../web/core/control/autocontrol';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 

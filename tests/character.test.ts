@@ -4,7 +4,7 @@ import { characterExtent, parseCharacterDrawing, toWorld } from '../web/core/cha
 import { Sim } from '../web/physics';
 import { drawCharacter, mapAround, styleFor } from '../web/ui/character-painter';
 import { recordingContext } from './support/recording-context';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 

@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim, withSim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 type Script = { steps: [number, number, number][]; mirrorAt: number[]; hash: string };
 const golden = JSON.parse(readFileSync(new URL('../physics-wasm/tests/golden.json', import.meta.url), 'utf8')) as {

@@ -13,7 +13,7 @@ import type { Recording } from '../web/core/recording/model';
 import { parseControlBody, patternFor, solve } from '../web/core/control/autocontrol';
 import { decodeRollout } from '../web/core/predictions/predictions';
 import { inputToPx, samplesFor, type Rect } from '../web/core/sampling';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const DIR = fileURLToPath(new URL('../public/gallery/', import.meta.url));
 const AREA: Rect = { x: 0, y: 0, width: 450, height: 450 };

@@ -1,17 +1,15 @@
 // The ghost of an earlier take: a reference replay of the take, moved to the live take's step —
 // forward step by step, back through keyframes — so at every step it is the take exactly.
-import { afterEach, beforeAll, describe, expect, test } from 'vitest';
+import { beforeAll, describe, expect, test } from 'vitest';
 import { Ghost, type GhostSim } from '../web/core/takes/ghost';
 import { Recorder, RecordingError, Replayer, type Recording } from '../web/core/recording';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { freedAfterEach } from './support/sims';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 
-const ghosts: Ghost[] = [];
-afterEach(() => {
-  while (ghosts.length) ghosts.pop()!.free();
-});
+const { track } = freedAfterEach();
 
 /** A biped take of 600 steps: a squat, a mirror switch, a gain change. */
 function take(): Recording {
@@ -50,7 +48,7 @@ describe('Ghost', () => {
 
   test('at every live step, forward and back, the ghost is the take at that step', () => {
     const g = new Ghost(7, rec, new Sim(rec.character));
-    ghosts.push(g);
+    track(g);
     expect(g.character).toBe('biped');
     // forward a few steps per frame, as the live loop goes; then back (a scrub); then forward again
     const steps = [0, 3, 6, 9, 250, 251, 599, 600, 120, 10, 0, 455, 300, 600];
@@ -67,7 +65,7 @@ describe('Ghost', () => {
 
   test('past the end it stands at its last pose, marked ended; before the start it is at step 0', () => {
     const g = new Ghost(1, rec, new Sim(rec.character));
-    ghosts.push(g);
+    track(g);
     const end = g.at(rec.endStep + 500);
     expect(end).toMatchObject({ step: rec.endStep, ended: true });
     expect(g.hash()).toBe(rec.finalHash);
@@ -88,7 +86,7 @@ describe('Ghost', () => {
   test('a take that does not replay to its recorded end (another physics) is refused there, in words', () => {
     const other = { ...rec, finalHash: '0123456789abcdef' };
     const g = new Ghost(2, other, new Sim(other.character));
-    ghosts.push(g);
+    track(g);
     expect(g.at(300).step).toBe(300);
     expect(() => g.at(other.endStep)).toThrow(/not the recorded 0123456789abcdef.*another version/);
   });

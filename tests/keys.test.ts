@@ -1,4 +1,5 @@
 import { describe, expect, test } from 'vitest';
+import { PATTERN_TABLE } from '../web/core/sampling';
 import { actionFor, SHORTCUTS, type KeyLike } from '../web/ui/keys';
 
 const key = (k: string, code: string, extra: Partial<KeyLike> = {}): KeyLike => ({
@@ -73,5 +74,12 @@ describe('keyboard shortcuts', () => {
   test('the help lists every shortcut', () => {
     const text = SHORTCUTS.map((s) => s.keys).join(' ');
     for (const k of ['Space', '.', 'R', '[', ']', 'C', '1 – 9', 'Tab', '?', 'P', 'Shift+P', '-', '=', 'wheel', 'A', 'I', 'O', 'S']) expect(text).toContain(k);
+  });
+
+  test("P's help names every pattern it steps through, in that order", () => {
+    const p = SHORTCUTS.find((s) => s.keys.startsWith('P'))!.does;
+    const at = PATTERN_TABLE.map((row) => p.indexOf(row.label));
+    expect(at.every((i) => i >= 0)).toBe(true);
+    expect([...at].sort((a, b) => a - b)).toEqual(at);
   });
 });

@@ -10,7 +10,7 @@ import { Sim } from '../web/physics';
 import { CONTROL_PERIOD_SECONDS } from '../web/core/step-gate';
 import { compiledPhysics } from './support/delayed-workers';
 import { liveRig, type LiveRig, type RigOptions } from './support/live-harness';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 let module: WebAssembly.Module;
 const rigs: LiveRig[] = [];

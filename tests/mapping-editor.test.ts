@@ -4,15 +4,16 @@
 // and a performance with a custom mapping travels in a link and replays to the same hash.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { afterEach, describe, expect, test } from 'vitest';
-import { loadWasm } from './wasm';
+import { describe, expect, test } from 'vitest';
+import { freedAfterEach } from './support/sims';
+import { MemoryStorage, refusingStorage } from './support/storage';
+import { loadWasm } from './support/wasm';
 import { Sim } from '../web/physics';
 import { MappingDraft, gridInput, nearestGridPoint } from '../web/core/mapping/draft';
 import { dragAngle, grabOffset, jointAngleIn, jointPivot, keyPosePoses, nearestJoint, pickJoint } from '../web/core/mapping/posing';
 import { maxMappings, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, type EditorSpec } from '../web/core/mapping/spec';
 import { CustomMappings } from '../web/core/mapping/store';
 import { startRecording } from '../web/core/recording';
-import type { KeyValueStore } from '../web/core/preferences';
 import { screenToWorld } from '../web/core/camera';
 import { BLANK } from '../web/core/mapping/editing';
 import { KEY_POSE_PX, keyPoseAt } from '../web/ui/mapping-editor/overlay';
@@ -27,28 +28,8 @@ import type { ResultsReply, WireResult } from '../web/workers/protocol';
 // the cases below are listed from the characters' data, so the physics loads before collection
 await loadWasm();
 
-const sims: Sim[] = [];
-function sim(character: string): Sim {
-  const s = new Sim(character);
-  sims.push(s);
-  return s;
-}
-afterEach(() => {
-  while (sims.length) sims.pop()!.free();
-});
+const { sim } = freedAfterEach();
 
-/** In-memory Web Storage. */
-class FakeStorage implements KeyValueStore {
-  readonly data = new Map<string, string>();
-  writes = 0;
-  getItem(key: string): string | null {
-    return this.data.get(key) ?? null;
-  }
-  setItem(key: string, value: string): void {
-    this.writes++;
-    this.data.set(key, String(value));
-  }
-}
 
 const specOf = (c: string) => Sim.characterSpec(c);
 const spec = (c: string): EditorSpec => editorSpec(Sim.characterSpec(c));
@@ -247,7 +228,7 @@ describe('the draft', () => {
 
 describe('the store', () => {
   test('a mapping built through the editor saves, reloads into a fresh Sim, and the character follows it', () => {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     const store = new CustomMappings(storage, specOf);
     const nod = buildNod();
     expect(store.save(nod)).toBe('nod');
@@ -274,7 +255,7 @@ describe('the store', () => {
   });
 
   test('stable order: saved order, a replacement keeps its place; remove; every Sim gets the same identity', () => {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     const store = new CustomMappings(storage, specOf);
     const s = spec('luxo');
     for (const name of ['b', 'a', 'c']) {
@@ -307,7 +288,7 @@ describe('the store', () => {
   });
 
   test('a character holds at most 9 mappings, built in and custom', () => {
-    const store = new CustomMappings(new FakeStorage(), specOf);
+    const store = new CustomMappings(new MemoryStorage(), specOf);
     const s = spec('biped');
     expect(store.room('biped')).toBe(maxMappings() - 2);
     for (let i = 0; i < maxMappings() - 2; i++) {
@@ -325,7 +306,7 @@ describe('the store', () => {
   });
 
   test('corrupt entries are refused with a message, the rest load, and the next save drops them', () => {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     const ok = (name: string, neck = 0) => ({ name, nu: 1, nv: 1, posesDeg: [[[30, -70, neck]]], mirror: [] });
     storage.setItem(
       `${STORAGE_PREFIX}luxo`,
@@ -364,7 +345,7 @@ describe('the store', () => {
     ['not a list', '{"name":"x"}'],
     ['a number', '7'],
   ])('a stored value that is %s loads nothing and says so', (_what, text) => {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     storage.setItem(`${STORAGE_PREFIX}cat`, text);
     const store = new CustomMappings(storage, specOf);
     expect(store.names('cat')).toEqual([]);
@@ -373,15 +354,7 @@ describe('the store', () => {
   });
 
   test('storage that throws, or none at all: reading says so, saving fails cleanly or stays in memory', () => {
-    const hostile: KeyValueStore = {
-      getItem() {
-        throw new Error('SecurityError');
-      },
-      setItem() {
-        throw new Error('QuotaExceededError');
-      },
-    };
-    const store = new CustomMappings(hostile, specOf);
+    const store = new CustomMappings(refusingStorage, specOf);
     expect(store.names('luxo')).toEqual([]);
     expect(store.problems('luxo')[0]).toMatch(/could not be read \(SecurityError\)/);
     const d = MappingDraft.blank(store.spec('luxo'));
@@ -498,7 +471,7 @@ describe('custom mappings travel', () => {
   }
 
   test('a shared link with a custom mapping replays exactly', async () => {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     const store = new CustomMappings(storage, specOf);
     store.save(buildNod());
     const sway = MappingDraft.copy(store.spec('luxo'), 'hop', 'sway');
@@ -528,13 +501,13 @@ describe('custom mappings travel', () => {
     expect(result.hash).toBe(take.finalHash);
     expect(result.steps).toBe(270);
     // and a viewer who likes the mapping can keep it straight from the link
-    const viewer = new CustomMappings(new FakeStorage(), specOf);
+    const viewer = new CustomMappings(new MemoryStorage(), specOf);
     expect(viewer.save({ character: 'luxo', json: back.mappings[1].custom! })).toBe('nod');
     expect(viewer.json('luxo', 'nod')).toBe(store.json('luxo', 'nod'));
   });
 
   test('a take that starts on a custom mapping replays exactly too', async () => {
-    const store = new CustomMappings(new FakeStorage(), specOf);
+    const store = new CustomMappings(new MemoryStorage(), specOf);
     store.save(buildNod());
     const live = sim('luxo');
     store.applyTo(live);
@@ -549,7 +522,7 @@ describe('custom mappings travel', () => {
   });
 
   test('why startRecording: a plain Recorder on a Sim holding an unused custom mapping does not replay', () => {
-    const store = new CustomMappings(new FakeStorage(), specOf);
+    const store = new CustomMappings(new MemoryStorage(), specOf);
     store.save(buildNod());
     const live = sim('luxo');
     store.applyTo(live);
@@ -566,7 +539,7 @@ describe('custom mappings travel', () => {
     const ctx: RolloutContext = createContext();
     const bytes = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
     expect((await handleRequest({ id: 1, type: 'init', module: await WebAssembly.compile(bytes) }, ctx)).reply.type).toBe('ready');
-    const store = new CustomMappings(new FakeStorage(), specOf);
+    const store = new CustomMappings(new MemoryStorage(), specOf);
     store.save(buildNod());
     const main = sim('luxo');
     store.applyTo(main);
@@ -694,7 +667,7 @@ describe('the panel', () => {
   const toScreen = (x: number, y: number) => [camera.width / 2 + (x - camera.x) * camera.ppm, camera.groundY - y * camera.ppm] as const;
 
   function setup(character = 'luxo') {
-    const storage = new FakeStorage();
+    const storage = new MemoryStorage();
     const store = new CustomMappings(storage, specOf);
     let live = sim(character);
     store.applyTo(live);

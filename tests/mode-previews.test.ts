@@ -6,7 +6,7 @@ import { Sim } from '../web/physics';
 import { decodeRollout } from '../web/core/predictions/predictions';
 import { handleRequest } from '../web/workers/rollout';
 import type { Mode, ResultsReply, WireResult } from '../web/workers/protocol';
-import { rolloutHarness } from './rollout-harness';
+import { rolloutHarness } from './support/rollout-harness';
 
 const { ctx, track } = rolloutHarness();
 

@@ -1,7 +1,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
 import { alternateMode, mirroredMappings } from '../web/core/predictions/mode-previews';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 

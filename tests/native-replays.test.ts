@@ -8,7 +8,7 @@ import { Sim } from '../web/physics';
 import { randomPerformance } from '../web/core/recording/random';
 import { inputIndex, type Recording } from '../web/core/recording/model';
 import { replay } from '../web/core/recording/replay';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const FILE = fileURLToPath(new URL('./fixtures/recordings/random-50.replays.json', import.meta.url));
 

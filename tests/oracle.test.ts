@@ -5,7 +5,7 @@ import { Sim } from '../web/physics';
 import { decodeRollout } from '../web/core/predictions/predictions';
 import { handleRequest } from '../web/workers/rollout';
 import type { ResultsReply, WireResult } from '../web/workers/protocol';
-import { rolloutHarness } from './rollout-harness';
+import { rolloutHarness } from './support/rollout-harness';
 
 // steps per display frame, as the main loop takes them (the exact number does not matter: the input is held)
 const STEPS_PER_FRAME = 4;

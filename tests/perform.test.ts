@@ -6,7 +6,7 @@ import { Session } from '../web/core/session';
 import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics as physics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const FRAME_MS = 1000 / 60;
 

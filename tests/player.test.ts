@@ -8,7 +8,7 @@ import { Session } from '../web/core/session';
 import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 

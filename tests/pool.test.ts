@@ -10,7 +10,7 @@ import { samplesFor } from '../web/core/sampling';
 import { RolloutPool, poolSize, type WorkerLike } from '../web/workers/pool';
 import { createContext, handleRequest } from '../web/workers/rollout';
 import type { Request, RolloutRequest } from '../web/workers/protocol';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const wasm = new Uint8Array(readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url))));
 const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));

@@ -5,7 +5,7 @@ import { PATTERNS } from '../web/core/sampling';
 import { Session } from '../web/core/session';
 import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const memory = (): KeyValueStore & { data: Map<string, string> } => {
   const data = new Map<string, string>();

@@ -2,7 +2,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { PredictionScheduler, decodeRollout, type GenerationAnswer, type RolloutResult, type SampleAnswer } from '../web/core/predictions/predictions';
 import { samplesFor } from '../web/core/sampling';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 // the rollout's layout is the physics' own (Sim.limits().rolloutHeader)
 beforeAll(loadWasm);

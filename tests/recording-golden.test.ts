@@ -6,7 +6,7 @@
 import { beforeAll, describe, expect, test } from 'vitest';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 import { Sim } from '../web/physics';
 import { FORMAT_VERSION, inputIndex, type Recording } from '../web/core/recording/model';
 import { inputGrid, unpack, writeBody } from '../web/core/recording/codec';

@@ -1,7 +1,8 @@
 // Recordings against the real physics (wasm under Node): a performance driven live through the
 // Recorder replays, after the link round trip, to the hash the live Sim had.
-import { afterEach, beforeAll, describe, expect, test } from 'vitest';
-import { loadWasm } from './wasm';
+import { beforeAll, describe, expect, test } from 'vitest';
+import { freedAfterEach } from './support/sims';
+import { loadWasm } from './support/wasm';
 import { Sim } from '../web/physics';
 import { INPUT_SCALE, RecordingError, quantise, type RecEvent, type Recording } from '../web/core/recording/model';
 import { fromFragment, toFragment } from '../web/core/recording/link';
@@ -11,16 +12,7 @@ import { mouseLinkBytes, mousePerformance, mulberry32, randomInt, randomPerforma
 
 beforeAll(loadWasm);
 
-// every Sim a test makes is freed after it, whatever happens
-const sims: Sim[] = [];
-function sim(character: string): Sim {
-  const s = new Sim(character);
-  sims.push(s);
-  return s;
-}
-afterEach(() => {
-  while (sims.length) sims.pop()!.free();
-});
+const { sim, freeNow } = freedAfterEach();
 
 /** The live path: a fresh Sim driven by the generator through a Recorder. */
 function live(character: string, seed: number, maxSeconds = 20): Recording {
@@ -58,7 +50,7 @@ describe('bit-exact replay of generated performances', () => {
         if (i > 0 && rec.events[i - 1].step === e.step) seen.sameStep++;
         if (e.step === rec.endStep) seen.endEvents++;
       }
-      while (sims.length) sims.pop()!.free();
+      freeNow();
     }
     expect(seen.longest).toBeGreaterThan(4000);
     expect(seen.input).toBeGreaterThan(5000);

@@ -5,7 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
 import { createContext, handleRequest, wasmPhysics, type RolloutPhysics, type RolloutSim } from '../web/workers/rollout';
 import { parseReply, parseRequest, transfersOf, type ErrorReply, type ResultsReply } from '../web/workers/protocol';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const wasmBytes = () => readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
 let snapshot: Uint8Array;
@@ -118,7 +118,8 @@ describe('handleRequest', () => {
 describe('protocol', () => {
   it('validates requests field by field', () => {
     const good = rolloutMsg(1, [{ index: 0, u: 0.5, v: 0.5 }]);
-    expect(typeof parseRequest(good)).toBe('object');
+    // a request comes back as the checked fields only: what the sender added beyond them stays behind
+    expect(parseRequest({ ...good, extra: 'ignored', mode: { mirror: true, junk: 1 } })).toStrictEqual({ ...good, mode: { mirror: true } });
     expect(parseRequest({ ...good, snapshot: [1, 2, 3] })).toMatch(/snapshot must be a Uint8Array/);
     expect(parseRequest({ ...good, samples: [{ index: 0, u: NaN, v: 0 }] })).toMatch(/samples/);
     expect(parseRequest({ ...good, id: 1.5 })).toMatch(/integer id/);
@@ -128,7 +129,8 @@ describe('protocol', () => {
   it('recognises only well-formed replies', () => {
     const raw = new Float64Array(8);
     expect(parseReply({ id: 1, type: 'ready' })).not.toBeNull();
-    expect(parseReply({ id: 1, type: 'results', generation: 2, results: [{ index: 0, raw, hash: 'ab', dt: 0.004, ms: 1 }] })).not.toBeNull();
+    const results = { id: 1, type: 'results', generation: 2, results: [{ index: 0, raw, hash: 'ab', dt: 0.004, ms: 1 }, { index: 1, error: 'fell' }] };
+    expect(parseReply({ ...results, extra: true })).toStrictEqual(results);
     expect(parseReply({ id: 1, type: 'results', generation: 2, results: [{ index: 0, raw: [1, 2], hash: 'ab', dt: 0.004, ms: 1 }] })).toBeNull();
     expect(parseReply({ id: 1, type: 'results', generation: 2 })).toBeNull();
     expect(parseReply({ id: 1, type: 'error', message: 'x' })).toBeNull();

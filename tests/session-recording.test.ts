@@ -13,7 +13,7 @@ import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/pr
 import { simPhysics } from '../web/core/sim-physics';
 import { KEEP_MIN_STEPS } from '../web/core/takes/takes';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 

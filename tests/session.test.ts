@@ -5,7 +5,7 @@ import { quantise } from '../web/core/recording';
 import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const FRAME_MS = 1000 / 60;
 

@@ -1,38 +1,18 @@
 import { beforeAll, describe, expect, test } from 'vitest';
 import { Session } from '../web/core/session';
-import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, type KeyValueStore, Preferences } from '../web/core/preferences';
+import { defaultSettings, loadSettings, saveSettings, SETTINGS_KEY, Preferences } from '../web/core/preferences';
 import { simPhysics as physics } from '../web/core/sim-physics';
-import { loadWasm } from './wasm';
+import { MemoryStorage, refusingStorage } from './support/storage';
+import { loadWasm } from './support/wasm';
 
 // the gain range is the physics' own (Sim.limits())
 beforeAll(loadWasm);
 
-/** In-memory Web Storage. */
-class FakeStorage implements KeyValueStore {
-  readonly data = new Map<string, string>();
-  writes = 0;
-  getItem(key: string): string | null {
-    return this.data.get(key) ?? null;
-  }
-  setItem(key: string, value: string): void {
-    this.writes++;
-    this.data.set(key, String(value));
-  }
-}
 
-/** Storage that refuses everything, like a sandboxed iframe or a full quota. */
-const hostile: KeyValueStore = {
-  getItem() {
-    throw new Error('SecurityError');
-  },
-  setItem() {
-    throw new Error('QuotaExceededError');
-  },
-};
 
 describe('settings persistence', () => {
   test('empty storage gives the defaults (luxo, tempo 1/3, gains ×1, wireframe on)', () => {
-    const s = loadSettings(new FakeStorage());
+    const s = loadSettings(new MemoryStorage());
     expect(s).toEqual(defaultSettings());
     expect(s.character).toBe('luxo');
     expect(s.tempo).toBeCloseTo(1 / 3, 12);
@@ -40,7 +20,7 @@ describe('settings persistence', () => {
   });
 
   test('what is saved is loaded', () => {
-    const store = new FakeStorage();
+    const store = new MemoryStorage();
     const s = defaultSettings();
     s.character = 'biped';
     s.mappings = { biped: 'cossack' };
@@ -54,13 +34,13 @@ describe('settings persistence', () => {
   });
 
   test('corrupt JSON falls back to the defaults', () => {
-    const store = new FakeStorage();
+    const store = new MemoryStorage();
     store.setItem(SETTINGS_KEY, '{"tempo": 0.5,');
     expect(loadSettings(store)).toEqual(defaultSettings());
   });
 
   test('bad fields fall back one by one; good ones survive', () => {
-    const store = new FakeStorage();
+    const store = new MemoryStorage();
     store.setItem(
       SETTINGS_KEY,
       JSON.stringify({ character: 42, tempo: 99, gainScale: 0.01, mappings: { luxo: 'hop', biped: 7 }, display: { hud: false, hash: 'yes' }, extra: 1 }),
@@ -74,8 +54,8 @@ describe('settings persistence', () => {
   });
 
   test('storage that throws counts as empty and refuses writes without throwing', () => {
-    expect(loadSettings(hostile)).toEqual(defaultSettings());
-    expect(saveSettings(hostile, defaultSettings())).toBe(false);
+    expect(loadSettings(refusingStorage)).toEqual(defaultSettings());
+    expect(saveSettings(refusingStorage, defaultSettings())).toBe(false);
     expect(loadSettings(null)).toEqual(defaultSettings());
   });
 });
@@ -83,7 +63,7 @@ describe('settings persistence', () => {
 describe('a session keeps its settings across page loads', () => {
 
   test('character, mapping, tempo, gains and display options come back', () => {
-    const store = new FakeStorage();
+    const store = new MemoryStorage();
     const first = new Session(physics, new Preferences(loadSettings(store)));
     first.preferences.onChange(() => saveSettings(store, first.settings));
     first.setCharacter('biped');
@@ -104,7 +84,7 @@ describe('a session keeps its settings across page loads', () => {
   });
 
   test('a stored character that no longer exists falls back to luxo', () => {
-    const store = new FakeStorage();
+    const store = new MemoryStorage();
     store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'dragon', mappings: { luxo: 'nope' } }));
     const s = new Session(physics, new Preferences(loadSettings(store)));
     expect(s.character).toBe('luxo');

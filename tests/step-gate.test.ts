@@ -7,7 +7,7 @@ import { Session } from '../web/core/session';
 import { defaultSettings, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
 import type { ControlPoint, Hold, StepGate } from '../web/core/step-gate';
-import { loadWasm } from './wasm';
+import { loadWasm } from './support/wasm';
 
 const FRAME_MS = 1000 / 60;
 let sessions: Session[] = [];

@@ -8,7 +8,8 @@ import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/pr
 import { simPhysics } from '../web/core/sim-physics';
 import { LIVE_EVERY_MS, loadTakes, TakeArchive, TAKES_KEY } from '../web/core/takes/take-archive';
 import { Sim } from '../web/physics';
-import { loadWasm } from './wasm';
+import { MemoryStorage } from './support/storage';
+import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 
@@ -17,15 +18,6 @@ afterEach(() => {
   while (sessions.length) sessions.pop()!.dispose();
 });
 
-class MemoryStore implements KeyValueStore {
-  readonly data = new Map<string, string>();
-  getItem(k: string): string | null {
-    return this.data.get(k) ?? null;
-  }
-  setItem(k: string, v: string): void {
-    this.data.set(k, v);
-  }
-}
 
 const FRAME_MS = 1000 / 60;
 
@@ -46,7 +38,7 @@ function performer(takes?: Awaited<ReturnType<typeof loadTakes>>['takes']) {
 
 describe('takes across a reload', () => {
   test('finished takes and the live one come back with their names, marks and lineage, and replay exactly', async () => {
-    const store = new MemoryStore();
+    const store = new MemoryStorage();
     const { s, perform, now } = performer();
     perform(60);
     s.timeline.mark('in');
@@ -87,7 +79,7 @@ describe('takes across a reload', () => {
   });
 
   test('the live take is written at most every few seconds, and only once it is long enough to keep', async () => {
-    const store = new MemoryStore();
+    const store = new MemoryStorage();
     let writes = 0;
     const counting: KeyValueStore = { getItem: (k) => store.getItem(k), setItem: (k, v) => (writes++, store.setItem(k, v)) };
     const { s, perform, now } = performer();
@@ -108,7 +100,7 @@ describe('takes across a reload', () => {
   });
 
   test('damaged entries are left out with a message each; the rest load', async () => {
-    const store = new MemoryStore();
+    const store = new MemoryStorage();
     const { s, perform, now } = performer();
     perform(120);
     s.reset();

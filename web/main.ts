@@ -39,8 +39,8 @@ import { yieldToEvents } from './ui/yield';
 import { poolSize, RolloutPool } from './workers/pool';
 import './ui/style.css';
 
-async function start(): Promise<void> {
-  const compiled = await compilePhysics();
+/** What every part reads: the physics' catalog, the performer's stored things and the session. */
+async function loadSession(compiled: WebAssembly.Module) {
   await initPhysics(compiled);
   const store = storage();
   const catalog = new CharacterCatalog((c) => Sim.characterSpec(c));
@@ -54,13 +54,23 @@ async function start(): Promise<void> {
     catalog,
     customMappings: (sim) => new Map(mappings.applyTo(sim).map((n) => [n, mappings.json(sim.character, n)!])),
   });
+  return { store, catalog, mappings, kept, preferences, session };
+}
 
-  // the workers get the module compiled above; the previews run on a pool of their own, resting
-  // longer when over budget so they never starve the ordinary set
+/** The workers get the module compiled once; the previews run on a pool of their own, resting
+ * longer when over budget so they never starve the ordinary set. */
+function startWorkers(compiled: WebAssembly.Module) {
   const workers = new TrackedWorkers();
   const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
   const predictions = new PredictionDriver(pool);
   const alternates = new PredictionDriver(new RolloutPool({ size: 1, module: compiled, createWorker: new TrackedWorkers().create }), { rest: 2 });
+  return { workers, pool, predictions, alternates };
+}
+
+async function start(): Promise<void> {
+  const compiled = await compilePhysics();
+  const { store, catalog, mappings, kept, preferences, session } = await loadSession(compiled);
+  const { workers, pool, predictions, alternates } = startWorkers(compiled);
   const autopilot = new AutoPilot((name) => catalog.get(name).json);
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
@@ -134,7 +144,11 @@ async function start(): Promise<void> {
     bench: (frames?: number) => benchRecording(simPhysics, session.character, frames),
   };
   installHandle(() => glimpseState(parts), () => desk.shareUrl(), debugHooks(parts));
-  // a bug in drawing would repeat every frame: stop and say so once
+  runFrames(screen);
+}
+
+/** A bug in drawing would repeat every frame: stop and say so once. */
+function runFrames(screen: Screen): void {
   const frame = (now: number) => {
     try {
       screen.frame(now);

@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
 import { compiledPhysics } from '../support/delayed-workers';
 import { liveRig } from '../support/live-harness';
-import { loadWasm } from '../wasm';
+import { loadWasm } from '../support/wasm';
 import { advance, browserSuite, frames, manualClock, moveToInput, screenshotPath, tempoOne, until as untilState, type App, shows } from './browser';
 
 const until = (a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 10_000) => untilState(a, ok, what, ms, (s) => ({ auto: s.auto, pattern: s.pattern, steps: s.steps, paused: s.paused }));

@@ -1,14 +1,39 @@
 // Where to look and how far ahead (paper §3.1–3.2): input samples around the cursor on a 3×3 grid
 // (Figure 3), or the fixed grid the paper rejected, and the look-ahead interval. Pure; no DOM.
 
-export type PatternName = 'cross5' | 'grid9' | 'line3h' | 'line3v' | 'x5' | 'single' | 'fixed';
+type Offset = readonly [dx: number, dy: number];
 
-export const PATTERNS: readonly PatternName[] = ['cross5', 'grid9', 'line3h', 'line3v', 'x5', 'single', 'fixed'];
+/**
+ * The sample patterns, in the order P steps through them: each one's name, what the panel and
+ * the help call it, and its grid offsets, centre first, so a budget-limited caller that truncates
+ * keeps the sample under the cursor. 'fixed' has no offsets: it ignores the cursor. A new pattern
+ * is one row here.
+ */
+export const PATTERN_TABLE = [
+  { id: 'cross5', label: 'five-point cross', offsets: [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1]] },
+  { id: 'grid9', label: 'full 3×3', offsets: [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1], [-1, -1], [1, -1], [-1, 1], [1, 1]] },
+  { id: 'line3h', label: 'three horizontal', offsets: [[0, 0], [-1, 0], [1, 0]] },
+  { id: 'line3v', label: 'three vertical', offsets: [[0, 0], [0, -1], [0, 1]] },
+  { id: 'x5', label: 'diagonal cross', offsets: [[0, 0], [-1, -1], [1, -1], [-1, 1], [1, 1]] },
+  { id: 'single', label: 'single', offsets: [[0, 0]] },
+  { id: 'fixed', label: 'fixed grid (baseline)', offsets: [] },
+] as const satisfies readonly { id: string; label: string; offsets: readonly Offset[] }[];
+
+export type PatternName = (typeof PATTERN_TABLE)[number]['id'];
+
+export const PATTERNS: readonly PatternName[] = PATTERN_TABLE.map((p) => p.id);
 export const DEFAULT_PATTERN: PatternName = 'cross5';
 /** px; "75 pixels or about 2 cm is a good default" (§3.1) */
 export const DEFAULT_SPACING_PX = 75;
 /** points per side of the fixed grid: 5 × 5 = 25 samples, the cost the paper objects to */
 export const DEFAULT_FIXED_SIZE = 5;
+
+const ROWS = new Map<PatternName, (typeof PATTERN_TABLE)[number]>(PATTERN_TABLE.map((p) => [p.id, p]));
+
+/** What the panel and the help call a pattern. */
+export function patternLabel(pattern: PatternName): string {
+  return ROWS.get(pattern)!.label;
+}
 
 /** The play area in the same pixel space as the cursor (CSS px, y down). */
 export interface Rect {
@@ -36,25 +61,13 @@ export interface Sample {
   v: number;
 }
 
-type Offset = readonly [dx: number, dy: number];
-
-// centre first, so a budget-limited caller that truncates keeps the sample under the cursor
-const RELATIVE: Record<Exclude<PatternName, 'fixed'>, readonly Offset[]> = {
-  single: [[0, 0]],
-  line3h: [[0, 0], [-1, 0], [1, 0]],
-  line3v: [[0, 0], [0, -1], [0, 1]],
-  cross5: [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1]],
-  x5: [[0, 0], [-1, -1], [1, -1], [-1, 1], [1, 1]],
-  grid9: [[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1], [-1, -1], [1, -1], [-1, 1], [1, 1]],
-};
-
 export function isPatternName(name: string): name is PatternName {
   return (PATTERNS as readonly string[]).includes(name);
 }
 
 /** The pattern's grid offsets, centre first. 'fixed' has none: it ignores the cursor. */
-export function patternOffsets(pattern: Exclude<PatternName, 'fixed'>): readonly Offset[] {
-  return RELATIVE[pattern];
+export function patternOffsets(pattern: PatternName): readonly Offset[] {
+  return ROWS.get(pattern)!.offsets;
 }
 
 export function pxToInput(p: Point, area: Rect): { u: number; v: number } {
@@ -87,7 +100,7 @@ export function samplesFor(pattern: PatternName, cursor: Point, spacingPx: numbe
   const cx = clamp(cursor.x, area.x, area.x + area.width);
   const cy = clamp(cursor.y, area.y, area.y + area.height);
   const out: Sample[] = [];
-  for (const [dx, dy] of RELATIVE[pattern]) {
+  for (const [dx, dy] of patternOffsets(pattern)) {
     const x = cx + dx * spacingPx;
     const y = cy + dy * spacingPx;
     const { u, v } = pxToInput({ x, y }, area);

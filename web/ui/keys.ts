@@ -1,6 +1,8 @@
 // Keyboard shortcuts: one table (also rendered by the help overlay) and one window listener.
 // Keys are matched by `code` where the physical position matters ([ ] . Space Tab) so they work
 // on non-US layouts, and by `key` otherwise.
+import { SPACING_MAX_PX, SPACING_MIN_PX } from '../core/predictions/prediction-settings';
+import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, patternLabel, PATTERNS } from '../core/sampling';
 
 export type Action =
   | { type: 'pause' }
@@ -32,9 +34,9 @@ export const SHORTCUTS: readonly { keys: string; does: string }[] = [
   { keys: 'C', does: 'next character' },
   { keys: '1 – 9', does: 'choose mapping' },
   { keys: 'Tab', does: 'mirror the legs (the Cossack switch); the dimmer violet miniatures beside the others show what switching now would give' },
-  { keys: 'mouse wheel', does: 'look-ahead of the predictions (0.1 … 1 s)' },
-  { keys: 'P  Shift+P', does: 'next / previous sample pattern (cross, 3×3, lines, diagonals, single, fixed grid)' },
-  { keys: '-  =', does: 'closer / wider sample spacing (30 … 200 px)' },
+  { keys: 'mouse wheel', does: `look-ahead of the predictions (${LOOKAHEAD_MIN_S} … ${LOOKAHEAD_MAX_S} s)` },
+  { keys: 'P  Shift+P', does: `next / previous sample pattern (${PATTERNS.map(patternLabel).join(', ')})` },
+  { keys: '-  =', does: `closer / wider sample spacing (${SPACING_MIN_PX} … ${SPACING_MAX_PX} px)` },
   { keys: 'A', does: 'automatic control on / off (the red dot: balance by default; choose the objective in the panel)' },
   { keys: 'I  O', does: 'mark the take\'s in / out point at this moment (what a shared link plays)' },
   { keys: 'S', does: 'share: copy a link to this take (it replays exactly)' },

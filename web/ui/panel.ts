@@ -7,7 +7,7 @@ import type { Session } from '../core/session';
 import type { DisplaySettings } from '../core/preferences';
 import { physicsLimits } from '../physics';
 import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/predictions/prediction-settings';
-import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, PATTERNS, type PatternName } from '../core/sampling';
+import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, patternLabel, PATTERNS, type PatternName } from '../core/sampling';
 import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
 
 /** Automatic control as the panel edits it (main.ts adapts the AutoPilot). */
@@ -59,17 +59,7 @@ const GHOST_OFF = -1;
 // "1 · squat" labels teach the number keys
 const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
 
-// what each pattern of Figure 3 looks like, for the dropdown
-const PATTERN_LABELS: Record<PatternName, string> = {
-  cross5: 'five-point cross',
-  grid9: 'full 3×3',
-  line3h: 'three horizontal',
-  line3v: 'three vertical',
-  x5: 'diagonal cross',
-  single: 'single',
-  fixed: 'fixed grid (baseline)',
-};
-const patternOptions = Object.fromEntries(PATTERNS.map((p) => [PATTERN_LABELS[p], p]));
+const patternOptions = Object.fromEntries(PATTERNS.map((p) => [patternLabel(p), p]));
 
 // the prediction settings under panel-unique names (display already has its own keys)
 const predictionModel = (p: PredictionSettings) => ({

@@ -119,7 +119,7 @@ export function parseRequest(msg: unknown): Request | string {
   switch (msg.type) {
     case MessageType.Init: {
       const m = msg.module;
-      if (m instanceof WebAssembly.Module || m instanceof ArrayBuffer || m instanceof Uint8Array) return msg as unknown as InitRequest;
+      if (m instanceof WebAssembly.Module || m instanceof ArrayBuffer || m instanceof Uint8Array) return { id: msg.id, type: MessageType.Init, module: m };
       return `init: module must be a WebAssembly.Module or the .wasm bytes, got ${describe(m)}`;
     }
     case MessageType.Rollout: {
@@ -128,10 +128,8 @@ export function parseRequest(msg: unknown): Request | string {
       if (!(msg.snapshot instanceof Uint8Array)) return `rollout: snapshot must be a Uint8Array, got ${describe(msg.snapshot)}`;
       if (!isNum(msg.seconds)) return `rollout: seconds must be a finite number, got ${describe(msg.seconds)}`;
       if (!isId(msg.strobeEvery) || msg.strobeEvery < 0) return `rollout: strobeEvery must be an integer ≥ 0, got ${describe(msg.strobeEvery)}`;
-      const samples = msg.samples;
-      if (!Array.isArray(samples) || !samples.every((s) => isObj(s) && isId(s.index) && isNum(s.u) && isNum(s.v))) {
-        return 'rollout: samples must be an array of {index, u, v} with finite numbers';
-      }
+      const samples = Array.isArray(msg.samples) ? msg.samples.map(wireSample) : [null];
+      if (!samples.every((s) => s !== null)) return 'rollout: samples must be an array of {index, u, v} with finite numbers';
       const custom = msg.customMappings;
       if (custom !== undefined && !(Array.isArray(custom) && custom.every((c) => typeof c === 'string'))) {
         return `rollout: customMappings must be an array of JSON strings, got ${describe(custom)}`;
@@ -140,7 +138,14 @@ export function parseRequest(msg: unknown): Request | string {
       if (mode !== undefined && !(isObj(mode) && (mode.mirror === undefined || typeof mode.mirror === 'boolean') && (mode.mapping === undefined || typeof mode.mapping === 'string'))) {
         return `rollout: mode must be {mirror?: boolean, mapping?: string}, got ${describe(mode)}`;
       }
-      return msg as unknown as RolloutRequest;
+      // rebuilt from the checked fields, so nothing unchecked rides along
+      const request: RolloutRequest = {
+        id: msg.id, type: MessageType.Rollout, generation: msg.generation, character: msg.character, snapshot: msg.snapshot,
+        seconds: msg.seconds, strobeEvery: msg.strobeEvery, samples: samples as WireSample[],
+      };
+      if (custom !== undefined) request.customMappings = custom as string[];
+      if (mode !== undefined) request.mode = { ...(mode.mirror !== undefined && { mirror: mode.mirror as boolean }), ...(mode.mapping !== undefined && { mapping: mode.mapping as string }) };
+      return request;
     }
     default:
       return `unknown message type ${describe(msg.type)}; expected '${MessageType.Init}' or '${MessageType.Rollout}'`;
@@ -152,22 +157,28 @@ export function parseReply(msg: unknown): Reply | null {
   if (!isObj(msg) || !isId(msg.id)) return null;
   switch (msg.type) {
     case MessageType.Ready:
-      return msg as unknown as ReadyReply;
+      return { id: msg.id, type: MessageType.Ready };
     case MessageType.Error:
-      return typeof msg.message === 'string' && typeof msg.fatal === 'boolean' ? (msg as unknown as ErrorReply) : null;
+      return typeof msg.message === 'string' && typeof msg.fatal === 'boolean' ? { id: msg.id, type: MessageType.Error, message: msg.message, fatal: msg.fatal } : null;
     case MessageType.Results: {
       if (!isId(msg.generation) || !Array.isArray(msg.results)) return null;
-      const ok = msg.results.every(
-        (r) =>
-          isObj(r) &&
-          isId(r.index) &&
-          (typeof r.error === 'string' || (r.raw instanceof Float64Array && typeof r.hash === 'string' && isNum(r.dt) && isNum(r.ms))),
-      );
-      return ok ? (msg as unknown as ResultsReply) : null;
+      const results = msg.results.map(wireResult);
+      return results.every((r) => r !== null) ? { id: msg.id, type: MessageType.Results, generation: msg.generation, results: results as WireResult[] } : null;
     }
     default:
       return null;
   }
+}
+
+function wireSample(s: unknown): WireSample | null {
+  return isObj(s) && isId(s.index) && isNum(s.u) && isNum(s.v) ? { index: s.index, u: s.u, v: s.v } : null;
+}
+
+function wireResult(r: unknown): WireResult | null {
+  if (!isObj(r) || !isId(r.index)) return null;
+  if (typeof r.error === 'string') return { index: r.index, error: r.error };
+  if (r.raw instanceof Float64Array && typeof r.hash === 'string' && isNum(r.dt) && isNum(r.ms)) return { index: r.index, raw: r.raw, hash: r.hash, dt: r.dt, ms: r.ms };
+  return null;
 }
 
 function describe(x: unknown): string {

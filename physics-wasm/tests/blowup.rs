@@ -3,7 +3,7 @@
 
 mod support;
 use physics_wasm::sim::Sim;
-use support::every_character;
+use support::{every_character, xorshift};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -27,13 +27,7 @@ fn without_limits(json: &str, torque: bool, joints: bool) -> Sim {
 fn wild_inputs_at_high_gains_find_no_blow_up_even_without_limits() {
     // random jumps of the input at the top of the gain range, as the hunt ran them; it found
     // none since the active set took the torque limits into the solve, and none without them
-    let mut seed: u64 = 12345;
-    let mut rnd = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed % 1_000_000) as f64 / 1e6
-    };
+    let mut rnd = xorshift(12345);
     for c in every_character() {
         for (torque, joints) in [(true, false), (false, true), (true, true)] {
             for gs in [2.0, 4.0] {

@@ -187,13 +187,7 @@ fn luxo_hops_and_backflips_with_the_right_timing() {
 fn high_gains_and_wild_inputs_never_blow_up() {
     // random jumps of the input at the top of the gain range, where saturated light links
     // (a foot in the air) once chattered at the step rate and blew up
-    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut rnd = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed % 1_000_000) as f64 / 1e6
-    };
+    let mut rnd = xorshift(0x9e37_79b9_7f4a_7c15);
     for c in every_character() {
         let name = &c.name;
         for gs in [2.0, 3.0, 4.0] {
@@ -300,13 +294,7 @@ fn ground_contact_never_adds_energy_at_impacts() {
         let (rise, at) = worst_unexplained_rise(&mut sim, &mut |_| (0.96, 0.93), second);
         note(rise, format!("{name}, a held crouch, step {at}"));
         // random jumps of the input, as in `high_gains_and_wild_inputs_never_blow_up`
-        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % 1_000_000) as f64 / 1e6
-        };
+        let mut rnd = xorshift(0x9e37_79b9_7f4a_7c15);
         for gs in [1.0, 2.0] {
             for trial in 0..3 {
                 let mut sim = make();

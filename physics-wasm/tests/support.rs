@@ -108,3 +108,13 @@ pub fn grounded_x(sim: &mut Sim) -> Vec<f64> {
     }
     out
 }
+
+/// A seeded xorshift64 stream of inputs in [0, 1), so random-input tests are the same every run.
+pub fn xorshift(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 1_000_000) as f64 / 1e6
+    }
+}

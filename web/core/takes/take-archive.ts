@@ -5,7 +5,7 @@
 // an entry that is not a take is left out with a message and the rest load. No DOM.
 import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from '../recording';
 import type { KeyValueStore } from '../preferences';
-import { KEEP_MIN_STEPS, type FinishedTake, type Marks } from './takes';
+import { KEEP_MIN_STEPS, type FinishedTake } from './takes';
 import { messageOf } from '../text';
 
 export const TAKES_KEY = 'glimpse.takes.v1';
@@ -13,16 +13,11 @@ export const TAKES_KEY = 'glimpse.takes.v1';
 /** The live take is written at most this often while it grows (ms). */
 export const LIVE_EVERY_MS = 3000;
 
-interface StoredTake {
-  id: number;
-  name: string;
-  character: string;
-  marks: Marks;
-  parent: number | null;
-  from: number | null;
+/** A finished take as stored: its recording as text. */
+type StoredTake = Omit<FinishedTake, 'recording'> & {
   /** base64url of encode(recording) */
   data: string;
-}
+};
 
 export interface LoadedTakes {
   takes: FinishedTake[];

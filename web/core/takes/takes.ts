@@ -13,37 +13,29 @@ export interface Marks {
   out: number | null;
 }
 
-export interface TakeInfo {
+/** What every take has, live or finished. */
+interface TakeHead {
   id: number;
   name: string;
   character: string;
-  /** steps recorded (for the live take: so far) */
-  steps: number;
   marks: Marks;
-  live: boolean;
   /** the take this one was re-taken from, and at which step (null for a take from reset) */
   parent: number | null;
   from: number | null;
 }
 
-/** A finished take with everything needed to keep it across a reload (core/take-archive.ts). */
-export interface FinishedTake {
-  id: number;
-  name: string;
-  character: string;
-  marks: Marks;
-  parent: number | null;
-  from: number | null;
+export interface TakeInfo extends TakeHead {
+  /** steps recorded (for the live take: so far) */
+  steps: number;
+  live: boolean;
+}
+
+/** A finished take with everything needed to keep it across a reload (takes/take-archive.ts). */
+export interface FinishedTake extends TakeHead {
   recording: Recording;
 }
 
-interface Take {
-  id: number;
-  name: string;
-  character: string;
-  marks: Marks;
-  parent: number | null;
-  from: number | null;
+interface Take extends TakeHead {
   /** null while live */
   recording: Recording | null;
 }

@@ -1,20 +1,17 @@
-// Composition root: load the physics once, build the parts, wire them, start the frames. What a
-// frame does is core/live.ts (the simulation side) and ui/screen.ts (the page around it); what a
-// key does is ui/commands.ts; window.glimpse is ui/automation.ts.
+// Composition root: on what boot.ts loads (the physics, the session, the workers), build the
+// page's parts, wire them and start the frames. What a frame does is core/live.ts (the simulation
+// side) and ui/screen.ts (the page around it); what a key does is ui/commands.ts; window.glimpse
+// is ui/automation.ts.
+import { loadSession, startWorkers } from './boot';
 import { AutoPilot } from './core/control/auto-pilot';
-import { CharacterCatalog } from './core/characters';
 import { pointToInput } from './core/input';
 import { LiveLoop } from './core/live';
-import { CustomMappings, keptMessage } from './core/mapping/store';
-import { loadSettings, Preferences, saveSettings } from './core/preferences';
-import { PredictionDriver } from './core/predictions/prediction-driver';
-import { Session } from './core/session';
+import { keptMessage } from './core/mapping/store';
 import { simPhysics } from './core/sim-physics';
 import { NO_GHOST } from './core/takes/ghost';
-import { loadTakes, TakeArchive } from './core/takes/take-archive';
+import { TakeArchive } from './core/takes/take-archive';
 import { benchRecording } from './debug/recording-bench';
-import { TrackedWorkers } from './debug/tracked-workers';
-import { compilePhysics, initPhysics, Sim } from './physics';
+import { compilePhysics, Sim } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
 import { surface } from './ui/canvas';
@@ -30,42 +27,13 @@ import { Notice } from './ui/notice';
 import { Panel } from './ui/panel';
 import { forgetLink, PlayerMode } from './ui/player-mode';
 import { PerformerPointer, trackWheel } from './ui/pointer';
-import { byId, showFatal, storage } from './ui/page';
+import { byId, showFatal } from './ui/page';
 import { RecordingDesk } from './ui/recording-desk';
 import { Screen } from './ui/screen';
 import { ShareBox } from './ui/share-box';
 import { TimelineBar } from './ui/timeline-bar';
 import { yieldToEvents } from './ui/yield';
-import { poolSize, RolloutPool } from './workers/pool';
 import './ui/style.css';
-
-/** What every part reads: the physics' catalog, the performer's stored things and the session. */
-async function loadSession(compiled: WebAssembly.Module) {
-  await initPhysics(compiled);
-  const store = storage();
-  const catalog = new CharacterCatalog((c) => Sim.characterSpec(c));
-  // the performer's own mappings: every main Sim gets them after its built-in ones (on 1–9, in every take)
-  const mappings = new CustomMappings(store, (c) => catalog.get(c).json);
-  const kept = await loadTakes(store, Sim.characters());
-  const preferences = new Preferences(loadSettings(store));
-  preferences.onChange(() => saveSettings(store, preferences.settings));
-  const session = new Session(simPhysics, preferences, {
-    takes: kept.takes,
-    catalog,
-    customMappings: (sim) => new Map(mappings.applyTo(sim).map((n) => [n, mappings.json(sim.character, n)!])),
-  });
-  return { store, catalog, mappings, kept, preferences, session };
-}
-
-/** The workers get the module compiled once; the previews run on a pool of their own, resting
- * longer when over budget so they never starve the ordinary set. */
-function startWorkers(compiled: WebAssembly.Module) {
-  const workers = new TrackedWorkers();
-  const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
-  const predictions = new PredictionDriver(pool);
-  const alternates = new PredictionDriver(new RolloutPool({ size: 1, module: compiled, createWorker: new TrackedWorkers().create }), { rest: 2 });
-  return { workers, pool, predictions, alternates };
-}
 
 async function start(): Promise<void> {
   const compiled = await compilePhysics();

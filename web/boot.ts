@@ -1,0 +1,41 @@
+// What loads before the page is built: the physics, the performer's stored things, the session
+// and the rollout workers. main.ts builds the page on them.
+import { CharacterCatalog } from './core/characters';
+import { CustomMappings } from './core/mapping/store';
+import { loadSettings, Preferences, saveSettings } from './core/preferences';
+import { PredictionDriver } from './core/predictions/prediction-driver';
+import { Session } from './core/session';
+import { simPhysics } from './core/sim-physics';
+import { loadTakes } from './core/takes/take-archive';
+import { TrackedWorkers } from './debug/tracked-workers';
+import { initPhysics, Sim } from './physics';
+import { storage } from './ui/page';
+import { poolSize, RolloutPool } from './workers/pool';
+
+/** What every part reads: the physics' catalog, the performer's stored things and the session. */
+export async function loadSession(compiled: WebAssembly.Module) {
+  await initPhysics(compiled);
+  const store = storage();
+  const catalog = new CharacterCatalog((c) => Sim.characterSpec(c));
+  // the performer's own mappings: every main Sim gets them after its built-in ones (on 1–9, in every take)
+  const mappings = new CustomMappings(store, (c) => catalog.get(c).json);
+  const kept = await loadTakes(store, Sim.characters());
+  const preferences = new Preferences(loadSettings(store));
+  preferences.onChange(() => saveSettings(store, preferences.settings));
+  const session = new Session(simPhysics, preferences, {
+    takes: kept.takes,
+    catalog,
+    customMappings: (sim) => new Map(mappings.applyTo(sim).map((n) => [n, mappings.json(sim.character, n)!])),
+  });
+  return { store, catalog, mappings, kept, preferences, session };
+}
+
+/** The workers get the module compiled once; the previews run on a pool of their own, resting
+ * longer when over budget so they never starve the ordinary set. */
+export function startWorkers(compiled: WebAssembly.Module) {
+  const workers = new TrackedWorkers();
+  const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
+  const predictions = new PredictionDriver(pool);
+  const alternates = new PredictionDriver(new RolloutPool({ size: 1, module: compiled, createWorker: new TrackedWorkers().create }), { rest: 2 });
+  return { workers, pool, predictions, alternates };
+}

@@ -30,7 +30,8 @@ export default defineConfig({
     ],
   },
   build: {
-    outDir: here('./dist'),
+    // GLIMPSE_DIST: a separate build folder, so two browser-test runs on one machine do not share one
+    outDir: process.env.GLIMPSE_DIST ? here(process.env.GLIMPSE_DIST) : here('./dist'),
     emptyOutDir: true,
     target: 'es2022',
   },

@@ -11,7 +11,7 @@ import type { GlimpseState } from '../../web/ui/automation';
 import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, shows, sleep, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
-const DIST_INDEX = fileURLToPath(new URL('../../dist/index.html', import.meta.url));
+const DIST_INDEX = fileURLToPath(new URL(`../../${process.env.GLIMPSE_DIST ?? 'dist'}/index.html`, import.meta.url));
 
 /**
  * A few seconds of Luxo hopping about, by mouse, under the manual clock: each move reaches the

@@ -1,21 +1,32 @@
-// The mapping editor's core (issue 7) against the real physics: a mapping built through the
-// draft API saves, reloads from storage into a fresh Sim and drives the character; hostile
-// storage and JSON are refused with clear messages; the drag kinematics agree with the Sim's own;
-// and a performance with a custom mapping travels in a link and replays to the same hash.
+// The mapping editor's core against the real physics: a mapping built through the draft API
+// saves, reloads from storage into a fresh Sim and drives the character; hostile storage and JSON
+// are refused with clear messages; the drag kinematics agree with the Sim's own; a performance
+// with a custom mapping travels in a link and replays to the same hash; and while the editor is
+// open the body holds still (posing is kinematic) and nothing is recorded, whatever key pose is
+// chosen, and closing leaves the performance where it was.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { describe, expect, test } from 'vitest';
+import { afterEach, describe, expect, test } from 'vitest';
 import { freedAfterEach } from './support/sims';
 import { MemoryStorage, refusingStorage } from './support/storage';
 import { loadWasm } from './support/wasm';
 import { Sim } from '../web/physics';
 import { MappingDraft, gridInput, nearestGridPoint } from '../web/core/mapping/draft';
-import { dragAngle, grabOffset, jointAngleIn, jointPivot, keyPosePoses, nearestJoint, pickJoint } from '../web/core/mapping/posing';
+import { dragAngle, grabOffset, groundedRootY, jointAngleIn, jointPivot, keyPosePoses, nearestJoint, pickJoint, standingPoses } from '../web/core/mapping/posing';
 import { maxMappings, PREVIEW_NAME, STORAGE_PREFIX, editorSpec, nameProblem, type EditorSpec } from '../web/core/mapping/spec';
+import { openEditor, sessionEditorHost } from '../web/core/mapping/on-session';
+import { TRIAL_SECONDS } from '../web/core/mapping/trial';
+import { toWorld } from '../web/core/character';
+import { Session } from '../web/core/session';
+import { defaultSettings, Preferences } from '../web/core/preferences';
+import { simPhysics } from '../web/core/sim-physics';
+import { commands } from '../web/ui/commands';
+import { compiledPhysics } from './support/delayed-workers';
+import { liveRig, type LiveRig, type RigOptions } from './support/live-harness';
 import { CustomMappings } from '../web/core/mapping/store';
 import { startRecording } from '../web/core/recording';
 import { screenToWorld } from '../web/core/camera';
-import { BLANK } from '../web/core/mapping/editing';
+import { BLANK, EditorSession } from '../web/core/mapping/editing';
 import { KEY_POSE_PX, keyPoseAt } from '../web/ui/mapping-editor/overlay';
 import { mountMappingEditor } from '../web/ui/mapping-editor/panel';
 import { Recorder } from '../web/core/recording/recorder';
@@ -663,7 +674,7 @@ class FakeElement {
 }
 
 describe('the panel', () => {
-  const camera = { x: 0, ppm: 600, groundY: 450, width: 800 };
+  const camera = { x: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
   const toScreen = (x: number, y: number) => [camera.width / 2 + (x - camera.x) * camera.ppm, camera.groundY - y * camera.ppm] as const;
 
   function setup(character = 'luxo') {
@@ -679,8 +690,10 @@ describe('the panel', () => {
       sim: () => live,
       store,
       canvasToWorld: (px, py) => screenToWorld(camera, px, py),
+      // each try's Sim is the editor's to free
+      trialSim: (c) => new Sim(c),
       onSaved: (name) => calls.push(`saved ${name}`),
-      onClosed: (saved) => calls.push(`closed ${saved}`),
+      onClosed: (saved, storeChanged) => calls.push(`closed ${saved}${storeChanged ? ' (store changed)' : ''}`),
     });
     return { storage, store, container, editor, calls, live: () => live, replace: (s: Sim) => (live = s) };
   }
@@ -689,12 +702,15 @@ describe('the panel', () => {
     const { store, container, editor, calls, live } = setup();
     const root = container.one('mapping-editor');
     expect(root.hidden).toBe(true);
+    const untouched = { hash: live().stateHash(), mappings: live().mappings(), mapping: live().mapping(), input: Array.from(live().input()) };
+    const isUntouched = () => expect({ hash: live().stateHash(), mappings: live().mappings(), mapping: live().mapping(), input: Array.from(live().input()) }).toEqual(untouched);
     editor.open(BLANK);
     expect(editor.isOpen).toBe(true);
     expect(root.hidden).toBe(false);
-    // the real character shows the key pose being edited: the draft is its mapping, held at (0, 0)
-    expect(live().mapping()).toBe(PREVIEW_NAME);
-    expect(Array.from(live().input())).toEqual([0, 0]);
+    // the stage shows the key pose being edited, computed from its angles; the live Sim is only read
+    isUntouched();
+    const shownAngle = (j: number) => deg(jointAngleIn(editor.draft!.spec, editor.shown()!.poses, j));
+    expect(editor.draft!.spec.joints.map((j) => shownAngle(j.index))).toEqual(editor.draft!.pose().map((a) => expect.closeTo(a, 9)));
     expect(container.all('grid-point')).toHaveLength(4);
 
     // pick the bottom-right key pose, type the neck's angle
@@ -703,12 +719,12 @@ describe('the panel', () => {
     expect(point(1, 0).getAttribute('aria-pressed')).toBe('true');
     expect(point(0, 0).getAttribute('aria-pressed')).toBe('false');
     expect(editor.draft!.selected).toEqual({ col: 1, row: 0 });
-    expect(Array.from(live().input())).toEqual([1, 0]);
+    isUntouched();
     const neck = container.one('angle', ['data-joint', 'neck']);
     neck.value = '50';
     neck.dispatch('input');
     expect(editor.draft!.pose()[2]).toBe(50);
-    expect(deg(live().targets()[2])).toBeCloseTo(50, 9);
+    expect(shownAngle(2)).toBeCloseTo(50, 9);
     neck.value = '500';
     neck.dispatch('change');
     expect(neck.value).toBe('120');
@@ -725,11 +741,16 @@ describe('the panel', () => {
     const [rx, ry] = [gx - hx, gy - hy];
     const to = toScreen(hx + rx * Math.cos(turn) - ry * Math.sin(turn), hy + rx * Math.sin(turn) + ry * Math.cos(turn));
     expect(editor.pointerMove(...to)).toBe(true);
+    // the part grabbed is under the pointer: the shade's centre is where the pointer went
+    const shade = editor.shown()!.poses;
+    const [tx, ty] = screenToWorld(camera, ...to);
+    expect(Math.hypot(shade[3 * j.child] - tx, shade[3 * j.child + 1] - ty)).toBeLessThan(1e-3);
     expect(editor.pointerUp(...to)).toBe(true);
     expect(editor.draft!.pose()[2]).toBeCloseTo(80, 0);
     expect(Number(neck.value)).toBeCloseTo(80, 0);
-    expect(deg(live().targets()[2])).toBeCloseTo(editor.draft!.pose()[2], 9);
+    expect(shownAngle(2)).toBeCloseTo(editor.draft!.pose()[2], 9);
     expect(editor.overlay()!.selectedJoint).toBe(2);
+    isUntouched();
     // a press on empty sky is not the editor's
     expect(editor.pointerDown(5, 5)).toBe(false);
     expect(editor.pointerMove(6, 6)).toBe(false);
@@ -745,8 +766,9 @@ describe('the panel', () => {
     container.one('save').click();
     expect(editor.isOpen).toBe(false);
     expect(root.hidden).toBe(true);
-    expect(calls).toEqual(['closed wave', 'saved wave']);
+    expect(calls).toEqual(['closed wave (store changed)', 'saved wave']);
     expect(store.names('luxo')).toEqual(['wave']);
+    isUntouched();
 
     // the app reinstalls its Sim from the store (a reset), and the new mapping drives the character
     const next = sim('luxo');
@@ -789,7 +811,7 @@ describe('the panel', () => {
     hinge.value = '25';
     hinge.dispatch('change');
     container.one('name').dispatch('keydown', { key: 'Enter' });
-    expect(calls).toEqual(['closed nod', 'saved nod']);
+    expect(calls).toEqual(['closed nod (store changed)', 'saved nod']);
     expect(store.names('luxo')).toEqual(['nod', 'still']);
     expect(JSON.parse(store.json('luxo', 'nod')!).posesDeg[0][0][0]).toBe(25);
 
@@ -800,6 +822,7 @@ describe('the panel', () => {
     container.one('delete').click();
     expect(editor.isOpen).toBe(false);
     expect(store.names('luxo')).toEqual(['nod']);
+    expect(calls.at(-1)).toBe('closed null (store changed)');
   });
 
   test('a press on a key pose\'s ring in the input square picks it, as its button does', () => {
@@ -814,9 +837,11 @@ describe('the panel', () => {
     // between two rings the nearer wins
     expect(keyPoseAt(o, square, 100 + 0.7 * 400, 450, 200)).toEqual({ col: 1, row: 0 });
     expect(keyPoseAt(o, square, 100 + 0.8 * 400, 450, 200)).toEqual({ col: 2, row: 0 });
+    const input = Array.from(live().input());
     editor.select(1, 1);
     expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
-    expect(Array.from(live().input())).toEqual([0.5, 1]);
+    expect(editor.overlay()!.selected).toEqual({ col: 1, row: 1, u: 0.5, v: 1 });
+    expect(Array.from(live().input())).toEqual(input);
     const pressed = container.all('grid-point').filter((b) => b.getAttribute('aria-pressed') === 'true');
     expect(pressed.map((b) => [b.getAttribute('data-col'), b.getAttribute('data-row')])).toEqual([['1', '1']]);
     // off the grid: nothing changes
@@ -826,16 +851,44 @@ describe('the panel', () => {
     expect(editor.draft!.selected).toEqual({ col: 1, row: 1 });
   });
 
-  test('a Sim replaced under the editor (a reset) is given the preview again; a character switch cancels', () => {
+  test('put back and Try in the panel: enabled when they apply, and the note says how the try went', () => {
+    const { container, editor, live } = setup();
+    const hash = live().stateHash();
+    editor.open();
+    const putBack = container.one('put-back');
+    const tryIt = container.one('try');
+    const note = container.one('trial');
+    expect(container.one('hint').textContent).toMatch(/nothing is recorded while the editor is open\. R puts the key pose back as it was when you picked it/);
+    expect([putBack.disabled, tryIt.hidden, note.hidden]).toEqual([true, false, true]);
+    const neck = container.one('angle', ['data-joint', 'neck']);
+    const was = neck.value;
+    neck.value = '100';
+    neck.dispatch('change');
+    expect(putBack.disabled).toBe(false);
+    putBack.click();
+    expect(neck.value).toBe(was);
+    expect(putBack.disabled).toBe(true);
+    tryIt.click();
+    expect([tryIt.textContent, tryIt.getAttribute('aria-pressed'), note.hidden]).toEqual(['Back to posing', 'true', false]);
+    expect(note.textContent).toMatch(/a copy of the character holds this key pose from a standing start for 2 s; the performance is untouched/);
+    for (let k = 0; k < 130; k++) editor.overlay(1 / 60);
+    expect(note.textContent).toMatch(/^Tried for 2 s:/);
+    tryIt.click();
+    expect([tryIt.textContent, note.hidden]).toEqual(['Try ▸', true]);
+    expect(live().stateHash()).toBe(hash);
+  });
+
+  test('the live Sim is only read: one replaced under the editor is left as it is; a character switch cancels', () => {
     const { editor, live, replace, calls } = setup();
     editor.open(BLANK);
     editor.draft!.select(0, 1);
     const fresh = sim('luxo');
+    const hash = fresh.stateHash();
     replace(fresh);
-    expect(fresh.mapping()).toBe('hop');
     expect(editor.overlay()).not.toBeNull();
-    expect(fresh.mapping()).toBe(PREVIEW_NAME);
-    expect(Array.from(fresh.input())).toEqual([0, 1]);
+    expect(fresh.mapping()).toBe('hop');
+    expect(fresh.mappings()).toEqual(['hop']);
+    expect(fresh.stateHash()).toBe(hash);
     expect(live()).toBe(fresh);
     replace(sim('biped'));
     expect(editor.overlay()).toBeNull();
@@ -843,7 +896,7 @@ describe('the panel', () => {
     expect(calls).toEqual(['closed null']);
   });
 
-  test('with no room for the preview, the panel says so instead of breaking', () => {
+  test('with 9 mappings the key poses are still shown and posed; Save says there is no room', () => {
     const { store, editor, live } = setup('biped');
     for (let i = 0; i < 7; i++) {
       const d = MappingDraft.blank(store.spec('biped'));
@@ -852,12 +905,302 @@ describe('the panel', () => {
     }
     store.applyTo(live());
     editor.open(BLANK);
-    expect(editor.error).toMatch(/holds 9 mappings already/);
-    expect(editor.overlay()).not.toBeNull();
+    expect(editor.error).toBe('');
+    expect(editor.shown()).not.toBeNull();
+    editor.setAngle(0, 30, true);
+    expect(deg(jointAngleIn(editor.draft!.spec, editor.shown()!.poses, 0))).toBeCloseTo(30, 9);
+    editor.setName('one more');
+    expect(editor.save()).toBeNull();
+    expect(editor.error).toMatch(/holds at most 9 mappings/);
     editor.close();
-    // a saved one opened for a change previews as itself
+    // a saved one opened for a change saves in place
     editor.open('m3');
     expect(editor.error).toBe('');
-    expect(live().mapping()).toBe('m3');
+    editor.setAngle(0, 12, true);
+    expect(editor.save()).toBe('m3');
+  });
+});
+
+// ---- the editor on a performing session, wired as the page wires it -----------------------------
+
+describe('while the editor is open the body holds still and nothing is recorded', () => {
+  const FRAME_MS = 1000 / 60;
+  const camera = { x: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
+  const toScreen = (x: number, y: number) => [camera.centerX + (x - camera.x) * camera.ppm, camera.groundY - y * camera.ppm] as const;
+  const sessions: Session[] = [];
+  afterEach(() => {
+    for (const s of sessions.splice(0)) s.dispose();
+  });
+
+  /** A session performing `character` at tempo 1 with its editor; frames(n) are the page's frames (the session's, then the editor's overlay). */
+  function performing(character: string) {
+    const store = new CustomMappings(new MemoryStorage(), specOf);
+    const s = new Session(simPhysics, new Preferences({ ...defaultSettings(), character, tempo: 1 }), {
+      customMappings: (live) => new Map(store.applyTo(live as Sim).map((n) => [n, store.json(live.character, n)!])),
+    });
+    sessions.push(s);
+    const editor = new EditorSession(sessionEditorHost(s, { store, canvasToWorld: (px, py) => screenToWorld(camera, px, py), physics: simPhysics }));
+    let k = 0;
+    let ms = 0;
+    const frames = (n: number) => {
+      for (let i = 0; i < n; i++, k++) {
+        // the pointer wanders all along, editor or not
+        s.setInput(0.5 + 0.1 * Math.sin(k / 11), 0.6 + 0.1 * Math.sin(k / 17));
+        s.frame(ms);
+        editor.overlay(FRAME_MS / 1000);
+        ms += FRAME_MS;
+      }
+    };
+    /** the body, the Sim's state and everything the live take and the take list hold */
+    const performance = () => ({
+      hash: s.sim.stateHash(),
+      steps: s.sim.stepCount(),
+      root: s.state().root,
+      failed: s.sim.failed(),
+      paused: s.paused,
+      mapping: s.sim.mapping(),
+      mappings: s.sim.mappings(),
+      gain: s.settings.gainScale,
+      recording: s.timeline.state(),
+    });
+    // what the keys reach: the session and the editor, stand-ins for the rest
+    const targets = {
+      session: s,
+      player: { active: false, toggle() {}, seek() {}, close() {}, inStep: () => 0 },
+      editor,
+      help: { open: false, toggle() {}, close() {} },
+      shareBox: { open: false, hide() {} },
+      dock: { open: false, drawer: false, close() {} },
+      share() {},
+      toggleEditor: () => (editor.isOpen ? editor.close() : openEditor(s, editor)),
+      toggleGhost() {},
+      toggleAuto() {},
+    };
+    const run = commands(targets);
+    return { s, store, editor, frames, performance, run };
+  }
+
+  const firstMappingKeyPoses = Sim.characters().flatMap((c) => {
+    const m = spec(c).builtIns[0];
+    return Array.from({ length: m.nv * m.nu }, (_, i) => [c, m.name, i % m.nu, Math.floor(i / m.nu)] as const);
+  });
+
+  test.each(firstMappingKeyPoses)('%s, %s key pose (%i, %i): 3 s on it leave the body where it was, not fallen, nothing recorded', (c, _m, col, row) => {
+    const { s, editor, frames, performance, run } = performing(c);
+    frames(40);
+    const before = performance();
+    run({ type: 'editor' });
+    expect(s.editing).toBe(true);
+    editor.select(col, row);
+    frames(180);
+    expect(performance()).toEqual(before);
+    // the stage shows the key pose computed from its angles: upright, standing on the ground where the character stands
+    const sp = editor.draft!.spec;
+    const pose = editor.draft!.pose();
+    const shown = s.shown();
+    expect(Array.from(shown.poses)).toEqual(Array.from(standingPoses(sp, before.root.x, pose)));
+    sp.joints.forEach((j) => expect(deg(jointAngleIn(sp, shown.poses, j.index))).toBeCloseTo(pose[j.index], 9));
+    expect(Math.min(...sp.contacts.map((p) => toWorld(shown.poses, p.link, p.point)[1]))).toBeCloseTo(0, 12);
+    expect(shown.poses[2]).toBe(sp.rootAngle);
+    // the camera follows the body's own centre of mass, which does not move
+    expect(Array.from(shown.com)).toEqual(Array.from(s.sim.com()));
+    // R: the key pose as it was when picked, not a reset
+    run({ type: 'reset' });
+    frames(60);
+    expect(performance()).toEqual(before);
+    expect(s.sim.failed()).toBe(false);
+    // closing: the performance goes on from exactly there, in the same take
+    run({ type: 'escape' });
+    expect(s.editing).toBe(false);
+    expect(performance()).toEqual(before);
+    expect(Array.from(s.shown().poses)).toEqual(Array.from(s.sim.linkPoses()));
+    frames(10);
+    expect(s.sim.stepCount()).toBeGreaterThan(before.steps);
+    expect(s.timeline.state().take).toBe(before.recording.take);
+    expect(s.timeline.state().takes).toHaveLength(before.recording.takes.length);
+  });
+
+  test('R in the editor puts the key pose back as it was when picked; the keys that would change the performance wait', () => {
+    const { s, editor, frames, performance, run } = performing('luxo');
+    frames(120);
+    const before = performance();
+    run({ type: 'editor' });
+    editor.select(1, 1);
+    const picked = editor.draft!.pose();
+    expect(editor.view()!.changedSincePicked).toBe(false);
+    editor.setAngle(2, picked[2] - 40, true);
+    expect(editor.view()!.changedSincePicked).toBe(true);
+    run({ type: 'reset' });
+    expect(editor.draft!.pose()).toEqual(picked);
+    expect(editor.view()!.changedSincePicked).toBe(false);
+    // what R puts back is the key pose as it was when picked: picking another and coming back picks afresh
+    editor.setAngle(2, picked[2] - 20, true);
+    editor.select(0, 0);
+    editor.select(1, 1);
+    run({ type: 'reset' });
+    expect(editor.draft!.pose()[2]).toBe(picked[2] - 20);
+    // Space, a single step, another character, mapping or mirror, a gain, scrubbing, the oracle's hold, a reset: none applies
+    for (const key of ['pause', 'step', 'character', 'mirror'] as const) run({ type: key });
+    run({ type: 'mapping', index: 0 });
+    s.setGainScale(2);
+    s.scrubTo(10);
+    s.stepHolding(0.5, 0.5, 10);
+    s.reset();
+    frames(30);
+    expect(performance()).toEqual(before);
+    expect(editor.isOpen).toBe(true);
+    run({ type: 'editor' });
+    expect(editor.isOpen).toBe(false);
+    expect(s.sim.stateHash()).toBe(before.hash);
+  });
+
+  test("R puts back a built-in key pose exactly, even past a joint's limit (the biped's squat ankles)", () => {
+    const { editor, run } = performing('biped');
+    run({ type: 'editor' });
+    editor.select(1, 0);
+    const picked = editor.draft!.pose();
+    expect(picked[2]).toBe(69);
+    editor.setAngle(2, 10, true);
+    run({ type: 'reset' });
+    expect(editor.draft!.pose()).toEqual(picked);
+  });
+
+  test('opened paused on a past moment and closed: still paused there, the take as it was', () => {
+    const { s, editor, frames, performance, run } = performing('biped');
+    frames(90);
+    run({ type: 'pause' });
+    s.scrubTo(60);
+    const before = performance();
+    expect(before.recording.scrub).toBe(60);
+    run({ type: 'editor' });
+    editor.select(0, 0);
+    frames(60);
+    run({ type: 'editor' });
+    expect(performance()).toEqual(before);
+    expect(s.paused).toBe(true);
+  });
+
+  test('after a save the app goes on with the saved mapping: the take before is kept, a new one begins', () => {
+    const { s, editor, frames, run } = performing('luxo');
+    frames(120);
+    const take = s.timeline.state().take;
+    run({ type: 'editor' });
+    editor.select(1, 0);
+    editor.setAngle(2, 60, true);
+    editor.setName('nod');
+    expect(editor.save()).toBe('nod');
+    expect(s.editing).toBe(false);
+    expect(s.sim.mappings()).toEqual(['hop', 'nod']);
+    expect(s.sim.mapping()).toBe('nod');
+    expect(s.sim.stepCount()).toBe(0);
+    const after = s.timeline.state();
+    expect(after.take).not.toBe(take);
+    expect(after.takes.map((t) => t.id)).toContain(take);
+  });
+
+  test('a drag turns exactly the part grabbed, under the pointer; let go, the pose stands on the ground again', () => {
+    // the biped's deep squat: straightening the near knee would push its foot into the ground
+    const { s, editor, frames, run } = performing('biped');
+    frames(30);
+    const steps = s.sim.stepCount();
+    run({ type: 'editor' });
+    editor.startFrom('squat');
+    editor.select(0, 0);
+    const sp = editor.draft!.spec;
+    const knee = sp.joints.find((j) => j.name === 'kneeL')!;
+    const at = s.shown().poses;
+    const [hx, hy] = jointPivot(sp, at, knee.index);
+    const [gx, gy] = [at[3 * knee.child], at[3 * knee.child + 1]];
+    expect(editor.pointerDown(...toScreen(gx, gy))).toBe(true);
+    const turn = (35 * Math.PI) / 180;
+    for (let k = 1; k <= 5; k++) {
+      const a = (turn * k) / 5;
+      const [rx, ry] = [gx - hx, gy - hy];
+      const to = [hx + rx * Math.cos(a) - ry * Math.sin(a), hy + rx * Math.sin(a) + ry * Math.cos(a)] as const;
+      expect(editor.pointerMove(...toScreen(...to))).toBe(true);
+      frames(1);
+      const now = s.shown().poses;
+      // the shin's centre is where the pointer is, the root where it was when grabbed
+      expect(Math.hypot(now[3 * knee.child] - to[0], now[3 * knee.child + 1] - to[1])).toBeLessThan(1e-3);
+      expect(now[1]).toBe(at[1]);
+    }
+    expect(editor.draft!.pose()[knee.index]).toBeCloseTo(-100, 0);
+    const lowest = (p: Float64Array) => Math.min(...sp.contacts.map((c) => toWorld(p, c.link, c.point)[1]));
+    expect(lowest(s.shown().poses)).toBeLessThan(-0.01);
+    expect(editor.pointerUp(...toScreen(gx, gy))).toBe(true);
+    expect(lowest(s.shown().poses)).toBeCloseTo(0, 12);
+    expect(s.shown().poses[1]).toBeCloseTo(groundedRootY(sp, editor.draft!.pose()), 12);
+    expect(s.sim.stepCount()).toBe(steps);
+  });
+
+  test('Try holds the key pose with physics on a copy of the character; the live take neither moves nor records', () => {
+    const { s, editor, frames, performance, run } = performing('luxo');
+    frames(120);
+    const before = performance();
+    run({ type: 'editor' });
+    editor.select(1, 1);
+    editor.tryIt();
+    expect(editor.view()!.trying).toEqual({ seconds: 0, fellAt: null, done: false });
+    frames(TRIAL_SECONDS * 60 + 10);
+    const t = editor.view()!.trying!;
+    expect(t.done).toBe(true);
+    expect(t.seconds).toBeCloseTo(TRIAL_SECONDS, 9);
+    expect(editor.overlay()!.pivots).toEqual([]);
+    // what the stage shows is a fresh lamp held at the top-right corner for the try's time, where the key pose stood
+    const copy = sim('luxo');
+    const x0 = copy.linkPoses()[0];
+    copy.addMapping(editor.draft!.jsonAs(PREVIEW_NAME));
+    copy.setMapping(PREVIEW_NAME);
+    copy.setInput(1, 1);
+    copy.step(Math.round(TRIAL_SECONDS * SECOND));
+    const expected = Array.from(copy.linkPoses(), (x, i) => (i % 3 === 0 ? x + (before.root.x - x0) : x));
+    expect(Array.from(s.shown().poses)).toEqual(expected);
+    expect(Math.abs(expected[0] - before.root.x)).toBeGreaterThan(0.01);
+    expect(performance()).toEqual(before);
+    // posing again ends the try
+    editor.setAngle(0, 20, true);
+    expect(editor.view()!.trying).toBeNull();
+    expect(editor.overlay()!.pivots).toHaveLength(3);
+    run({ type: 'escape' });
+    expect(performance()).toEqual(before);
+  });
+
+});
+
+describe('the editor on the live loop the page runs', () => {
+  let module: WebAssembly.Module;
+  const rigs: LiveRig[] = [];
+  afterEach(() => {
+    for (const r of rigs.splice(0)) r.dispose();
+  });
+  const rig = async (o: RigOptions) => {
+    module ??= await compiledPhysics();
+    const r = await liveRig(module, o);
+    rigs.push(r);
+    return r;
+  };
+
+  test('under the manual clock frames go by while it is open, steps are refused in words, and automatic control goes on after it', async () => {
+    const r = await rig({ character: 'biped', objective: 'balance', script: () => ({ u: 0.5, v: 0.8 }) });
+    const { session } = r;
+    await r.advance({ seconds: 0.5 });
+    const before = { hash: session.sim.stateHash(), steps: session.sim.stepCount(), recording: session.timeline.state() };
+    const editor = new EditorSession(sessionEditorHost(session, { store: new CustomMappings(new MemoryStorage(), specOf), canvasToWorld: () => null }));
+    openEditor(session, editor);
+    editor.select(0, 0);
+    expect(await r.advance({ frames: 60 })).toMatchObject({ frames: 60, steps: 0 });
+    await expect(r.advance({ seconds: 1 })).rejects.toThrow(/the mapping editor is open: nothing is simulated while posing/);
+    expect({ hash: session.sim.stateHash(), steps: session.sim.stepCount(), recording: session.timeline.state() }).toEqual(before);
+    expect(r.live.frame(r.clock.ms, null).poses).toEqual(editor.shown()!.poses);
+    editor.close();
+    expect(r.autopilot.objective('biped')?.id).toBe('balance');
+    const after = await r.advance({ seconds: 0.5 });
+    expect(after.steps).toBe(90);
+    expect(session.sim.failed()).toBe(false);
+    expect(session.timeline.state().take).toBe(before.recording.take);
+    // the take, editor and all, replays to where it is
+    const rec = session.timeline.recording();
+    expect(rec.events.some((e) => 'auto' in e && e.auto)).toBe(true);
+    expect(replay(rec, sim('biped'))).toMatchObject({ matched: true, hash: session.sim.stateHash() });
   });
 });

@@ -285,42 +285,38 @@ describe('custom mappings and the mapping editor', () => {
     expect(replays(s.timeline.recording()).matched).toBe(true);
   });
 
-  test('while the editor holds the Sim nothing is recorded; the take before it is kept, its own time is not', () => {
+  test('while the editor is open the Sim stands still and nothing is recorded; closing goes on in the same take', () => {
     const { s, perform } = nodSession();
     perform(120);
-    const before = s.timeline.state().take;
-    const hashThen = s.sim.stateHash();
+    const before = { take: s.timeline.state(), hash: s.sim.stateHash(), steps: s.sim.stepCount() };
     s.beginEditing();
     expect(s.editing).toBe(true);
     expect(s.state().editing).toBe(true);
-    const kept = s.timeline.recordingOf(before);
-    expect(kept.finalHash).toBe(hashThen);
-    expect(replays(kept).matched).toBe(true);
-    // the editor drives the Sim itself; the performer's pointer, switches and the oracle hook do nothing
-    s.liveSim.setInput(1, 0);
+    // the performer's pointer, switches, a reset, scrubbing and the oracle hook do nothing; the Sim takes no step
     perform(30, 0.2, 0.9);
-    expect(s.input()).toEqual({ u: 1, v: 0 });
     expect(s.selectMapping('nod')).toBe(false);
-    const steps = s.sim.stepCount();
     s.stepHolding(0.5, 0.5, 10);
-    expect(s.sim.stepCount()).toBe(steps);
     s.scrubTo(10);
     expect(s.timeline.scrubStep).toBeNull();
-    expect(() => s.timeline.recording()).toThrow(/mapping editor is open/);
-    // a reset while editing: still editing, and still nothing of it kept
-    const takes = s.timeline.state().takes.length;
     s.reset();
-    expect(s.editing).toBe(true);
     perform(120);
-    expect(s.timeline.state().takes.length).toBe(takes);
+    expect({ take: s.timeline.state(), hash: s.sim.stateHash(), steps: s.sim.stepCount() }).toEqual(before);
+    // the take so far can be shared while the editor is open: it is the performance before it
+    expect(replays(s.timeline.recording())).toMatchObject({ matched: true, hash: before.hash });
     s.endEditing();
     expect(s.editing).toBe(false);
+    expect({ take: s.timeline.state(), hash: s.sim.stateHash(), steps: s.sim.stepCount() }).toEqual(before);
+    perform(30);
+    expect(s.sim.stepCount()).toBeGreaterThan(before.steps);
+    expect(s.timeline.state().take).toBe(before.take.take);
+    expect(replays(s.timeline.recording()).matched).toBe(true);
+    // closed after a save or a delete: a fresh Sim with the stored mappings, the take before kept
+    s.beginEditing();
+    s.endEditing(true);
     expect(s.sim.stepCount()).toBe(0);
     const after = s.timeline.state().takes;
     expect(after.map((t) => t.live)).toEqual([false, true]);
-    expect(after[0]!.id).toBe(before);
-    perform(30);
-    expect(replays(s.timeline.recording()).matched).toBe(true);
+    expect(after[0]!.id).toBe(before.take.take);
   });
 });
 

@@ -60,8 +60,8 @@ async function start(): Promise<void> {
 
   // layers over the scene and the miniatures: automatic control's dot, the mapping editor
   const view = new LiveView(surface(canvas), session, [autoDotLayer(() => live.autoNow), (ctx, f) => onStage.layer(ctx, f)]);
-  // the mapping editor (paper §3.5): it previews its draft on the live Sim; closing reinstalls it
-  const onStage = editorOnStage({ container: byId('mapping-editor'), canvas, session, catalog, mappings, camera: () => view.camera, square: () => live.square, stopControl: () => autopilot.choose(null) });
+  // the mapping editor (paper §3.5): while it is open the Sim stands still and the stage shows the key pose being edited
+  const onStage = editorOnStage({ container: byId('mapping-editor'), canvas, session, mappings, camera: () => view.camera, square: () => live.square });
   const { editor, toggle: toggleEditor } = onStage;
   const toggleGhost = () => {
     if (live.ghost.toggle()) notice.withdraw(NO_GHOST);

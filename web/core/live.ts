@@ -112,7 +112,7 @@ export class LiveLoop {
     const { session } = this.o;
     const tick = this.step(nowMs);
     const question = this.ask(this.cursor(pointer), nowMs);
-    const { poses, target, com } = session.poses();
+    const { poses, target, com } = session.shown();
     const modeSwitch = this.modeSwitch();
     return {
       tick,
@@ -184,7 +184,7 @@ export class LiveLoop {
   ask(cursor: Point, nowMs: number): FrameQuestion {
     const { session, predictions, alternates } = this.o;
     const p = session.settings.predictions;
-    // while the editor is open the live Sim holds its preview mapping, which no worker has
+    // while the editor is open the Sim stands still and the stage shows the key pose being edited
     const on = (p.on || predictions.patternOverride !== null) && !session.editing;
     const q = { ...this.questionFor(cursor, { stateHash: session.sim.stateHash(), steps: session.sim.stepCount(), snapshot: () => session.sim.snapshot() }, on), clocked: this.gate.controls && !session.paused };
     predictions.frame(q, nowMs);
@@ -226,7 +226,8 @@ export class LiveLoop {
         },
         tempo: () => session.tempo,
         dt: () => session.sim.dt,
-        blocked: () => (session.error ? `simulation error: ${session.error}` : session.paused ? 'paused' : blocked()),
+        // frames may still be presented while the mapping editor is open; steps are not taken
+        blocked: () => (session.error ? `simulation error: ${session.error}` : session.paused ? 'paused' : session.editing && req.frames === undefined ? 'the mapping editor is open: nothing is simulated while posing' : blocked()),
         present: (held) => {
           this.afterSteps(held);
           present(held);

@@ -4,7 +4,8 @@
 // applies it; the steps, in segments ending at control points where automatic control and a
 // scripted performer act, are the Stepper's (stepper.ts); the remembered choices are Preferences'.
 // Custom mappings (the mapping editor's) are given to every main Sim by SessionOptions; while the
-// editor is open it drives the Sim itself, nothing is recorded, and closing reinstalls the Sim.
+// editor is open the Sim stands still and nothing is recorded (the stage shows the editor's pose),
+// and closing leaves the performance where it was, unless a save or a delete changed the mappings.
 import { characterExtent, type CharacterDrawing, type Extent } from './character';
 import { sessionState, type SessionState } from './session-state';
 import { CharacterCatalog } from './characters';
@@ -18,6 +19,13 @@ import type { FinishedTake } from './takes/takes';
 import { messageOf } from './text';
 
 export type { ScriptedPerformer, SessionSim, SessionState, SessionTick };
+
+/** What the stage shows of the character: [x, y, angle] per link, the desired pose, the centre of mass (the camera follows it). */
+export interface ShownPose {
+  poses: Float64Array;
+  target: Float64Array;
+  com: Float64Array;
+}
 
 /** What anyone may read of the main Sim. */
 export type SimReads = Pick<SessionSim, 'character' | 'dt' | 'time' | 'stepCount' | 'stateHash' | 'snapshot' | 'mappings' | 'mapping' | 'mirror' | 'input' | 'gainScale' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed'>;
@@ -65,6 +73,8 @@ export class Session {
   /** the main Sim's custom mappings, name → JSON, in its order */
   private customs: ReadonlyMap<string, string> = new Map();
   private editingNow = false;
+  /** while the editor is open, the pose it holds up on the stage */
+  private editingPose: (() => ShownPose | null) | null = null;
   private readonly listeners = new Set<() => void>();
 
   constructor(physics: Physics<SessionSim>, preferences: Preferences, options: SessionOptions = {}) {
@@ -118,7 +128,7 @@ export class Session {
   get runningTempo(): number {
     return this.stepper.runningTempo(this.settings.tempo);
   }
-  /** The main simulation itself, for the mapping editor (it previews its draft on it). */
+  /** The main simulation itself, for the mapping editor (it reads where the character stands). */
   get liveSim(): SessionSim {
     return this.main;
   }
@@ -126,7 +136,7 @@ export class Session {
   get customMappings(): string[] {
     return [...this.customs.values()];
   }
-  /** The mapping editor holds the Sim: nothing the performer does is recorded until it closes. */
+  /** The mapping editor is open: the Sim stands still and nothing the performer does is recorded until it closes. */
   get editing(): boolean {
     return this.editingNow;
   }
@@ -136,8 +146,13 @@ export class Session {
     return { u: i[0]!, v: i[1]! };
   }
   /** Current link poses and the desired pose, [x, y, angle] per link (fresh arrays). */
-  poses(): { poses: Float64Array; target: Float64Array; com: Float64Array } {
+  poses(): ShownPose {
     return { poses: this.main.linkPoses(), target: this.main.targetPoses(), com: this.main.com() };
+  }
+
+  /** What the stage shows (fresh arrays): the Sim's poses, or while the mapping editor is open the pose it holds up. */
+  shown(): ShownPose {
+    return (this.editingNow ? this.editingPose?.() : null) ?? this.poses();
   }
 
   /** Plain data for window.glimpse.state(), a fresh copy each call. */
@@ -164,16 +179,18 @@ export class Session {
     return this.stepper.frame(nowMs, this.runningTempo);
   }
 
-  /** Up to `n` steps now through the gate, whatever the loop's clock says (a manual clock's); none while paused. */
+  /** Up to `n` steps now through the gate, whatever the loop's clock says (a manual clock's); none while paused or editing. */
   stepBy(n: number): { taken: number; held: Hold | null } {
-    if (this.paused || this.timeline.scrubbing || this.error || !(Number.isInteger(n) && n > 0)) return { taken: 0, held: null };
+    if (this.paused || this.editingNow || this.timeline.scrubbing || this.error || !(Number.isInteger(n) && n > 0)) return { taken: 0, held: null };
     return this.stepper.stepBy(n);
   }
 
-  // ---- commands
+  // ---- commands (while the mapping editor is open, none that would change the performance applies)
 
   setPaused(paused: boolean): void {
     if (paused === this.paused) return;
+    // listeners still hear of it, so a panel checkbox shows the state as it stays
+    if (this.editingNow) return this.changed();
     // resuming after an error would only throw again; the performer resets instead (listeners
     // still hear about it, so a panel checkbox that asked to resume shows paused again)
     if (!paused && this.error) return this.changed();
@@ -191,7 +208,7 @@ export class Session {
 
   /** `.`: one display frame of simulated time, paused first; what the gate holds back the next frames take. */
   stepOnce(): void {
-    if (this.error) return;
+    if (this.error || this.editingNow) return;
     if (!this.paused) this.setPaused(true);
     this.retake();
     this.stepper.stepOnce(Math.max(1, Math.round(SINGLE_STEP_SECONDS / this.main.dt)));
@@ -211,6 +228,7 @@ export class Session {
 
   /** Back to the character's starting state; keeps mapping, tempo and gains, clears mirror and errors. */
   reset(): void {
+    if (this.editingNow) return;
     const hadError = this.error !== null;
     this.guard(() => {
       this.install(this.character);
@@ -221,6 +239,7 @@ export class Session {
 
   setCharacter(name: string): void {
     if (name === this.character || !this.characters.includes(name)) return;
+    if (this.editingNow) return this.changed();
     this.guard(() => this.install(name));
     this.changed();
   }
@@ -258,10 +277,10 @@ export class Session {
   setGainScale(s: number): void {
     const scale = clampGainScale(s);
     if (scale === this.settings.gainScale) return;
+    if (this.editingNow) return this.changed();
     this.retake();
     this.preferences.rememberGainScale(scale);
-    if (this.editingNow) this.guard(() => this.main.setGainScale(scale));
-    else this.guard(() => this.timeline.gainScale(scale));
+    this.guard(() => this.timeline.gainScale(scale));
     this.changed();
   }
 
@@ -282,7 +301,7 @@ export class Session {
 
   /** Back to the head of the take, as it was before scrubbing. */
   endScrub(): void {
-    if (!this.timeline.scrubbing) return;
+    if (!this.timeline.scrubbing || this.editingNow) return;
     this.guard(() => this.timeline.back());
     this.generation++;
     this.changed();
@@ -308,23 +327,28 @@ export class Session {
   }
 
   /**
-   * The mapping editor takes the Sim: the take so far is kept as it is, and until endEditing the
-   * performer's inputs, mapping and mirror switches are not applied (the editor holds them).
+   * The mapping editor opens: until endEditing the Sim takes no step and the live take stays as it
+   * is (paused or not, scrubbed back or not); inputs, resets, pause, mapping, mirror, character and
+   * gain changes, scrubbing and other takes are not applied. The stage shows `pose` (the key pose
+   * being edited) instead of the Sim while it gives one.
    */
-  beginEditing(): void {
+  beginEditing(pose?: () => ShownPose | null): void {
     if (this.editingNow) return;
-    this.endScrub();
-    this.timeline.standIn(this.character);
     this.editingNow = true;
-    this.stepper.forgetApplied();
+    this.editingPose = pose ?? null;
     this.changed();
   }
 
-  /** The editor closed: a fresh Sim (built-in and saved mappings, no preview) and a new take. */
-  endEditing(): void {
+  /**
+   * The editor closed. The performance goes on exactly where it was: the same Sim, the same take.
+   * After a save or a delete (`mappingsChanged`) the Sim no longer holds exactly the stored
+   * mappings, so it is reinstalled with them: a new take, the one before kept as any take is.
+   */
+  endEditing(mappingsChanged = false): void {
     if (!this.editingNow) return;
     this.editingNow = false;
-    this.guard(() => this.install(this.character));
+    this.editingPose = null;
+    if (mappingsChanged) this.guard(() => this.install(this.character));
     this.changed();
   }
 
@@ -355,7 +379,7 @@ export class Session {
       sim.setGainScale(this.settings.gainScale);
       // the take starts here: the Sim's settings now are its start. It lists every custom mapping
       // the Sim holds, used or not, because the Sim's identity (and so every hash) covers them
-      this.timeline.begin(sim, customs, this.editingNow);
+      this.timeline.begin(sim, customs);
     } catch (e) {
       sim.free();
       throw e;

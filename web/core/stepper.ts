@@ -33,7 +33,7 @@ export interface StepperHost {
   /** the main Sim now (a reset or another take replaces it) */
   sim(): SessionSim;
   readonly timeline: LiveTake;
-  /** the mapping editor holds the input */
+  /** the mapping editor is open: no step is taken, no input applied */
   editing(): boolean;
   paused(): boolean;
   error(): string | null;
@@ -129,13 +129,13 @@ export class Stepper {
   /** One animation frame at `nowMs`: applies the input, takes the steps the loop allows at `tempo`. */
   frame(nowMs: number, tempo: number): SessionTick {
     this.applyPending();
-    const paused = this.host.paused();
+    const paused = this.host.paused() || this.host.editing();
     const loop = this.loop.frame(nowMs, tempo, paused);
     const owed = paused ? this.pendingSteps : loop.steps;
     const { taken, held } = owed > 0 ? this.advance(owed) : { taken: 0, held: null };
     // what a held frame owed is dropped: the performance slows down rather than catch up later
     // in a burst the performer never saw
-    if (paused) this.pendingSteps = held === null ? 0 : this.pendingSteps - taken;
+    if (paused && !this.host.editing()) this.pendingSteps = held === null ? 0 : this.pendingSteps - taken;
     return { steps: taken, heldSteps: owed - taken, held, realSeconds: loop.realSeconds };
   }
 
@@ -198,7 +198,7 @@ export class Stepper {
   private advance(n: number): { taken: number; held: Hold | null } {
     const { host } = this;
     let taken = 0;
-    while (taken < n && !host.error()) {
+    while (taken < n && !host.error() && !host.editing()) {
       const s = host.sim().stepCount();
       if (this.stopAt !== null && s >= this.stopAt) {
         this.stopAt = null;
@@ -252,8 +252,8 @@ export class Stepper {
 
   // the performer's input, when it changed or takes over again from automatic control
   private applyInput(): void {
-    // showing a past moment: nothing is applied until the performer re-takes from it; the mapping
-    // editor holds the input at its key pose
+    // showing a past moment: nothing is applied until the performer re-takes from it; while the
+    // mapping editor is open nothing is
     if (this.host.timeline.scrubbing || this.host.editing()) return;
     if (!this.performerDirty && !this.autoApplied) return;
     this.performerDirty = false;

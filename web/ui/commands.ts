@@ -1,13 +1,14 @@
 // What each key (ui/keys.ts Action) does, in one place: while the player shows a recording the
-// keys drive the player and the live take waits; while the mapping editor is open it holds the
-// mapping and the mirror; otherwise they drive the live take.
+// keys drive the player and the live take waits; while the mapping editor is open the live take
+// stands still (the session ignores what would change it) and R puts the key pose being edited
+// back; otherwise they drive the live take.
 import type { Session } from '../core/session';
 import type { Action } from './keys';
 
 export interface CommandTargets {
   session: Session;
   player: { readonly active: boolean; toggle(): void; seek(step: number): void; close(): void; inStep(): number };
-  editor: { readonly isOpen: boolean; close(): void };
+  editor: { readonly isOpen: boolean; close(): void; putBack(): void };
   help: { readonly open: boolean; toggle(): void; close(): void };
   shareBox: { readonly open: boolean; hide(): void };
   share(): void;
@@ -35,7 +36,7 @@ export function commands(t: CommandTargets): (a: Action) => void {
     if (player.active) return runPlayer(a);
     switch (a.type) {
       case 'pause': return session.togglePause();
-      case 'reset': return session.reset();
+      case 'reset': return editor.isOpen ? editor.putBack() : session.reset();
       case 'tempoDown': return session.preferences.tempoDown();
       case 'tempoUp': return session.preferences.tempoUp();
       case 'character': return session.nextCharacter();

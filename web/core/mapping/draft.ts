@@ -127,6 +127,17 @@ export class MappingDraft {
   }
 
   /**
+   * Puts back a pose the selected key pose held before (pose() as it was), exactly: unlike
+   * setPose it does not clamp, since a copied built-in key pose may lie past a joint's limits.
+   */
+  restorePose(anglesDeg: readonly number[]): void {
+    if (anglesDeg.length !== this.spec.joints.length || !anglesDeg.every((a) => typeof a === 'number' && Number.isFinite(a))) {
+      throw new RangeError(`A pose of ${this.spec.character} is ${this.spec.joints.length} finite angles.`);
+    }
+    this.poses[this.sel.row][this.sel.col] = anglesDeg.slice();
+  }
+
+  /**
    * Inserts a column of key poses before column `at` (0 … nu). Its poses are the mean of the
    * columns either side, or a copy of the edge column at an end. The grid stays evenly spread
    * over u, so every column moves; the key poses themselves are kept. Returns the new column.
@@ -180,7 +191,7 @@ export class MappingDraft {
     return mappingText(this.toMapping());
   }
 
-  /** The draft under another name, for previewing on the live Sim before it has a name of its own. */
+  /** The draft under another name, for trying it (trial.ts) before it has a name of its own. */
   jsonAs(name: string): string {
     return mappingText(this.toMapping(name));
   }

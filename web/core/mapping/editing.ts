@@ -2,36 +2,47 @@
 // pose, pose the character by dragging its parts or typing angles, add and remove grid lines,
 // name, save or delete. The panel (ui/mapping-editor/panel.ts) shows this and calls it.
 //
-// While open, the draft is on the live Sim (preview.ts), so the real character shows the pose being
-// edited. That changes the Sim's mappings and so its identity: whatever it does meanwhile is not a
-// performance to record or predict, and the app starts afresh when onClosed is called.
+// Posing is kinematic: the character is shown in the key pose computed from its joint angles,
+// standing on the ground where the character stands (posing.ts standingPoses), and the live Sim is
+// only read, never changed or stepped. So nothing launches or topples while a key pose is chosen,
+// a dragged part follows the pointer exactly, and closing leaves the performance as it was. What
+// the character would do with a key pose under physics is Try's (trial.ts), on a Sim of its own.
+import type { PhysicsSim } from '../physics-port';
+import type { ShownPose } from '../session';
 import { messageOf, utf8Bytes } from '../text';
 import { MappingDraft } from './draft';
-import { dragAngle, editorOverlay, grabOffset, keyPosePoses, pickJoint, type EditorOverlay } from './posing';
-import { safe, SimPreview, type EditorSim } from './preview';
+import { dragAngle, editorOverlay, grabOffset, groundedRootY, pickJoint, standingPoses, type EditorOverlay } from './posing';
 import { nameMaxBytes, PREVIEW_NAME, type EditorSpec } from './spec';
-
-export type { EditorOverlay, EditorSim };
+import { Trial, type TrialSim, type TrialState } from './trial';
 import type { CustomMappings } from './store';
 
+export type { EditorOverlay, ShownPose, TrialSim, TrialState };
+
+/** What the editor reads of the live Sim (it never changes it). */
+export type EditorSim = Pick<PhysicsSim, 'mapping' | 'linkPoses' | 'com'>;
 
 export interface EditorHost {
   /** the character being performed */
   character(): string;
   /** what the editor needs of a character (the catalog's `editor`) */
   spec(name: string): EditorSpec;
-  /** the live Sim; may be a new one after a reset (the preview is given to it again) */
+  /** the live Sim, only read: where the character stands, and the mapping it performs */
   sim(): EditorSim;
   store: CustomMappings;
   /** canvas CSS px → world metres, null before the first frame has placed the camera */
   canvasToWorld(px: number, py: number): readonly [number, number] | null;
+  /** a fresh Sim of the character for Try (the editor frees it); absent: no Try */
+  trialSim?(character: string): TrialSim;
+  /** simulated seconds per real second a try runs at: the performer's tempo; 1 when absent */
+  tempo?(): number;
   /** after a save, once closed (after onClosed): select the mapping, refresh lists */
   onSaved(name: string): void;
   /**
-   * After every close (saved, cancelled or deleted). The Sim holds the preview mapping by then:
-   * reinstall it (a reset) so it holds exactly the built-in and stored mappings again.
+   * After every close (saved, cancelled or deleted). `storeChanged`: a save or a delete changed the
+   * stored mappings, which the live Sim holds, so it should be reinstalled; otherwise nothing of the
+   * performance changed while the editor was open.
    */
-  onClosed?(saved: string | null): void;
+  onClosed?(saved: string | null, storeChanged: boolean): void;
 }
 
 /** `open(BLANK)`: a mapping whose every key pose is the character's starting pose. */
@@ -53,6 +64,12 @@ export interface EditorView {
   replacing: string | null;
   /** Delete was pressed once: the next press deletes */
   confirmDelete: boolean;
+  /** the selected key pose differs from how it was when picked: R (put back) would change it */
+  changedSincePicked: boolean;
+  /** Try is possible (the page gives it Sims) */
+  canTry: boolean;
+  /** a try on screen: how it went so far; null while posing */
+  trying: TrialState | null;
 }
 
 export class EditorSession {
@@ -62,8 +79,15 @@ export class EditorSession {
   private source = BLANK;
   /** the saved custom mapping the draft was opened from: saving it replaces it */
   private replacing: string | null = null;
-  private readonly shown: SimPreview;
-  private drag: { joint: number; offset: number } | null = null;
+  /** where the character stands (root x) and the centre of mass the camera follows, read when opened */
+  private stand: { x: number; com: Float64Array } | null = null;
+  /** the selected key pose as it was when picked, for R */
+  private picked: { col: number; row: number; pose: number[] } | null = null;
+  private trial: Trial | null = null;
+  /** the try's state as the panel last heard of it */
+  private trialSaid = '';
+  /** the root's height is held during a drag, so the part dragged stays under the pointer */
+  private drag: { joint: number; offset: number; rootY: number } | null = null;
   private selectedJoint: number | null = null;
   private hoverJoint: number | null = null;
   private confirmDelete = false;
@@ -73,9 +97,7 @@ export class EditorSession {
   constructor(
     private readonly host: EditorHost,
     private readonly changed: () => void = () => {},
-  ) {
-    this.shown = new SimPreview(() => host.sim());
-  }
+  ) {}
 
   get isOpen(): boolean {
     return this.draftNow !== null;
@@ -102,7 +124,23 @@ export class EditorSession {
       saved: this.host.store.names(this.character),
       replacing: this.replacing,
       confirmDelete: this.confirmDelete,
+      changedSincePicked: this.changedSincePicked(),
+      canTry: this.host.trialSim !== undefined,
+      trying: this.trial?.state() ?? null,
     };
+  }
+
+  /**
+   * What the stage shows of the character while open (fresh arrays): the key pose being edited,
+   * standing where the character stands, or a try's moment; the centre of mass is the live one, so
+   * the camera stays where it was. Null when closed.
+   */
+  shown(): ShownPose | null {
+    const stand = this.stand;
+    if (!this.draftNow || !stand) return null;
+    if (this.trial) return { poses: this.trial.poses(), target: this.trial.target(), com: stand.com.slice() };
+    const poses = this.editedPoses();
+    return poses ? { poses, target: poses.slice(), com: stand.com.slice() } : null;
   }
 
   /**
@@ -114,7 +152,12 @@ export class EditorSession {
     if (this.draftNow) this.finish(null, false);
     this.character = this.host.character();
     this.spec = this.host.spec(this.character);
-    const now = safe(() => this.host.sim().mapping());
+    const sim = this.host.sim();
+    const at = safe(() => sim.linkPoses());
+    const x = at && Number.isFinite(at[0]) ? at[0]! : 0;
+    const com = safe(() => sim.com());
+    this.stand = { x, com: com && com.length >= 2 ? Float64Array.from(com) : new Float64Array([x, 0]) };
+    const now = safe(() => sim.mapping());
     this.start(from ?? (now && now !== PREVIEW_NAME ? now : BLANK));
     this.after();
     // say so once if stored mappings had to be left out: they are gone at the next save
@@ -138,11 +181,50 @@ export class EditorSession {
   select(col: number, row: number): void {
     const d = this.draftNow;
     if (!d || !Number.isInteger(col) || !Number.isInteger(row) || col < 0 || row < 0 || col >= d.nu || row >= d.nv) return;
+    const again = d.selected.col === col && d.selected.row === row;
     d.select(col, row);
+    if (!again) this.pick();
     this.after();
   }
 
-  // a new grid line goes between the selected one and a neighbour, so it starts halfway between two key poses
+  /**
+   * R in the editor: the selected key pose goes back to how it was when it was picked (its edits
+   * since are dropped). Nothing else changes: the performance is not reset while the editor is open.
+   */
+  putBack(): void {
+    const d = this.draftNow;
+    const p = this.picked;
+    if (!d || !p || p.col !== d.selected.col || p.row !== d.selected.row) return;
+    this.drag = null;
+    d.restorePose(p.pose);
+    this.after();
+  }
+
+  /** Try: the selected key pose held with physics on a Sim of its own, or back to posing when one is on. */
+  tryIt(): void {
+    const d = this.draftNow;
+    if (!d || !this.stand) return;
+    if (this.trial) {
+      this.stopTrial();
+      this.changed();
+      return;
+    }
+    const make = this.host.trialSim;
+    if (!make) return;
+    this.drag = null;
+    try {
+      this.trial = new Trial(make(this.character), d, this.stand.x);
+    } catch (e) {
+      this.fail(`The character cannot try this pose: ${messageOf(e)}`);
+      return;
+    }
+    this.trialSaid = '';
+    this.errorText = '';
+    this.changed();
+  }
+
+  // a new grid line goes between the selected one and a neighbour, so it starts halfway between two key poses;
+  // after any grid change the selected key pose counts as picked afresh
   addColumn(): void {
     this.edit((d) => {
       const c = d.selected.col;
@@ -170,9 +252,9 @@ export class EditorSession {
     if (!this.draftNow || !Number.isFinite(deg)) return;
     this.draftNow.setAngle(index, deg);
     this.selectedJoint = index;
-    this.preview();
+    const wasTrying = this.stopTrial();
     // rewriting the field while it is typed in would fight the typing: only once it is done
-    if (final) this.changed();
+    if (final || wasTrying) this.changed();
   }
 
   /** The name field. */
@@ -190,7 +272,7 @@ export class EditorSession {
       this.fail(messageOf(e));
       return null;
     }
-    this.finish(name);
+    this.finish(name, true, true);
     return name;
   }
 
@@ -208,15 +290,21 @@ export class EditorSession {
       this.fail(messageOf(e));
       return;
     }
-    this.finish(null);
+    this.finish(null, true, true);
   }
 
   // ---- the canvas: canvas CSS px. True when the editor took the event (a part was grabbed)
 
   pointerDown(px: number, py: number): boolean {
+    // a press during a try is back to posing: the pose on screen is not the one a drag would turn
+    if (this.trial) {
+      this.stopTrial();
+      this.changed();
+      return true;
+    }
     const hit = this.pickAt(px, py);
-    if (!hit || !this.spec) return false;
-    this.drag = { joint: hit.joint, offset: grabOffset(this.spec, hit.poses, hit.joint, hit.x, hit.y) };
+    if (!hit || !this.spec || !this.draftNow) return false;
+    this.drag = { joint: hit.joint, offset: grabOffset(this.spec, hit.poses, hit.joint, hit.x, hit.y), rootY: hit.poses[1]! };
     this.selectedJoint = hit.joint;
     return true;
   }
@@ -232,21 +320,25 @@ export class EditorSession {
     const poses = this.editedPoses();
     if (w && poses) {
       this.draftNow.setAngle(this.drag.joint, dragAngle(this.spec, poses, this.drag.joint, w[0], w[1], this.drag.offset));
-      this.preview();
       this.changed();
     }
     return true;
   }
 
+  /** The end of a drag: the key pose stands on the ground again (its lowest point may have changed). */
   pointerUp(px: number, py: number): boolean {
     if (!this.drag) return false;
     this.pointerMove(px, py);
     this.drag = null;
+    this.changed();
     return true;
   }
 
-  /** What to draw this frame, or null when closed. Also re-asserts the preview on the Sim. */
-  overlay(): EditorOverlay | null {
+  /**
+   * What to draw this frame, or null when closed; `realSeconds` since the last frame runs a try
+   * on (at the host's tempo).
+   */
+  overlay(realSeconds = 0): EditorOverlay | null {
     const d = this.draftNow;
     const s = this.spec;
     if (!d || !s) return null;
@@ -255,7 +347,8 @@ export class EditorSession {
       this.close();
       return null;
     }
-    this.preview();
+    if (this.trial) this.runTrial(realSeconds);
+    if (this.trial) return editorOverlay(this.character, s, d, this.trial.poses(), null, null, this.trial.state());
     const poses = this.editedPoses();
     return poses ? editorOverlay(this.character, s, d, poses, this.selectedJoint, this.hoverJoint) : null;
   }
@@ -283,6 +376,8 @@ export class EditorSession {
     this.selectedJoint = null;
     this.hoverJoint = null;
     this.confirmDelete = false;
+    this.stopTrial();
+    this.pick();
   }
 
   private suggestName(base: string): string {
@@ -304,15 +399,58 @@ export class EditorSession {
       this.fail(messageOf(e));
       return;
     }
+    this.pick();
     this.after();
   }
 
-  /** After a change of selection or grid: show it, and the key pose on the character. */
+  /** The selected key pose as it is now is what R puts back. */
+  private pick(): void {
+    const d = this.draftNow;
+    this.picked = d ? { ...d.selected, pose: d.pose() } : null;
+  }
+
+  private changedSincePicked(): boolean {
+    const d = this.draftNow;
+    const p = this.picked;
+    if (!d || !p || p.col !== d.selected.col || p.row !== d.selected.row) return false;
+    const now = d.pose();
+    return p.pose.some((a, i) => a !== now[i]);
+  }
+
+  /** After a change of selection, grid or pose: back to posing, and the panel shows it. */
   private after(): void {
     this.errorText = '';
     this.confirmDelete = false;
-    this.preview();
+    this.stopTrial();
     this.changed();
+  }
+
+  /** Ends a try, if one is on; true if one was. */
+  private stopTrial(): boolean {
+    const t = this.trial;
+    if (!t) return false;
+    this.trial = null;
+    this.trialSaid = '';
+    t.free();
+    return true;
+  }
+
+  // a try runs on by a frame; the panel hears when it falls or ends, not every frame
+  private runTrial(realSeconds: number): void {
+    const t = this.trial!;
+    try {
+      t.advance(realSeconds, this.host.tempo?.() ?? 1);
+    } catch (e) {
+      this.stopTrial();
+      this.fail(`The try stopped: ${messageOf(e)}`);
+      return;
+    }
+    const st = t.state();
+    const said = `${st.fellAt}|${st.done}`;
+    if (said !== this.trialSaid) {
+      this.trialSaid = said;
+      this.changed();
+    }
   }
 
   private fail(text: string): void {
@@ -320,24 +458,11 @@ export class EditorSession {
     this.changed();
   }
 
-  /** Gives the live Sim the draft and holds its input at the selected key pose. */
-  private preview(): void {
-    if (this.draftNow) this.say(this.shown.show(this.draftNow, this.character, this.replacing) ?? '');
-  }
-
-  // an error found while previewing (every frame): the panel hears of it once
-  private say(text: string): void {
-    if (text === this.errorText) return;
-    this.errorText = text;
-    this.changed();
-  }
-
-  /** The edited key pose's link poses, standing where the character's root is now. */
+  /** The edited key pose's link poses, standing on the ground where the character stands (during a drag, at the height it had when grabbed). */
   private editedPoses(): Float64Array | null {
-    if (!this.draftNow || !this.spec) return null;
-    const root = safe(() => this.host.sim().targetPoses());
-    if (!root || root.length < 3) return null;
-    return keyPosePoses(this.spec, root, this.draftNow.pose());
+    if (!this.draftNow || !this.spec || !this.stand) return null;
+    const pose = this.draftNow.pose();
+    return standingPoses(this.spec, this.stand.x, pose, this.drag?.rootY ?? groundedRootY(this.spec, pose));
   }
 
   private worldAt(px: number, py: number): readonly [number, number] | null {
@@ -355,18 +480,28 @@ export class EditorSession {
     return joint === null ? null : { joint, x: w[0], y: w[1], poses };
   }
 
-  /** Closes; gives the Sim back its mapping (the app reinstalls it anyway) and tells the app. */
-  private finish(saved: string | null, notify = true): void {
+  /** Closes and tells the app; `storeChanged` after a save or a delete. */
+  private finish(saved: string | null, notify = true, storeChanged = false): void {
     if (!this.draftNow) return;
-    this.shown.release();
+    this.stopTrial();
     this.draftNow = null;
     this.spec = null;
+    this.stand = null;
+    this.picked = null;
     this.drag = null;
     this.errorText = '';
     this.changed();
     if (notify) {
-      this.host.onClosed?.(saved);
+      this.host.onClosed?.(saved, storeChanged);
       if (saved !== null) this.host.onSaved(saved);
     }
+  }
+}
+
+export function safe<T>(f: () => T): T | null {
+  try {
+    return f();
+  } catch {
+    return null;
   }
 }

@@ -1,8 +1,10 @@
-// Posing by dragging: the kinematics that turn a press and a drag on the canvas into a joint
-// angle, on the one link transform the drawing uses (character.ts toWorld). No DOM.
+// Posing without physics: a key pose's link poses from its joint angles, standing on the ground,
+// and the kinematics that turn a press and a drag on the canvas into a joint angle, on the one
+// link transform the drawing uses (character.ts toWorld). No DOM.
 import { toWorld } from '../character';
 import type { MappingDraft } from './draft';
 import { roundAngle, type EditorJoint, type EditorSpec } from './spec';
+import type { TrialState } from './trial';
 
 /** [x, y, angle] per link, world metres, radians: the layout of Sim.linkPoses() and targetPoses(). */
 export type Poses = ArrayLike<number>;
@@ -27,6 +29,27 @@ export function keyPosePoses(spec: EditorSpec, root: ArrayLike<number>, anglesDe
     out[3 * j.child + 2] = a;
   }
   return out;
+}
+
+/**
+ * The root height that stands a key pose on the ground: its lowest contact point on y = 0, the
+ * root turned as the character starts. A character without contact points keeps its starting height.
+ */
+export function groundedRootY(spec: EditorSpec, anglesDeg: readonly number[]): number {
+  if (spec.contacts.length === 0) return spec.rootY;
+  const poses = keyPosePoses(spec, [0, 0, spec.rootAngle], anglesDeg);
+  let lowest = Infinity;
+  for (const c of spec.contacts) lowest = Math.min(lowest, toWorld(poses, c.link, c.point)[1]);
+  return -lowest;
+}
+
+/**
+ * A key pose as the editor shows it: upright (the root turned as the character starts), its root
+ * at `x`, standing on the ground, or with the root at height `rootY` when given (held still during
+ * a drag, so the part dragged stays under the pointer while the lowest point changes).
+ */
+export function standingPoses(spec: EditorSpec, x: number, anglesDeg: readonly number[], rootY = groundedRootY(spec, anglesDeg)): Float64Array {
+  return keyPosePoses(spec, [x, rootY, spec.rootAngle], anglesDeg);
 }
 
 /** A joint's hinge in world metres. */
@@ -137,10 +160,12 @@ const wrapPi = (rad: number) => rad - 2 * Math.PI * Math.round(rad / (2 * Math.P
 /** Plain data for drawing the editor over the scene. */
 export interface EditorOverlay {
   readonly character: string;
-  /** the edited key pose, [x, y, angle] per link, world metres, standing where the character is */
+  /** the edited key pose, [x, y, angle] per link, world metres, standing where the character is (during a try, the try's moment) */
   readonly poses: Float64Array;
-  /** each joint's hinge, world metres, in joint order */
+  /** each joint's hinge, world metres, in joint order; none during a try (there is nothing to grab) */
   readonly pivots: readonly (readonly [number, number])[];
+  /** a try on screen (trial.ts), null while posing */
+  readonly trying: TrialState | null;
   /** the joint being dragged or last dragged, and the one under the pointer */
   readonly selectedJoint: number | null;
   readonly hoverJoint: number | null;
@@ -149,12 +174,20 @@ export interface EditorOverlay {
     readonly nv: number;
     readonly points: readonly { readonly col: number; readonly row: number; readonly u: number; readonly v: number; readonly selected: boolean }[];
   };
-  /** the selected key pose and the input the Sim is held at */
+  /** the selected key pose and its input */
   readonly selected: { readonly col: number; readonly row: number; readonly u: number; readonly v: number };
 }
 
-/** The overlay of the draft's selected key pose standing at `poses`, with its hinges and the grid. */
-export function editorOverlay(character: string, s: EditorSpec, d: MappingDraft, poses: Float64Array, selectedJoint: number | null, hoverJoint: number | null): EditorOverlay {
+/** The overlay of the draft's selected key pose standing at `poses`, with its hinges and the grid (a try's moment: no hinges). */
+export function editorOverlay(
+  character: string,
+  s: EditorSpec,
+  d: MappingDraft,
+  poses: Float64Array,
+  selectedJoint: number | null,
+  hoverJoint: number | null,
+  trying: TrialState | null = null,
+): EditorOverlay {
   const points = [];
   for (let row = 0; row < d.nv; row++) {
     for (let col = 0; col < d.nu; col++) {
@@ -166,7 +199,8 @@ export function editorOverlay(character: string, s: EditorSpec, d: MappingDraft,
   return {
     character,
     poses,
-    pivots: s.joints.map((j) => jointPivot(s, poses, j.index)),
+    pivots: trying ? [] : s.joints.map((j) => jointPivot(s, poses, j.index)),
+    trying,
     selectedJoint,
     hoverJoint,
     grid: { nu: d.nu, nv: d.nv, points },

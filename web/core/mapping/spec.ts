@@ -30,8 +30,8 @@ export const ANGLE_BOUND_DEG = 360;
 /** A mapping's JSON text, UTF-8 bytes: the recording format's cap on custom mappings (LIMITS.customBytes). */
 export const MAPPING_MAX_BYTES = 65536;
 /**
- * While the editor is open, the draft is given to the live Sim under this name so the real
- * character shows the key pose being edited. No saved mapping may take it.
+ * Try (the draft with physics, on a Sim of its own) gives that Sim the draft under this name, so
+ * a draft without a name yet can be tried. No saved mapping may take it.
  */
 export const PREVIEW_NAME = '(mapping editor)';
 /** localStorage key prefix; the character's name follows. Bump the version if the value's shape changes. */
@@ -71,9 +71,20 @@ export interface MappingJson {
   mirror: [string, string][];
 }
 
+/** A ground contact point: link index and the point in its frame, metres. */
+export interface EditorContact {
+  readonly link: number;
+  readonly point: Vec2;
+}
+
 export interface EditorSpec {
   readonly character: string;
   readonly links: readonly string[];
+  /** the root link's starting angle (radians) and height (metres): a key pose is shown upright, as the character starts */
+  readonly rootAngle: number;
+  readonly rootY: number;
+  /** where the character touches the ground: a key pose is shown with the lowest of these on it */
+  readonly contacts: readonly EditorContact[];
   /** links drawn behind (the biped's far leg): picking prefers the others */
   readonly far: readonly boolean[];
   readonly joints: readonly EditorJoint[];
@@ -126,7 +137,26 @@ export function editorSpec(specJson: string): EditorSpec {
   const initialDeg = Array.isArray(raw.initialDeg) ? (raw.initialDeg as unknown[]).map(Number) : [];
   if (initialDeg.length !== dof || !initialDeg.every(Number.isFinite)) fail(`initialDeg must have ${dof} angles`);
   if (!Array.isArray(raw.mappings) || raw.mappings.length === 0) fail('has no mappings');
-  const partial: EditorSpec = { character, links, far: links.map((l) => farNames.has(l)), joints, initialDeg, builtIns: [] };
+  const root = isRecord(raw.root) ? raw.root : {};
+  const rootAngleDeg = Number(root.angleDeg ?? 0);
+  const rootY = isVec2(root.position) ? root.position[1] : 0;
+  if (!Number.isFinite(rootAngleDeg)) fail('root.angleDeg must be a number');
+  const contacts = (Array.isArray(raw.contacts) ? (raw.contacts as unknown[]) : []).map((c, i): EditorContact => {
+    const link = isRecord(c) ? links.indexOf(String(c.link)) : -1;
+    if (!isRecord(c) || link < 0 || !isVec2(c.point)) return fail(`contacts[${i}] needs a link and a point`);
+    return { link, point: [c.point[0], c.point[1]] };
+  });
+  const partial: EditorSpec = {
+    character,
+    links,
+    rootAngle: (rootAngleDeg * Math.PI) / 180,
+    rootY,
+    contacts,
+    far: links.map((l) => farNames.has(l)),
+    joints,
+    initialDeg,
+    builtIns: [],
+  };
   // the embedded mappings go through the same reader as anything else, without the limits check:
   // the biped's squat holds its ankles past their limits on purpose
   const builtIns = (raw.mappings as unknown[]).map((m, i) => {

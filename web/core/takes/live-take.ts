@@ -79,8 +79,6 @@ export class LiveTake {
   private readonly now: () => number;
   private readonly physics: TakePhysics;
   private readonly changed: () => void;
-  /** the mapping editor holds the Sim: the live take is a stand-in, dropped when it ends */
-  private standingIn = false;
 
   constructor(options: LiveTakeOptions) {
     this.physics = options.physics;
@@ -93,17 +91,15 @@ export class LiveTake {
 
   /**
    * A new take on a Sim just made (step 0), with the custom mappings it holds (name → JSON, in its
-   * order): the Sim's settings now are the take's start. `standIn` while the mapping editor holds
-   * the Sim: then it is a stand-in too, dropped when it ends. Throws, leaving the old take, if the
+   * order): the Sim's settings now are the take's start. Throws, leaving the old take, if the
    * recording cannot start.
    */
-  begin(sim: TakeSim, customs: ReadonlyMap<string, string>, standIn = false): void {
+  begin(sim: TakeSim, customs: ReadonlyMap<string, string>): void {
     const recorder = startRecording(sim, customs);
     const keyframes = new Keyframes({ every: keyframeEvery(sim.dt) });
     keyframes.offer(0, () => sim.snapshot());
-    // the take before ends here (a stand-in for the editor's time is dropped)
-    if (this.recorder) this.takes.finishLive(this.standingIn ? null : this.recordingOrNull());
-    this.standingIn = standIn;
+    // the take before ends here
+    if (this.recorder) this.takes.finishLive(this.recordingOrNull());
     this.takes.startLive(sim.character);
     this.adopt(sim, recorder, keyframes);
   }
@@ -130,23 +126,6 @@ export class LiveTake {
     this.adopt(sim, recorder, keyframes);
     // a replay gives the Sim the recording's custom mappings, in the recording's order
     return { sim, customs: new Map(rec.mappings.filter((m) => m.custom !== undefined).map((m) => [m.name, m.custom!])) };
-  }
-
-  /**
-   * The mapping editor takes the Sim: the take so far is kept as it is (when long enough), and a
-   * stand-in live take follows, dropped when the next take begins.
-   */
-  standIn(character: string): void {
-    this.back();
-    this.takes.finishLive(this.recordingOrNull());
-    this.takes.startLive(character);
-    this.standingIn = true;
-    this.changed();
-  }
-
-  /** The live take is the mapping editor's stand-in. */
-  get standing(): boolean {
-    return this.standingIn;
   }
 
   // ---- what the performer does, recorded as the Sim receives it
@@ -264,9 +243,6 @@ export class LiveTake {
    * the 10-minute limit).
    */
   recording(): Recording {
-    if (this.standingIn) {
-      throw new RecordingError('invalid', 'The mapping editor is open: what the character does now is not a performance. Close the editor, then share.');
-    }
     if (this.headStep > LIMITS.steps) {
       throw new RecordingError('size', `This take is ${Math.round(this.headStep * this.sim.dt)} s long; a recording holds at most ${Math.round(LIMITS.steps * this.sim.dt)} s. Press R to start a new take.`);
     }
@@ -300,7 +276,6 @@ export class LiveTake {
 
   /** The live take as it stands, with its name and marks, for keeping across a reload; null when it cannot be a recording. */
   kept(): FinishedTake | null {
-    if (this.standingIn) return null;
     const rec = this.recordingOrNull();
     return rec ? this.takes.liveAs(rec) : null;
   }
@@ -341,7 +316,7 @@ export class LiveTake {
 
   // a take past the 10-minute limit cannot be a Recording: it is not kept (the HUD said so)
   private recordingOrNull(): Recording | null {
-    if (!this.recorder || this.standingIn) return null;
+    if (!this.recorder) return null;
     try {
       return this.recording();
     } catch {

@@ -1,5 +1,6 @@
-// The mapping editor over the scene: the edited key pose as an orange wireframe with its hinges,
-// and the grid of key poses as rings in the input square; and which ring a press lands on.
+// The mapping editor over the scene: the edited key pose as an orange wireframe with its hinges
+// (the character under it is drawn in that pose too), and the grid of key poses as rings in the
+// input square; and which ring a press lands on.
 import type { Camera } from '../../core/camera';
 import type { CharacterDrawing } from '../../core/character';
 import { inputToPoint, type Square } from '../../core/input';
@@ -38,7 +39,8 @@ export function drawMappingEditorOverlay(
   const cam = f.camera;
   const map = mapAround([cam.x, 0], { x: cam.width / 2, y: cam.groundY }, cam.ppm);
   ctx.save();
-  if (f.drawing.name === o.character) drawWireframe(ctx, f.drawing, o.poses, map, EDIT_WIRE);
+  // a try's moment is the physics' pose, not the key pose: no edit wireframe on it
+  if (f.drawing.name === o.character && !o.trying) drawWireframe(ctx, f.drawing, o.poses, map, EDIT_WIRE);
   o.pivots.forEach(([x, y], i) => {
     const sx = map.ox + x * map.scale;
     const sy = map.oy - y * map.scale;

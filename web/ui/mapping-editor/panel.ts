@@ -1,10 +1,11 @@
 // The mapping editor's panel: the DOM of core/mapping/editing.ts's EditorSession — where to start
-// from, the grid of key poses, the joint angles, the grid tools, the name, Save / Cancel / Delete
-// and the error line. It renders the session after every change and passes the performer's
-// clicks and typing to it. Everything shown is set with textContent; the styles are classes of
-// style.css (the site's CSP forbids inline styles).
+// from, the grid of key poses, the grid tools, putting a key pose back and trying it, the joint
+// angles, the name, Save / Cancel / Delete and the error line. It renders the session after every
+// change and passes the performer's clicks and typing to it. Everything shown is set with
+// textContent; the styles are classes of style.css (the site's CSP forbids inline styles).
 import { BLANK, EditorSession, type EditorHost, type EditorView } from '../../core/mapping/editing';
 import { maxGrid, nameMaxBytes } from '../../core/mapping/spec';
+import { TRIAL_SECONDS, type TrialState } from '../../core/mapping/trial';
 
 export interface MappingEditorPanel {
   readonly session: EditorSession;
@@ -29,7 +30,8 @@ class Panel {
   private readonly joints: HTMLElement;
   private readonly nameInput: HTMLInputElement;
   private readonly errorLine: HTMLElement;
-  private readonly tools: Record<'addColumn' | 'removeColumn' | 'addRow' | 'removeRow' | 'remove', HTMLButtonElement>;
+  private readonly trialNote: HTMLElement;
+  private readonly tools: Record<'addColumn' | 'removeColumn' | 'addRow' | 'removeRow' | 'putBack' | 'tryIt' | 'remove', HTMLButtonElement>;
   private angleInputs: HTMLInputElement[] = [];
   private jointsFor: unknown = null;
   private nameFor: unknown = null;
@@ -54,11 +56,15 @@ class Panel {
     this.nameInput.spellcheck = false;
     this.errorLine = this.roled(this.el('p', 'me-error'), 'error');
     this.errorLine.setAttribute('role', 'alert');
+    this.trialNote = this.roled(this.el('div', 'me-note me-trial'), 'trial');
+    this.trialNote.setAttribute('aria-live', 'polite');
     this.tools = {
       addColumn: this.button('+ column', 'add-column', () => s.addColumn(), 'Insert a column next to the selected key pose, halfway between its neighbours'),
       removeColumn: this.button('− column', 'remove-column', () => s.removeColumn(), 'Remove the selected column'),
       addRow: this.button('+ row', 'add-row', () => s.addRow(), 'Insert a row next to the selected key pose, halfway between its neighbours'),
       removeRow: this.button('− row', 'remove-row', () => s.removeRow(), 'Remove the selected row'),
+      putBack: this.button('↺ put back (R)', 'put-back', () => s.putBack(), 'Put this key pose back as it was when you picked it (R)'),
+      tryIt: this.button('Try ▸', 'try', () => s.tryIt(), `Hold this key pose with physics for ${TRIAL_SECONDS} s, from a standing start, on a copy of the character: nothing is recorded`),
       remove: this.button('Delete', 'delete', () => s.removeSaved(), 'Delete this saved mapping'),
     };
     this.layOut();
@@ -79,12 +85,21 @@ class Panel {
     sourceRow.append(this.source);
     const gridTools = row();
     gridTools.append(this.tools.addColumn, this.tools.removeColumn, this.tools.addRow, this.tools.removeRow);
+    const poseTools = row();
+    poseTools.append(this.tools.putBack, this.tools.tryIt);
     const nameRow = this.el('label', 'me-row', 'Name ');
     nameRow.append(this.nameInput);
     const actions = row();
     actions.append(this.button('Save', 'save', () => this.save(), 'Save the mapping (Enter in the name)'), this.button('Cancel', 'cancel', () => this.session.close(), 'Close without saving (Esc)'), this.tools.remove);
-    const hint = this.el('div', 'me-note', 'Drag a part of the character to turn it at its joint, or type angles (degrees).');
-    this.root.append(title, sourceRow, this.el('div', 'me-label', 'Key poses (v up, u right)'), this.grid, gridTools, this.where, this.joints, hint, nameRow, actions, this.errorLine);
+    const hint = this.roled(
+      this.el(
+        'div',
+        'me-note me-hint',
+        'Drag a part of the character to turn it at its joint, or type angles (degrees). The character is posed, not simulated: it holds still, and nothing is recorded while the editor is open. R puts the key pose back as it was when you picked it; Try ▸ runs it with physics on a copy.',
+      ),
+      'hint',
+    );
+    this.root.append(title, sourceRow, this.el('div', 'me-label', 'Key poses (v up, u right)'), this.grid, gridTools, this.where, poseTools, this.trialNote, this.joints, hint, nameRow, actions, this.errorLine);
   }
 
   private listen(): void {
@@ -202,6 +217,12 @@ class Panel {
     t.removeColumn.disabled = v.draft.nu <= 1;
     t.addRow.disabled = v.draft.nv >= maxGrid();
     t.removeRow.disabled = v.draft.nv <= 1;
+    t.putBack.disabled = !v.changedSincePicked;
+    t.tryIt.hidden = !v.canTry;
+    t.tryIt.textContent = v.trying ? 'Back to posing' : 'Try ▸';
+    t.tryIt.setAttribute('aria-pressed', String(v.trying !== null));
+    this.trialNote.hidden = v.trying === null;
+    this.trialNote.textContent = v.trying ? trialText(v.trying) : '';
     t.remove.hidden = v.replacing === null;
     t.remove.textContent = v.confirmDelete ? 'Really delete?' : 'Delete';
   }
@@ -229,4 +250,11 @@ class Panel {
     });
     return b;
   }
+}
+
+/** How a try went, in words: it says what it shows and that the performance is untouched. */
+export function trialText(t: TrialState): string {
+  const fell = t.fellAt === null ? '' : ` It fell after ${t.fellAt.toFixed(1)} s.`;
+  if (!t.done) return `Trying: a copy of the character holds this key pose from a standing start for ${TRIAL_SECONDS} s; the performance is untouched.${fell}`;
+  return `Tried for ${TRIAL_SECONDS} s:${fell || ' it stayed up.'} Press the character or “Back to posing” to pose again.`;
 }

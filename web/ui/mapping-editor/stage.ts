@@ -1,12 +1,13 @@
 // The mapping editor on the page: its panel, its presses on the stage, its overlay layer, and
-// opening and closing it around the session (the editor holds the Sim while open; closing
-// reinstalls it).
+// opening and closing it around the session (core/mapping/on-session.ts): while it is open the
+// Sim stands still and the stage shows the key pose being edited.
 import { screenToWorld, type Camera } from '../../core/camera';
-import type { CharacterCatalog } from '../../core/characters';
 import type { Square } from '../../core/input';
 import type { EditorOverlay, EditorSession } from '../../core/mapping/editing';
+import { openEditor, sessionEditorHost } from '../../core/mapping/on-session';
 import type { CustomMappings } from '../../core/mapping/store';
 import type { Session } from '../../core/session';
+import { simPhysics } from '../../core/sim-physics';
 import type { OverlayLayer } from '../presenter';
 import { routeEditorPointer } from './canvas';
 import { drawMappingEditorOverlay } from './overlay';
@@ -26,36 +27,34 @@ export function editorOnStage(o: {
   container: HTMLElement;
   canvas: HTMLCanvasElement;
   session: Session;
-  catalog: CharacterCatalog;
   mappings: CustomMappings;
   /** the camera of the last frame drawn */
   camera(): Camera | null;
   square(): Square;
-  /** automatic control lets go while the editor holds the Sim */
-  stopControl(): void;
 }): EditorOnStage {
   const { session } = o;
   let drawn: EditorOverlay | null = null;
-  const { session: editor } = mountMappingEditor(o.container, {
-    character: () => session.character,
-    spec: (n) => o.catalog.get(n).editor,
-    sim: () => session.liveSim,
-    store: o.mappings,
-    canvasToWorld: (px, py) => ((cam) => (cam ? screenToWorld(cam, px, py) : null))(o.camera()),
-    onClosed: () => session.endEditing(),
-    onSaved: (name) => session.selectMapping(name),
-  });
+  let lastFrame: number | null = null;
+  const { session: editor } = mountMappingEditor(
+    o.container,
+    sessionEditorHost(session, {
+      store: o.mappings,
+      canvasToWorld: (px, py) => ((cam) => (cam ? screenToWorld(cam, px, py) : null))(o.camera()),
+      physics: simPhysics,
+    }),
+  );
   routeEditorPointer(o.canvas, editor, () => drawn, o.square);
   return {
     editor,
     toggle() {
       if (editor.isOpen) return editor.close();
-      session.beginEditing();
-      o.stopControl();
-      editor.open();
+      openEditor(session, editor);
     },
     layer(ctx, f) {
-      drawn = editor.overlay();
+      // a try runs on the frames' real time, at the performer's tempo
+      const now = performance.now();
+      drawn = editor.overlay(lastFrame === null ? 0 : (now - lastFrame) / 1000);
+      lastFrame = drawn ? now : null;
       if (drawn) drawMappingEditorOverlay(ctx, drawn, { camera: f.camera, square: f.square, drawing: session.drawing });
     },
     drawn: () => drawn,

@@ -3,6 +3,7 @@
 import { CharacterCatalog } from './core/characters';
 import { CustomMappings } from './core/mapping/store';
 import { loadSettings, Preferences, saveSettings } from './core/preferences';
+import { PoolLanes } from './core/predictions/pool-lanes';
 import { PredictionDriver } from './core/predictions/prediction-driver';
 import { Session } from './core/session';
 import { simPhysics } from './core/sim-physics';
@@ -31,11 +32,14 @@ export async function loadSession(compiled: WebAssembly.Module) {
 }
 
 /** The workers get the module compiled once; the previews run on a pool of their own, resting
- * longer when over budget so they never starve the ordinary set. */
+ * longer when over budget so they never starve the ordinary set. The player's predictions share
+ * the ordinary pool: the live screen asks nothing while a recording plays. */
 export function startWorkers(compiled: WebAssembly.Module) {
   const workers = new TrackedWorkers();
   const pool = new RolloutPool({ size: poolSize(navigator.hardwareConcurrency), module: compiled, createWorker: workers.create });
-  const predictions = new PredictionDriver(pool);
+  const lanes = new PoolLanes(pool);
+  const predictions = new PredictionDriver(lanes.lane());
   const alternates = new PredictionDriver(new RolloutPool({ size: 1, module: compiled, createWorker: new TrackedWorkers().create }), { rest: 2 });
-  return { workers, pool, predictions, alternates };
+  const replays = new PredictionDriver(lanes.lane());
+  return { workers, pool, predictions, alternates, replays };
 }

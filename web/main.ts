@@ -38,7 +38,7 @@ import './ui/style.css';
 async function start(): Promise<void> {
   const compiled = await compilePhysics();
   const { store, catalog, mappings, kept, preferences, session } = await loadSession(compiled);
-  const { workers, pool, predictions, alternates } = startWorkers(compiled);
+  const { workers, pool, predictions, alternates, replays } = startWorkers(compiled);
   const autopilot = new AutoPilot((name) => catalog.get(name).json);
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
@@ -55,7 +55,7 @@ async function start(): Promise<void> {
     notice.show(m.kind, m.text);
     panel.sync();
   };
-  const player = new PlayerMode(simPhysics, byId('player'), notice, forgetLink, keepMappings);
+  const player = new PlayerMode(simPhysics, byId('player'), notice, forgetLink, keepMappings, { driver: replays, settings: () => session.settings.predictions });
   const desk = new RecordingDesk({ session, physics: simPhysics, player, share: shareBox, notice, wireframe: () => session.settings.display.wireframe });
 
   // layers over the scene and the miniatures: automatic control's dot, the mapping editor

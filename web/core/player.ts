@@ -50,9 +50,15 @@ export class Player {
   verdict: ReplayVerdict | null = null;
   endHash: string | null = null;
   error: string | null = null;
+  /**
+   * The custom mappings' JSON in the order the Sim was given them: a rollout worker needs them to
+   * restore the Sim's snapshots (the replay's predictions).
+   */
+  readonly customMappings: readonly string[];
   private readonly replayer: Replayer;
   /** steps owed to the replay (fractional) */
   private owed = 0;
+  private jumpCount = 0;
 
   /**
    * Opens `rec` on a fresh `sim` (the player owns it from here: dispose() frees it), paused at
@@ -61,6 +67,9 @@ export class Player {
   constructor(rec: Recording, sim: PlayerSim) {
     this.recording = rec;
     this.sim = sim;
+    // applyStart gives a fresh Sim the recording's custom mappings, in its order, after the built-in ones
+    const builtIn = sim.mappings();
+    this.customMappings = rec.mappings.filter((m) => m.custom !== undefined && !builtIn.includes(m.name)).map((m) => m.custom!);
     try {
       this.replayer = new Replayer(rec, sim);
       this.replayer.seek(rec.marks.in);
@@ -81,6 +90,14 @@ export class Player {
 
   get auto(): boolean {
     return this.replayer.auto;
+  }
+
+  /**
+   * Counts the jumps (every seek, a loop back, playing again from the end): what was computed for
+   * the state before a jump says nothing about the state after it.
+   */
+  get jumps(): number {
+    return this.jumpCount;
   }
 
   play(): void {
@@ -106,6 +123,7 @@ export class Player {
   /** Goes to `step` (clamped to 0 … end); seeking back restores the nearest keyframe. */
   seek(step: number): void {
     this.owed = 0;
+    this.jumpCount++;
     this.guard(() => this.replayer.seek(step));
     this.check();
   }
@@ -117,12 +135,24 @@ export class Player {
     const n = Math.floor(this.owed + 1e-9);
     if (n <= 0) return;
     this.owed -= n;
-    this.guard(() => this.replayer.advance(this.replayer.step + n));
+    this.stepBy(n);
+  }
+
+  /**
+   * Plays exactly `n` steps, as far as the end (the browser tests' manual clock counts steps, not
+   * seconds); at the end it loops or pauses. Paused, nothing. Returns the steps taken.
+   */
+  stepBy(n: number): number {
+    if (!this.playing || this.error || !(n > 0)) return 0;
+    const from = this.replayer.step;
+    this.guard(() => this.replayer.advance(from + Math.floor(n)));
+    const taken = this.replayer.step - from;
     this.check();
     if (this.replayer.done) {
       if (this.loop) this.seek(this.recording.marks.in);
       else this.pause();
     }
+    return taken;
   }
 
   state(): PlayerState {

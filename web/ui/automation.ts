@@ -19,7 +19,7 @@ import type { EditorOverlay, EditorSession } from '../core/mapping/editing';
 import type { DisplayedSet, PredictionDriver } from '../core/predictions/prediction-driver';
 import type { Session } from '../core/session';
 import { stateEntries, type LiveView } from './live-view';
-import type { PlayerMode } from './player-mode';
+import type { PlayerMode, ReplayPredictionsState } from './player-mode';
 import type { Screen } from './screen';
 
 /** One answered sample of the displayed set, as state() reports it. */
@@ -89,6 +89,11 @@ export interface GlimpseState extends SessionState {
   mode: 'live' | 'player';
   /** the player: position, speed, loop, and the verdict once the end was reached; null when live */
   player: PlayerState | null;
+  /**
+   * the player's predictions: recomputed from the replay at its step, centred on the recorded
+   * input (the marker), as last drawn; null when live
+   */
+  playerPredictions: ReplayPredictionsState | null;
   /** the message on screen (a link that could not be opened, an export saved), null if none */
   notice: { kind: 'error' | 'info'; text: string } | null;
   /** the last link shared: 'copied' to the clipboard, or only 'shown' in the box */
@@ -156,6 +161,8 @@ export interface GlimpseDebug {
   prediction(index: number): PredictionDetail | null;
   /** the same for the mode-change previews' displayed set */
   alternate(index: number): PredictionDetail | null;
+  /** the same for the player's predictions as last drawn */
+  playerPrediction(index: number): PredictionDetail | null;
   /** the main simulation's link poses now, [x, y, angle] per link */
   mainPoses(): number[];
   /** Holds (u, v) on the main simulation for exactly `steps` fixed steps, now (the oracle check). */
@@ -177,6 +184,7 @@ export interface GlimpseDebug {
    * Under the manual clock: runs frames of 1/60 s at the tempo chosen until `steps` (or
    * `seconds`) of simulated time were taken, or `frames` were presented. A frame held by automatic
    * control waits for its predictions. Rejects when the simulation cannot go on (paused, an error).
+   * While the player shows a recording, the player's frames at its speed instead (it must be playing).
    */
   advance(req: AdvanceRequest): Promise<Advanced>;
   /** A performer as a function of simulated time, applied at every control point; null: the pointer again. */
@@ -288,6 +296,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     clock: live.manual.on ? 'manual' : 'real',
     mode: a.player.active ? 'player' : 'live',
     player: a.player.state(),
+    playerPredictions: a.player.predictionsState(),
     notice: a.notice.shown,
     share: a.shareBox.url === null ? null : { url: a.shareBox.url, outcome: a.shareBox.outcome, open: a.shareBox.open },
     exporting: a.exporting(),
@@ -313,6 +322,7 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
     workers: () => ({ live: a.workers.count, poolSize: a.pool.size, ...a.pool.stats }),
     prediction: (index) => detailOf(view.onScreen.shown, index),
     alternate: (index) => detailOf(view.altOnScreen.shown, index),
+    playerPrediction: (index) => detailOf(a.player.drawnPredictions(), index),
     mainPoses: () => Array.from(session.poses().poses),
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => view.drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),
@@ -322,8 +332,10 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
     clock: (mode) => {
       if (mode !== 'manual' && mode !== 'real') throw new Error(`clock: "manual" or "real", not ${JSON.stringify(mode)}`);
       live.setClock(mode);
+      a.player.setClock(mode);
     },
-    advance: (req) => live.advance(req, () => a.screen.presentManual(), () => (a.player.active ? 'the player is showing a recording' : null)),
+    // while a recording plays, simulated time is the player's
+    advance: (req) => (a.player.active ? a.player.advance(req) : live.advance(req, () => a.screen.presentManual(), () => (a.player.active ? 'the player is showing a recording' : null))),
     perform: (script) => session.stepper.perform(script),
     pauseAt: (step) => session.stepper.pauseAtStep(step),
   };

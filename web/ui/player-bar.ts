@@ -1,14 +1,17 @@
 // The player's controls, along the bottom while a shared recording plays: play/pause, speed,
-// a timeline slider to scrub, loop, the time, the verdict when the end is reached ("exact replay"
-// or a mismatch warning), and the way back to performing. Updated every frame from PlayerState;
-// it only touches the DOM when something it shows changed.
+// a timeline slider to scrub, loop, the predictions on or off, the time, the verdict when the end is
+// reached ("exact replay" or a mismatch warning), and the way back to performing. Updated every
+// frame from PlayerState; it only touches the DOM when something it shows changed.
 import { PLAYER_SPEEDS, type PlayerState } from '../core/player';
+import './player.css';
 
 export interface PlayerControls {
   toggle(): void;
   seek(step: number): void;
   setSpeed(speed: number): void;
   setLoop(on: boolean): void;
+  /** the predictions the performer saw, recomputed from the replay, shown or not */
+  setPredictions(on: boolean): void;
   /** saves the recording's custom mappings as the viewer's own */
   keepMappings(): void;
   close(): void;
@@ -27,6 +30,8 @@ export class PlayerBar {
   private readonly scrub: HTMLInputElement;
   private readonly time: HTMLElement;
   private readonly loop: HTMLInputElement;
+  private readonly predictionsLabel: HTMLElement;
+  private readonly predictions: HTMLInputElement;
   private readonly verdict: HTMLElement;
   private readonly keep: HTMLButtonElement;
   private shown = '';
@@ -74,6 +79,15 @@ export class PlayerBar {
       release(e);
     });
     loopLabel.append(this.loop, ' loop');
+    this.predictionsLabel = el('label', 'player-predictions-label', 'player-toggle');
+    this.predictionsLabel.title = 'The predictions the performer saw, recomputed from the replay with your prediction settings';
+    this.predictions = el('input', 'player-predictions');
+    this.predictions.type = 'checkbox';
+    this.predictions.addEventListener('change', (e) => {
+      controls.setPredictions(this.predictions.checked);
+      release(e);
+    });
+    this.predictionsLabel.append(this.predictions, ' predictions');
     this.verdict = el('span', 'player-verdict');
     this.verdict.setAttribute('role', 'status');
     // a recording performed with someone's own mappings carries them: the viewer can keep them
@@ -94,18 +108,21 @@ export class PlayerBar {
       release(e);
       controls.close();
     });
-    root.append(this.title, this.play, this.speed, this.scrub, this.time, loopLabel, this.verdict, this.keep, close);
+    root.append(this.title, this.play, this.speed, this.scrub, this.time, loopLabel, this.predictionsLabel, this.verdict, this.keep, close);
     root.hidden = true;
   }
 
-  /** Shows the bar for a state, or hides it (null); `custom` names the recording's own mappings. */
-  update(s: PlayerState | null, custom: readonly string[] = []): void {
+  /**
+   * Shows the bar for a state, or hides it (null); `custom` names the recording's own mappings;
+   * `predictions` is the toggle's state (null: this player shows none, and the toggle is hidden).
+   */
+  update(s: PlayerState | null, custom: readonly string[] = [], predictions: boolean | null = null): void {
     if (!s) {
       this.root.hidden = true;
       this.shown = '';
       return;
     }
-    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error, custom.join(',')].join('|');
+    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error, custom.join(','), predictions].join('|');
     if (key === this.shown) return;
     this.shown = key;
     this.root.hidden = false;
@@ -118,6 +135,8 @@ export class PlayerBar {
     if (document.activeElement !== this.scrub) this.scrub.value = String(s.step);
     this.time.textContent = `${s.time.toFixed(2)} / ${s.duration.toFixed(2)} s`;
     this.loop.checked = s.loop;
+    this.predictionsLabel.hidden = predictions === null;
+    this.predictions.checked = predictions === true;
     let verdict = '';
     let kind = '';
     if (s.error) {

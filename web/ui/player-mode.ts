@@ -1,16 +1,59 @@
 // The page's player mode: a recording opened from a link (#r=… on load or on hashchange), from the
 // gallery or from a file replaces the live screen with its replay, under the player bar, until the
 // performer goes back to performing. A link or file that cannot be opened leaves the page live and
-// says why (the RecordingError's message, as text).
+// says why (the RecordingError's message, as text). While it plays, the predictions the performer
+// saw are recomputed from the replay's exact state and drawn as the live screen draws them
+// (core/predictions/replay-predictions.ts, ui/replay-view.ts), unless the bar's toggle is off.
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../core/character';
+import type { Input, Square } from '../core/input';
+import { ManualClock, type Advanced, type AdvanceRequest } from '../core/manual-clock';
 import { Player, type PlayerState } from '../core/player';
+import type { DisplayedSet, PredictionDriver } from '../core/predictions/prediction-driver';
+import type { PredictionSettings } from '../core/predictions/prediction-settings';
+import { ReplayPredictions } from '../core/predictions/replay-predictions';
 import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
+import type { PatternName, Point } from '../core/sampling';
+import { stateEntries, type OnScreen } from './live-view';
 import type { Notice } from './notice';
+import type { PredictionState } from './automation';
 import { PlayerBar } from './player-bar';
+import { drawReplayPredictions } from './replay-view';
 import { SimFramePainter } from './sim-frame';
+import { yieldToEvents } from './yield';
 import { messageOf } from '../core/text';
 
+/** The player's predictions: a driver of their own (on the page's pool) and the viewer's settings. */
+export interface ReplayPredictionOptions {
+  driver: PredictionDriver;
+  settings(): PredictionSettings;
+}
+
+/** What the player's predictions show, for window.glimpse.state(). */
+export interface ReplayPredictionsState {
+  /** the player bar's toggle */
+  on: boolean;
+  /** the player's step now */
+  step: number;
+  /** the recorded input in force: where the performer's pointer was, and where its marker was drawn */
+  input: Input;
+  marker: Point | null;
+  /** where the settings came from: a recording holds none, so the viewer's */
+  settings: 'viewer';
+  pattern: PatternName;
+  spacing: number;
+  lookahead: number;
+  /** the drawn set: its generation and the step and state it was predicted from; null before one */
+  generation: number | null;
+  sourceStep: number | null;
+  sourceHash: string | null;
+  /** the drawn set answers exactly this step and input (paused, or caught up) */
+  current: boolean;
+  /** one entry per answered sample of the drawn set */
+  predictions: PredictionState[];
+}
+
+const NOTHING: OnScreen = { shown: null, drawn: new Map() };
 
 export class PlayerMode {
   private current: Player | null = null;
@@ -23,12 +66,23 @@ export class PlayerMode {
   /** the custom mappings of the recording playing, by name (none when they cannot be kept) */
   private custom: string[] = [];
   private readonly canKeep: boolean;
+  /** the browser tests' clock: while on, the replay moves only through advance() */
+  readonly manual = new ManualClock();
+  private readonly replays: (ReplayPredictionOptions & { predictions: ReplayPredictions }) | null;
+  /** the input square of the last frame drawn (the manual clock's frames ask with it) */
+  private square: Square | null = null;
+  private onScreen: OnScreen = NOTHING;
+  private marker: Point | null = null;
 
-  /** `keep` saves a recording's custom mappings as the viewer's own (main.ts, through the mapping store). */
-  constructor(physics: Physics, barRoot: HTMLElement, notice: Notice, onClose: () => void, keep?: (rec: Recording) => void) {
+  /**
+   * `keep` saves a recording's custom mappings as the viewer's own (main.ts, through the mapping
+   * store); `replays` recomputes the predictions while a recording plays (none: the player shows none).
+   */
+  constructor(physics: Physics, barRoot: HTMLElement, notice: Notice, onClose: () => void, keep?: (rec: Recording) => void, replays?: ReplayPredictionOptions) {
     this.physics = physics;
     this.notice = notice;
     this.onClose = onClose;
+    this.replays = replays ? { ...replays, predictions: new ReplayPredictions(replays.driver) } : null;
     this.bar = new PlayerBar(barRoot, {
       toggle: () => this.toggle(),
       seek: (step) => this.seek(step),
@@ -36,6 +90,7 @@ export class PlayerMode {
       setLoop: (on) => {
         if (this.current) this.current.loop = on;
       },
+      setPredictions: (on) => this.setPredictions(on),
       keepMappings: () => {
         if (this.current && keep) keep(this.current.recording);
       },
@@ -54,6 +109,79 @@ export class PlayerMode {
 
   state(): PlayerState | null {
     return this.current?.state() ?? null;
+  }
+
+  /** The predictions on or off (the bar's toggle); on when the player starts. */
+  setPredictions(on: boolean): void {
+    if (this.replays) this.replays.predictions.on = on;
+  }
+
+  /** What the player's predictions show, as last drawn; null when none plays or it has no predictions. */
+  predictionsState(): ReplayPredictionsState | null {
+    const p = this.current;
+    const r = this.replays;
+    if (!p || !r) return null;
+    const s = r.settings();
+    const shown = this.onScreen.shown;
+    return {
+      on: r.predictions.on,
+      step: p.step,
+      input: ReplayPredictions.inputOf(p),
+      marker: this.marker ? { ...this.marker } : null,
+      settings: 'viewer',
+      pattern: s.pattern,
+      spacing: s.spacing,
+      lookahead: s.lookahead,
+      generation: shown?.generation ?? null,
+      sourceStep: shown?.source.steps ?? null,
+      sourceHash: shown?.source.stateHash ?? null,
+      current: shown?.current ?? false,
+      predictions: stateEntries(this.onScreen),
+    };
+  }
+
+  /** The set of predictions drawn in the last frame, null when none. */
+  drawnPredictions(): DisplayedSet | null {
+    return this.onScreen.shown;
+  }
+
+  /** The manual clock on or off (with the live screen's: glimpse.debug.clock). */
+  setClock(mode: 'manual' | 'real'): void {
+    this.manual.on = mode === 'manual';
+    this.manual.reset();
+  }
+
+  /**
+   * Under the manual clock: frames of 1/60 s at the player's speed while it plays (each frame's
+   * predictions asked after its steps, as a played frame does); rejects when it cannot go on
+   * (paused, at the end, an error).
+   */
+  advance(req: AdvanceRequest): Promise<Advanced> {
+    const at = () => this.current;
+    return this.manual.advance(
+      {
+        stepBy: (n) => {
+          const p = at();
+          if (!p) return { taken: 0, held: null };
+          const was = p.step;
+          const taken = p.stepBy(n);
+          if (p.step < was) this.painter.cut();
+          return { taken, held: null };
+        },
+        tempo: () => at()?.speed ?? 1,
+        dt: () => at()?.sim.dt ?? 1,
+        blocked: () => {
+          const p = at();
+          return !p ? 'no recording is playing' : p.error ? `the replay stopped: ${p.error}` : p.playing ? null : 'paused';
+        },
+        present: () => {
+          const p = at();
+          if (p && this.square) this.ask(p, this.square);
+        },
+        yield: yieldToEvents,
+      },
+      req,
+    );
   }
 
   /** Play / pause; playing from the end starts over, and the camera cuts back with it. */
@@ -110,6 +238,8 @@ export class PlayerMode {
     this.current = player;
     this.look = look;
     this.custom = this.canKeep ? rec.mappings.filter((m) => m.custom !== undefined).map((m) => m.name) : [];
+    this.onScreen = NOTHING;
+    this.marker = null;
     this.painter.cut();
     this.notice.clear();
     return true;
@@ -134,6 +264,9 @@ export class PlayerMode {
     this.current.dispose();
     this.current = null;
     this.look = null;
+    this.replays?.predictions.stop();
+    this.onScreen = NOTHING;
+    this.marker = null;
     this.bar.update(null);
     this.onClose();
   }
@@ -143,12 +276,43 @@ export class PlayerMode {
     const p = this.current;
     if (!p || !this.look) return;
     const wasAt = p.step;
-    p.frame(realSeconds);
+    // under the manual clock the replay moves only when a test advances it
+    p.frame(this.manual.on ? 0 : realSeconds);
     // a loop back to the start is a cut; otherwise the camera follows in simulated time, so it
     // keeps up at 4× as it does at 1×
     if (p.step < wasAt) this.painter.cut();
-    this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
-    this.bar.update(p.state(), this.custom);
+    const { square } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
+    this.square = square;
+    this.drawPredictions(ctx, p, square);
+    this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null);
+  }
+
+  // the frame's question, after its steps: from the replay's state, around the recorded input
+  private ask(p: Player, square: Square): void {
+    const r = this.replays;
+    r?.predictions.frame(p, square, r.settings(), performance.now());
+  }
+
+  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, square: Square): void {
+    const r = this.replays;
+    if (!r || !this.look) return;
+    this.ask(p, square);
+    if (!r.predictions.on) {
+      this.onScreen = NOTHING;
+      this.marker = null;
+      return;
+    }
+    const s = r.settings();
+    const drawn = drawReplayPredictions(ctx, this.look.drawing, r.predictions.shown(p), {
+      square,
+      extent: this.look.extent,
+      rootX: p.sim.linkPoses()[0]!,
+      input: ReplayPredictions.inputOf(p),
+      showFailed: s.showFailed,
+      trails: s.trails,
+    });
+    this.onScreen = drawn.onScreen;
+    this.marker = drawn.marker;
   }
 
   private fail(what: string, e: unknown): void {

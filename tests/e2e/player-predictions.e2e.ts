@@ -1,0 +1,183 @@
+// The player shows the predictions the performer saw, recomputed: a gallery piece opened in the
+// real page, played under the manual clock, paused; its miniatures are drawn around the recorded
+// input (marked), re-asked when scrubbed, and each equals, to the rollout's state hash, the
+// prediction the live screen computes at the same step of the same performance from the same
+// input (the piece performed again in the live page by a scripted performer). Screenshots at
+// 1280 × 720 and on a 390 × 844 touch screen.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, test } from 'vitest';
+import { fromFragment, type Recording } from '../../web/core/recording';
+import type { GlimpseState, PredictionDetail } from '../../web/ui/automation';
+import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, until, type App } from './browser';
+
+const suite = browserSuite();
+
+const GALLERY = fileURLToPath(new URL('../../public/gallery/', import.meta.url));
+const index = JSON.parse(readFileSync(`${GALLERY}index.json`, 'utf8')) as { file: string; title: string; character: string }[];
+const piece = index.find((e) => e.file === 'luxo-hop.link')!;
+const link = readFileSync(`${GALLERY}${piece.file}`, 'utf8').trim();
+
+/** A step between the piece's inputs, where the input is well inside the square (every sample kept). */
+const STEP = 350;
+
+const playerSet = (s: GlimpseState) => s.playerPredictions;
+
+/** Until the player's drawn set answers exactly its step now, with every sample drawn; the state then. */
+function answered(a: App, step: number): Promise<GlimpseState> {
+  return until(
+    a,
+    (s) => {
+      const p = playerSet(s);
+      return p !== null && p.step === step && p.current && p.sourceStep === step && p.predictions.length > 0 && p.predictions.every((q) => q.drawn || q.failed);
+    },
+    `the player's predictions at step ${step}`,
+    20_000,
+    (s) => ({ player: s.player, predictions: s.playerPredictions }),
+  );
+}
+
+/** Every prediction of a drawn set in full (the rollout's hash among them), by debug hook. */
+function details(a: App, n: number, hook: 'playerPrediction' | 'prediction'): Promise<PredictionDetail[]> {
+  return a.page.evaluate(
+    ([n, hook]) => Array.from({ length: n as number }, (_, k) => window.glimpse!.debug[hook as 'prediction'](k)!),
+    [n, hook] as const,
+  );
+}
+
+/** Presses Space until the player is (not) playing. */
+async function playing(a: App, on: boolean): Promise<void> {
+  if ((await a.state()).player!.playing !== on) await a.page.keyboard.press('Space');
+  await until(a, (s) => s.player!.playing === on, on ? 'playing' : 'paused');
+}
+
+/** Plays the open piece to `step` under the manual clock, then pauses there. */
+async function playTo(a: App, step: number): Promise<void> {
+  await playing(a, true);
+  const s = await advance(a, { steps: step - (await a.state()).player!.step });
+  expect(s.player!.step).toBe(step);
+  await playing(a, false);
+}
+
+describe("the player's predictions", () => {
+  test('a gallery piece shows the predictions the performer saw at each step, equal to the live screen\'s, and re-asks when scrubbed', async () => {
+    const a = await suite.open();
+    await manualClock(a);
+    await panelButton(a, `${piece.title} (${piece.character})`);
+    const opened = await until(a, (s) => s.player !== null, 'the gallery piece');
+    // focus off the panel's button, as a click anywhere else does: Space is then the player's
+    await a.page.click('#player-title');
+    expect(opened.player).toMatchObject({ character: piece.character, step: 0, playing: false });
+    // on by default, with the viewer's settings (a recording holds none)
+    expect(opened.playerPredictions).toMatchObject({ on: true, settings: 'viewer', pattern: opened.pattern, spacing: opened.spacing, lookahead: opened.lookahead });
+    expect(await a.page.isChecked('#player-predictions')).toBe(true);
+    // paused at the start, a frozen moment is answered
+    await answered(a, 0);
+
+    await playTo(a, STEP);
+    const paused = await answered(a, STEP);
+    const p = paused.playerPredictions!;
+    // the samples are the live screen's pattern around the recorded input, which is marked
+    const sq = paused.inputSquare;
+    expect(p.marker!.x).toBeCloseTo(sq.x + p.input.u * sq.size, 6);
+    expect(p.marker!.y).toBeCloseTo(sq.y + (1 - p.input.v) * sq.size, 6);
+    expect(p.predictions).toHaveLength(5); // cross5, well inside the square
+    expect(p.predictions).toContainEqual(expect.objectContaining({ u: p.input.u, v: p.input.v }));
+    // every miniature stands on its own input's point, and all of one generation
+    for (const q of p.predictions) {
+      expect(q.generation).toBe(p.generation);
+      if (!q.drawn) continue;
+      expect(q.at!.x).toBeCloseTo(sq.x + q.u * sq.size, 6);
+      expect(q.at!.y).toBeCloseTo(sq.y + (1 - q.v) * sq.size, 6);
+    }
+    await frames(a, 2);
+    await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions.png') });
+    const replayed = await details(a, p.predictions.length, 'playerPrediction');
+    expect(replayed.every((d) => d.sourceSteps === STEP && d.sourceHash === p.sourceHash)).toBe(true);
+
+    // scrubbing re-asks at the new step; a set from the step before is never drawn there
+    await a.page.focus('#player-scrub');
+    await a.page.keyboard.press('ArrowRight');
+    const next = await answered(a, STEP + 1);
+    expect(next.playerPredictions!.generation).toBeGreaterThan(p.generation!);
+    expect(next.playerPredictions!.sourceHash).not.toBe(p.sourceHash);
+    // (a change gives the keys back to the page: the slider is focused again)
+    await a.page.focus('#player-scrub');
+    await a.page.keyboard.press('ArrowLeft');
+    const back = await answered(a, STEP);
+    expect(back.playerPredictions!.sourceHash).toBe(p.sourceHash);
+    expect((await details(a, back.playerPredictions!.predictions.length, 'playerPrediction')).map((d) => d.hash)).toEqual(replayed.map((d) => d.hash));
+
+    // the toggle: off draws nothing, on again answers the same moment
+    await a.page.click('#player-predictions');
+    const off = await until(a, (s) => s.playerPredictions?.on === false, 'predictions off');
+    expect(off.playerPredictions!.predictions).toEqual([]);
+    expect(off.playerPredictions!.marker).toBeNull();
+    await a.page.click('#player-predictions');
+    await answered(a, STEP);
+
+    // the live screen, the same performance from a reset: the piece's inputs given by a scripted
+    // performer at the steps they were recorded, the pointer off the stage
+    const rec = await fromFragment(link, {});
+    await a.page.keyboard.press('Escape');
+    await until(a, (s) => s.mode === 'live', 'live mode');
+    await a.page.keyboard.press('r');
+    await until(a, (s) => s.steps === 0, 'a fresh take');
+    await perform(a, rec, opened.player!.duration / opened.player!.endStep);
+    const live = await advance(a, { steps: STEP });
+    expect(live.steps).toBe(STEP);
+    expect(live.hash).toBe(p.sourceHash);
+    expect(live.input).toEqual(p.input);
+    await a.page.keyboard.press('Space');
+    const still = await until(
+      a,
+      (s) => s.paused && s.predictionsCurrent && s.predictions.length > 0,
+      'the live predictions of the same moment',
+      20_000,
+      (s) => ({ steps: s.steps, paused: s.paused, current: s.predictionsCurrent, n: s.predictions.length }),
+    );
+    const computed = await details(a, still.predictions.length, 'prediction');
+    expect(computed.every((d) => d.sourceSteps === STEP && d.sourceHash === p.sourceHash)).toBe(true);
+    const key = (d: PredictionDetail) => `${d.u},${d.v}`;
+    const hashes = (ds: PredictionDetail[]) => Object.fromEntries(ds.map((d) => [key(d), d.hash]));
+    expect(hashes(replayed)).toEqual(hashes(computed));
+    // distinct futures: the comparison is of something
+    expect(new Set(replayed.map((d) => d.hash)).size).toBe(replayed.length);
+  }, 90_000);
+
+  test('on a phone (390 × 844, touch), a gallery piece\'s link shows its predictions, legible, beside the character', async () => {
+    const a = await suite.open({ width: 390, height: 844, touch: true, hash: link });
+    await manualClock(a);
+    await until(a, (s) => s.player !== null, 'the piece');
+    await playTo(a, STEP);
+    const s = await answered(a, STEP);
+    const p = s.playerPredictions!;
+    expect(p.predictions.length).toBeGreaterThanOrEqual(3);
+    // in place, on their points: nobody's finger covers the square while a recording plays
+    const sq = s.inputSquare;
+    for (const q of p.predictions.filter((x) => x.drawn)) {
+      expect(q.at!.x).toBeCloseTo(sq.x + q.u * sq.size, 6);
+      expect(q.at!.y).toBeCloseTo(sq.y + (1 - q.v) * sq.size, 6);
+    }
+    await frames(a, 2);
+    await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions-phone.png') });
+  }, 60_000);
+});
+
+/** The recording's inputs as a scripted performer: at each control point, the input in force at that step. */
+async function perform(a: App, rec: Recording, dt: number): Promise<void> {
+  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
+  // the piece changes nothing else, and its inputs fall on control points (every 3 steps)
+  expect(rec.events.every((e) => e.kind === 'input' && e.step % 3 === 0)).toBe(true);
+  await a.page.evaluate(
+    ([inputs, start, dt]) => {
+      window.glimpse!.debug.perform((t) => {
+        const step = Math.round(t / dt);
+        let now = start;
+        for (const e of inputs) if (e.step <= step) now = e;
+        return { u: now.u, v: now.v };
+      });
+    },
+    [inputs, rec.startInput, dt] as const,
+  );
+}

@@ -1,0 +1,74 @@
+// Draws a replay's predictions (core/predictions/replay-predictions.ts) over the player's frame
+// with the live screen's own code — layoutMiniatures, then drawMiniatures — and marks the recorded
+// input's point: where the performer's pointer was. Returns what it drew, for window.glimpse.
+import type { CharacterDrawing, Extent } from '../core/character';
+import { inputToPoint, type Input, type Square } from '../core/input';
+import { layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
+import type { DisplayedSet } from '../core/predictions/prediction-driver';
+import type { Point } from '../core/sampling';
+import type { OnScreen } from './live-view';
+import { drawMiniatures } from './miniatures';
+
+export interface ReplayDrawOptions {
+  square: Square;
+  /** the character's standing box, for the miniatures' scale (as the live screen takes it) */
+  extent: Extent;
+  /** the replay's root link now, world x: the point every miniature's displacement is measured from */
+  rootX: number;
+  /** the recorded input in force */
+  input: Input;
+  showFailed: boolean;
+  trails: boolean;
+}
+
+/**
+ * The miniatures of `set` and the marker. Nobody's finger is on the square while a recording plays,
+ * so the miniatures stand on their points whatever the pointer (the live screen lifts them above
+ * a finger); the marker is drawn last, over them, because it is the reference they are read from.
+ */
+export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
+  const onScreen: OnScreen = { shown: set, drawn: new Map() };
+  if (set) {
+    const e = o.extent;
+    const layout = layoutMiniatures(set.predictions, {
+      square: o.square,
+      spacing: set.source.spacing,
+      standingHeight: e.maxY - Math.min(0, e.minY),
+      mainRootX: o.rootX,
+      offset: { dx: 0, dy: 0 },
+      showFailed: o.showFailed,
+    });
+    const drawn = drawMiniatures(ctx, drawing, layout, { trails: o.trails });
+    layout.items.forEach((item: MiniatureItem, k) => onScreen.drawn.set(item.prediction, drawn[k]!));
+  }
+  const marker = inputToPoint(o.input, o.square);
+  drawPointerMarker(ctx, marker);
+  return { onScreen, marker };
+}
+
+/**
+ * An arrow pointer with its tip on the point, as a mouse pointer looks: "the performer's pointer
+ * was here". Amber, not white, so it is never taken for the viewer's own pointer; a dark rim keeps
+ * it readable on the sky, the square and a miniature alike. It points up-left, so its body covers
+ * the ground below the point, not the miniature standing on it.
+ */
+function drawPointerMarker(ctx: CanvasRenderingContext2D, p: Point): void {
+  const x = Math.round(p.x) + 0.5, y = Math.round(p.y) + 0.5;
+  ctx.save();
+  ctx.beginPath();
+  ctx.moveTo(x, y);
+  ctx.lineTo(x, y + 17);
+  ctx.lineTo(x + 4.5, y + 13);
+  ctx.lineTo(x + 7.5, y + 19.5);
+  ctx.lineTo(x + 10, y + 18.3);
+  ctx.lineTo(x + 7, y + 12);
+  ctx.lineTo(x + 12.5, y + 12);
+  ctx.closePath();
+  ctx.fillStyle = '#ffd35c';
+  ctx.strokeStyle = '#0b0e14';
+  ctx.lineWidth = 1.5;
+  ctx.lineJoin = 'round';
+  ctx.fill();
+  ctx.stroke();
+  ctx.restore();
+}

@@ -23,6 +23,15 @@ const STEP = 350;
 
 const playerSet = (s: GlimpseState) => s.playerPredictions;
 
+/** Where each drawn miniature stands relative to its input's point, rounded to 1e-6 px. */
+function offsets(s: GlimpseState): { dx: number; dy: number }[] {
+  const sq = s.inputSquare;
+  const round = (x: number) => Math.round(x * 1e6) / 1e6 + 0;
+  const out = s.playerPredictions!.predictions.filter((q) => q.drawn).map((q) => ({ dx: round(q.at!.x - (sq.x + q.u * sq.size)), dy: round(q.at!.y - (sq.y + (1 - q.v) * sq.size)) }));
+  expect(out.length).toBeGreaterThan(0);
+  return out;
+}
+
 /** Until the player's drawn set answers exactly its step now, with every sample drawn; the state then. */
 function answered(a: App, step: number): Promise<GlimpseState> {
   return until(
@@ -67,6 +76,8 @@ describe("the player's predictions", () => {
     const opened = await until(a, (s) => s.player !== null, 'the gallery piece');
     // focus off the panel's button, as a click anywhere else does: Space is then the player's
     await a.page.click('#player-title');
+    // a recording opens on the real clock; the manual clock set now is the player's
+    await manualClock(a);
     expect(opened.player).toMatchObject({ character: piece.character, step: 0, playing: false });
     // on by default, with the viewer's settings (a recording holds none)
     expect(opened.playerPredictions).toMatchObject({ on: true, settings: 'viewer', pattern: opened.pattern, spacing: opened.spacing, lookahead: opened.lookahead });
@@ -83,13 +94,10 @@ describe("the player's predictions", () => {
     expect(p.marker!.y).toBeCloseTo(sq.y + (1 - p.input.v) * sq.size, 6);
     expect(p.predictions).toHaveLength(5); // cross5, well inside the square
     expect(p.predictions).toContainEqual(expect.objectContaining({ u: p.input.u, v: p.input.v }));
-    // every miniature stands on its own input's point, and all of one generation
-    for (const q of p.predictions) {
-      expect(q.generation).toBe(p.generation);
-      if (!q.drawn) continue;
-      expect(q.at!.x).toBeCloseTo(sq.x + q.u * sq.size, 6);
-      expect(q.at!.y).toBeCloseTo(sq.y + (1 - q.v) * sq.size, 6);
-    }
+    // all of one generation, every miniature on its own input's point (the square is beside the
+    // character: nothing moves the set off its inputs)
+    for (const q of p.predictions) expect(q.generation).toBe(p.generation);
+    for (const o of offsets(paused)) expect(o).toEqual({ dx: 0, dy: 0 });
     await frames(a, 2);
     await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions.png') });
     const replayed = await details(a, p.predictions.length, 'playerPrediction');
@@ -147,17 +155,20 @@ describe("the player's predictions", () => {
 
   test('on a phone (390 × 844, touch), a gallery piece\'s link shows its predictions, legible, beside the character', async () => {
     const a = await suite.open({ width: 390, height: 844, touch: true, hash: link });
-    await manualClock(a);
     await until(a, (s) => s.player !== null, 'the piece');
+    await manualClock(a);
     await playTo(a, STEP);
     const s = await answered(a, STEP);
     const p = s.playerPredictions!;
     expect(p.predictions.length).toBeGreaterThanOrEqual(3);
-    // in place, on their points: nobody's finger covers the square while a recording plays
-    const sq = s.inputSquare;
+    // not lifted 90 px for the finger (nobody's finger is on the square while a recording plays):
+    // each stands by its input, moved at most a little to keep clear of the character's body
+    for (const o of offsets(s)) expect(Math.hypot(o.dx, o.dy)).toBeLessThan(p.spacing / 2);
     for (const q of p.predictions.filter((x) => x.drawn)) {
-      expect(q.at!.x).toBeCloseTo(sq.x + q.u * sq.size, 6);
-      expect(q.at!.y).toBeCloseTo(sq.y + (1 - q.v) * sq.size, 6);
+      expect(q.at!.x).toBeGreaterThanOrEqual(0);
+      expect(q.at!.x).toBeLessThanOrEqual(390);
+      expect(q.at!.y).toBeGreaterThanOrEqual(0);
+      expect(q.at!.y).toBeLessThanOrEqual(844);
     }
     await frames(a, 2);
     await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions-phone.png') });

@@ -83,7 +83,7 @@ export interface GlimpseState extends SessionState {
    * tempo chosen ('predictions', 'control': automatic control's predictions), null when nothing does
    */
   adaptiveTempo: { on: boolean; running: number; behind: 'predictions' | 'control' | null };
-  /** 'manual' while a test drives simulated time (debug.clock), else 'real' */
+  /** 'manual' while a test drives simulated time (debug.clock) of what is on the stage, else 'real' */
   clock: 'real' | 'manual';
   /** 'player' while a recording (a link, the gallery, a file) is showing instead of the live take */
   mode: 'live' | 'player';
@@ -177,7 +177,9 @@ export interface GlimpseDebug {
   recordingBench(frames?: number): RecordingBench;
   /**
    * 'manual': simulated time moves only through advance(), so a test reaches the same state
-   * whatever the machine's speed; 'real' gives it back to the frames
+   * whatever the machine's speed; 'real' gives it back to the frames. It is the clock of what is
+   * on the stage: the live take's, or the player's while it shows a recording (which opens on the
+   * real clock)
    */
   clock(mode: 'manual' | 'real'): void;
   /**
@@ -293,7 +295,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     frame: { fps: a.screen.meter.fps, workMs: a.screen.meter.workMs },
     auto: live.autoNow ? { ...live.autoNow } : null,
     adaptiveTempo: { on: session.settings.adaptiveTempo, running: session.runningTempo, behind: live.adaptive.reason },
-    clock: live.manual.on ? 'manual' : 'real',
+    clock: (a.player.active ? a.player.manual.on : live.manual.on) ? 'manual' : 'real',
     mode: a.player.active ? 'player' : 'live',
     player: a.player.state(),
     playerPredictions: a.player.predictionsState(),
@@ -331,8 +333,9 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
     recordingBench: (frames) => a.bench(frames),
     clock: (mode) => {
       if (mode !== 'manual' && mode !== 'real') throw new Error(`clock: "manual" or "real", not ${JSON.stringify(mode)}`);
-      live.setClock(mode);
-      a.player.setClock(mode);
+      // the clock of what is on the stage: the player's while it shows a recording
+      if (a.player.active) a.player.setClock(mode);
+      else live.setClock(mode);
     },
     // while a recording plays, simulated time is the player's
     advance: (req) => (a.player.active ? a.player.advance(req) : live.advance(req, () => a.screen.presentManual(), () => (a.player.active ? 'the player is showing a recording' : null))),

@@ -14,6 +14,7 @@ import { ReplayPredictions } from '../core/predictions/replay-predictions';
 import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
 import type { PatternName, Point } from '../core/sampling';
+import { stageLayout } from '../core/stage-layout';
 import { stateEntries, type OnScreen } from './live-view';
 import type { Notice } from './notice';
 import type { PredictionState } from './automation';
@@ -145,7 +146,7 @@ export class PlayerMode {
     return this.onScreen.shown;
   }
 
-  /** The manual clock on or off (with the live screen's: glimpse.debug.clock). */
+  /** The manual clock on or off (glimpse.debug.clock while the player shows a recording). */
   setClock(mode: 'manual' | 'real'): void {
     this.manual.on = mode === 'manual';
     this.manual.reset();
@@ -205,6 +206,8 @@ export class PlayerMode {
       return this.open(await fromFragment(fragment, { characters: this.physics.characters() }), what);
     } catch (e) {
       this.fail(what, e);
+      // the notice says what was wrong with it; left in the address bar, a reload would only fail again
+      forgetLink();
       return false;
     }
   }
@@ -240,6 +243,8 @@ export class PlayerMode {
     this.custom = this.canKeep ? rec.mappings.filter((m) => m.custom !== undefined).map((m) => m.name) : [];
     this.onScreen = NOTHING;
     this.marker = null;
+    // a recording opens playing in real time, whatever clock a test gave the one before
+    this.setClock('real');
     this.painter.cut();
     this.notice.clear();
     return true;
@@ -283,7 +288,7 @@ export class PlayerMode {
     if (p.step < wasAt) this.painter.cut();
     const { square } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
     this.square = square;
-    this.drawPredictions(ctx, p, square);
+    this.drawPredictions(ctx, p, width, height);
     this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null);
   }
 
@@ -293,10 +298,12 @@ export class PlayerMode {
     r?.predictions.frame(p, square, r.settings(), performance.now());
   }
 
-  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, square: Square): void {
+  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, width: number, height: number): void {
     const r = this.replays;
     if (!r || !this.look) return;
-    this.ask(p, square);
+    // the stage the replay was just drawn on (SimFramePainter lays it out the same way)
+    const stage = stageLayout(width, height);
+    this.ask(p, stage.square);
     if (!r.predictions.on) {
       this.onScreen = NOTHING;
       this.marker = null;
@@ -304,7 +311,7 @@ export class PlayerMode {
     }
     const s = r.settings();
     const drawn = drawReplayPredictions(ctx, this.look.drawing, r.predictions.shown(p), {
-      square,
+      stage,
       extent: this.look.extent,
       rootX: p.sim.linkPoses()[0]!,
       input: ReplayPredictions.inputOf(p),

@@ -2,16 +2,18 @@
 // with the live screen's own code — layoutMiniatures, then drawMiniatures — and marks the recorded
 // input's point: where the performer's pointer was. Returns what it drew, for window.glimpse.
 import type { CharacterDrawing, Extent } from '../core/character';
-import { inputToPoint, type Input, type Square } from '../core/input';
-import { layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
+import { inputToPoint, type Input } from '../core/input';
+import { bodyBox, layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
+import type { StageLayout } from '../core/stage-layout';
 import type { OnScreen } from './live-view';
 import { drawMiniatures } from './miniatures';
 
 export interface ReplayDrawOptions {
-  square: Square;
-  /** the character's standing box, for the miniatures' scale (as the live screen takes it) */
+  /** where the character and the input square stand */
+  stage: StageLayout;
+  /** the character's standing box: the miniatures' size, and the body they keep clear of */
   extent: Extent;
   /** the replay's root link now, world x: the point every miniature's displacement is measured from */
   rootX: number;
@@ -28,20 +30,25 @@ export interface ReplayDrawOptions {
  */
 export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
   const onScreen: OnScreen = { shown: set, drawn: new Map() };
+  const { square } = o.stage;
   if (set) {
     const e = o.extent;
+    // the options the live screen lays its set out with, less the previews (none in the player)
     const layout = layoutMiniatures(set.predictions, {
-      square: o.square,
+      square,
       spacing: set.source.spacing,
       standingHeight: e.maxY - Math.min(0, e.minY),
+      standingWidth: e.maxX - e.minX,
+      drawing,
       mainRootX: o.rootX,
       offset: { dx: 0, dy: 0 },
       showFailed: o.showFailed,
+      keepOut: bodyBox(o.stage, e),
     });
     const drawn = drawMiniatures(ctx, drawing, layout, { trails: o.trails });
     layout.items.forEach((item: MiniatureItem, k) => onScreen.drawn.set(item.prediction, drawn[k]!));
   }
-  const marker = inputToPoint(o.input, o.square);
+  const marker = inputToPoint(o.input, square);
   drawPointerMarker(ctx, marker);
   return { onScreen, marker };
 }

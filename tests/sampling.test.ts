@@ -128,11 +128,16 @@ describe('look-ahead', () => {
 });
 
 describe('callout', () => {
-  it('lifts miniatures above a finger, leaves mouse and (by default) pen alone', () => {
-    expect(calloutOffset('touch')).toEqual({ dx: 0, dy: -90 });
+  it('leaves the miniatures on their inputs for a finger (it drags from wherever it touched), a mouse and, by default, a pen', () => {
+    expect(calloutOffset('touch')).toEqual({ dx: 0, dy: 0 });
+    expect(calloutOffset('touch', { pen: true })).toEqual({ dx: 0, dy: 0 });
     expect(calloutOffset('mouse')).toEqual({ dx: 0, dy: 0 });
+    expect(calloutOffset('mouse', { pen: true })).toEqual({ dx: 0, dy: 0 });
     expect(calloutOffset('pen')).toEqual({ dx: 0, dy: 0 });
+  });
+
+  it('lifts them above a pen when asked, by 40 px or the distance given', () => {
     expect(calloutOffset('pen', { pen: true })).toEqual({ dx: 0, dy: -40 });
-    expect(calloutOffset('touch', { touchLiftPx: 120 })).toEqual({ dx: 0, dy: -120 });
+    expect(calloutOffset('pen', { pen: true, penLiftPx: 64 })).toEqual({ dx: 0, dy: -64 });
   });
 });

@@ -36,13 +36,16 @@ describe('mode-change previews', () => {
     expect(s.mapping).toBe('squat');
     expect(s.mirror).toBe(false);
     expect(s.alternates).toMatchObject({ key: 'Tab', label: 'Tab: swap legs', mode: { mirror: true } });
-    // the same inputs as the ordinary set, each drawn beside its ordinary miniature, to the right
+    // the same inputs as the ordinary set, each drawn beside its ordinary miniature, to the right,
+    // in that input's cell (the spacing square above its point)
     expect(s.alternates!.predictions.map((p) => [p.u, p.v])).toEqual(s.predictions.map((p) => [p.u, p.v]));
     s.alternates!.predictions.forEach((p, i) => {
       const ordinary = s.predictions[i]!;
       expect(p.drawn && ordinary.drawn).toBe(true);
-      expect(p.at!.x - ordinary.at!.x).toBeCloseTo(0.42 * s.spacing, 6);
-      expect(p.at!.y).toBeCloseTo(ordinary.at!.y, 6);
+      expect(p.at).toEqual(ordinary.at);
+      expect(p.box!.x).toBeGreaterThanOrEqual(ordinary.box!.x + ordinary.box!.w);
+      expect(p.box!.x + p.box!.w).toBeLessThanOrEqual(p.at!.x + s.spacing / 2);
+      expect(ordinary.box!.x).toBeGreaterThanOrEqual(p.at!.x - s.spacing / 2);
     });
     await a.page.screenshot({ path: screenshotPath('glimpse-mode-previews.png') });
 

@@ -3,7 +3,7 @@
 // window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, pause, screenshotPath, sleep, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, pause, screenshotPath, sleep, touchDrag, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -243,8 +243,11 @@ describe('predictions', () => {
     expect(Math.abs(f.u - 0.25) + Math.abs(f.v - 0.75)).toBeGreaterThan(0.05);
     const sq = s.inputSquare;
     const fx = sq.x + f.u * sq.size, fy = sq.y + (1 - f.v) * sq.size;
-    // the box a miniature standing on the failed sample's point would cover
-    const box = { x: fx - 30, y: fy - 60, w: 60, h: 64 };
+    // the box the miniature standing on the failed sample's point would cover: left of the point,
+    // where the biped's Tab preview (right of it) leaves the ordinary one its half of the cell, and
+    // inside the square (not on its dashed edge)
+    const top = Math.max(fy - 60, sq.y + 2);
+    const box = { x: fx - 32, y: top, w: 29, h: fy + 4 - top };
     expect(await drawnPixels(a, box)).toBe(0);
 
     await a.page.getByLabel('show failed faint').click({ timeout: 5000 });
@@ -425,23 +428,26 @@ describe('predictions', () => {
     expect(second.problems).toEqual([]);
   });
 
-  test('touch: the miniatures are lifted above the finger, with leader lines back to the inputs', async () => {
+  test('touch: a finger drags the input from wherever it touched, and the miniatures stand on their inputs', async () => {
     const a = await suite.open({ width: 900, height: 700, touch: true });
-    const sq = (await a.state()).inputSquare;
-    const fx = sq.x + 0.5 * sq.size, fy = sq.y + 0.3 * sq.size;
-    await a.page.touchscreen.tap(fx, fy);
-    await inputReaches(a, 0.5, 0.7);
+    const start = await a.state();
+    const sq = start.inputSquare;
+    // a finger near the square's lower right corner, dragged down a seventh of it and held there:
+    // the input follows from where it was, and the finger stays clear of the samples it moves
+    const from = { x: sq.x + 0.95 * sq.size, y: sq.y + 0.8 * sq.size };
+    await touchDrag(a, from, { x: from.x, y: from.y + 0.15 * sq.size }, 8, false);
+    await inputReaches(a, start.input.u, start.input.v - 0.15);
     await pause(a);
-    const s = await settled(a, (x) => x.pointerType === 'touch');
+    const s = await settled(a, (x) => x.pointerType === 'touch' && x.clutch.grip === 'drag');
     expect(s.predictions.length).toBe(5);
     for (const p of s.predictions) {
       const ix = sq.x + p.u * sq.size, iy = sq.y + (1 - p.v) * sq.size;
       expect(p.drawn).toBe(true);
+      // not lifted: nothing stands between a miniature and the input that produces it
       expect(p.at!.x).toBeCloseTo(ix, 6);
-      expect(p.at!.y).toBeCloseTo(iy - 90, 6); // lifted clear of a fingertip
+      expect(p.at!.y).toBeCloseTo(iy, 6);
+      expect(p.box!.y + p.box!.h).toBeLessThanOrEqual(iy + 1e-6);
     }
-    // the centre miniature is drawn above the finger; the finger's own spot shows only a leader line
-    expect(await drawnPixels(a, { x: fx - 25, y: fy - 90 - 40, w: 50, h: 40 })).toBeGreaterThan(150);
     await a.page.screenshot({ path: screenshotPath('glimpse-predictions-touch.png') });
   });
 

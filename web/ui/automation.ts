@@ -33,6 +33,8 @@ export interface PredictionState {
   drawn: boolean;
   /** where the miniature stands, CSS px; null when not drawn */
   at: { x: number; y: number } | null;
+  /** the drawn figure's box, CSS px; null when not drawn */
+  box: { x: number; y: number; w: number; h: number } | null;
 }
 
 export interface GlimpseState extends SessionState {

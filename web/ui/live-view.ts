@@ -5,25 +5,19 @@
 import { calloutOffset } from '../core/callout';
 import { CameraRig, framePpm, GROUND_AT, type Camera } from '../core/camera';
 import type { FrameData } from '../core/live';
-import type { Square } from '../core/input';
-import { layoutMiniatures, type LayoutOptions, type MiniatureItem, type MiniatureLayout } from '../core/predictions/miniature-layout';
+import { inputToPoint, type Square } from '../core/input';
+import { bodyBox, layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Prediction } from '../core/predictions/predictions';
 import type { Session } from '../core/session';
 import type { DrawnRecord, PredictionState } from './automation';
 import type { Surface } from './canvas';
-import { drawAltLabel, drawMiniatures, type DrawnMiniature } from './miniatures';
+import { AUTO_DOT_RADIUS } from './auto-dot';
+import { drawAltLabel, drawAlternates, drawMiniatures, type DrawnMiniature } from './miniatures';
 import { drawOverlays, drawScene, type OverlayLayer } from './presenter';
 
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
 const DRAWN_LOG = 600;
-
-/**
- * The mode-change previews beside the ordinary set: this much smaller, moved right by this share
- * of the spacing, so each stands next to the miniature of the same input without covering it.
- */
-const ALT_SHRINK = 0.55;
-const ALT_BESIDE = 0.42;
 
 /** A set as it was drawn: the set, and each miniature the painter drew of it. */
 export interface OnScreen {
@@ -39,7 +33,7 @@ export function stateEntries(on: OnScreen): PredictionState[] {
     .filter((q) => q.verdict !== 'missing')
     .map((q) => {
       const d = on.drawn.get(q);
-      return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null };
+      return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null, box: d ? { ...d.box } : null };
     });
 }
 
@@ -86,34 +80,38 @@ export class LiveView {
       ghost: f.ghost,
     });
     const e = session.standingExtent;
-    const layout = (set: DisplayedSet, more: Partial<LayoutOptions> = {}) =>
-      layoutMiniatures(set.predictions, {
+    const alt = f.alternates;
+    const ordinary = f.shown && p.on ? f.shown : null;
+    const previews = alt?.shown ?? null;
+    this.onScreen = { shown: f.shown, drawn: new Map() };
+    this.altOnScreen = { shown: previews, drawn: new Map() };
+    const spacing = (ordinary ?? previews)?.source.spacing;
+    if (spacing !== undefined) {
+      // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
+      const l = layoutMiniatures(ordinary?.predictions ?? [], {
         square,
-        spacing: set.source.spacing,
+        spacing,
         standingHeight: e.maxY - Math.min(0, e.minY),
+        standingWidth: e.maxX - e.minX,
+        drawing: session.drawing,
         mainRootX: f.poses[0]!,
         offset: calloutOffset(pointerType),
         showFailed: p.showFailed,
-        ...more,
+        paired: alt !== null,
+        alternates: previews?.predictions ?? [],
+        keepOut: bodyBox(stage, e),
       });
-    const drawnOf = (l: MiniatureLayout, drawn: DrawnMiniature[]) => new Map(l.items.map((item: MiniatureItem, k) => [item.prediction, drawn[k]!]));
-    // the previews first, so the set the pointer drives now is drawn over them
-    const alt = f.alternates;
-    this.altOnScreen = { shown: alt?.shown ?? null, drawn: new Map() };
-    if (alt?.shown) {
-      const l = layout(alt.shown, { shrink: ALT_SHRINK, beside: { dx: ALT_BESIDE * alt.shown.source.spacing, dy: 0 } });
-      this.altOnScreen.drawn = drawnOf(l, drawMiniatures(surf.ctx, session.drawing, l, { trails: false, alternate: { marker: alt.modeSwitch.key } }));
-    }
-    this.onScreen = { shown: f.shown, drawn: new Map() };
-    if (f.shown && p.on) {
-      const l = layout(f.shown);
-      this.onScreen.drawn = drawnOf(l, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails }));
+      const drawnOf = (items: MiniatureItem[], drawn: DrawnMiniature[]) => new Map(items.map((item, k) => [item.prediction, drawn[k]!]));
+      // the previews first, so the set the pointer drives now is drawn over them
+      this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l));
+      this.onScreen.drawn = drawnOf(l.items, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails }));
+      // the previews' one marker: which key makes the switch they show, clear of automatic control's dot
+      const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
+      if (alt && previews) drawAltLabel(surf.ctx, alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
     }
     const drawn = this.onScreen.drawn;
     this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });
     if (this.drawnLog.length > DRAWN_LOG) this.drawnLog.shift();
-    // the previews' marker: which key makes the switch they show
-    if (alt?.shown && this.altOnScreen.drawn.size > 0) drawAltLabel(surf.ctx, alt.modeSwitch.label, f.question.cursor, alt.shown.source.spacing);
     drawOverlays(surf.ctx, this.overlays, { camera, square, cursor: f.question.cursor, predictions: f.shown });
   }
 

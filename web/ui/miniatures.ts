@@ -1,9 +1,11 @@
-// Paints the prediction miniatures of a layout (core/miniature-layout.ts) with the same painter as
-// the main character: each predicted final pose, tinted by verdict, on a short ground mark at its
-// input point; optionally the rollout's strobe as fading wireframes; for touch, a leader line from
-// each input point to its lifted miniature. Returns what it drew, for window.glimpse.
+// Paints the prediction miniatures of a layout (core/predictions/miniature-layout.ts) with the
+// same painter as the main character: each predicted final pose, tinted by verdict, on its bit of
+// ground through its input point; optionally the rollout's strobe as fading wireframes; when the
+// set had to move off its inputs, a leader line from each input point to where its miniatures
+// stand. The mode-change previews are painted in violet in the same cells, and the set gets one
+// label saying which key makes them. Returns what it drew, for window.glimpse.
 import type { CharacterDrawing } from '../core/character';
-import type { MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/predictions/miniature-layout';
+import { labelPlace, type Box, type MiniatureItem, type MiniatureLayout, type MiniatureLook } from '../core/predictions/miniature-layout';
 import { drawCharacter, drawWireframe, mapAround, tintStyle, type CharacterStyle } from './character-painter';
 
 export interface DrawnMiniature {
@@ -12,9 +14,11 @@ export interface DrawnMiniature {
   generation: number;
   failed: boolean;
   highlighted: boolean;
-  /** where it stands, CSS px */
+  /** where it stands: its input point, or where the set moved it to, CSS px */
   x: number;
   y: number;
+  /** the drawn figure's box, CSS px */
+  box: Box;
 }
 
 // a pale blue that reads on the dark sky and against the cream lamp; good ones a bright mint (§3.3
@@ -33,52 +37,32 @@ const STYLES: Record<MiniatureLook, CharacterStyle> = {
 
 const HALO: CharacterStyle = { ...tintStyle('#0b0e14', 0.55), outline: '#0b0e14', outlinePx: 3.5 };
 
-// the mode-change previews: violet and see-through, so they read as "another possibility", never
-// as the set the pointer drives now
+// the mode-change previews: violet and a little see-through, so they read as "another
+// possibility", never as the set the pointer drives now; a good one a lighter violet
 const ALT_TINT: Record<MiniatureLook, { color: string; alpha: number }> = {
-  ordinary: { color: '#b89cff', alpha: 0.55 },
-  good: { color: '#e2a8ff', alpha: 0.75 },
-  failed: { color: '#ff7b6e', alpha: 0.2 },
+  ordinary: { color: '#b89cff', alpha: 0.72 },
+  good: { color: '#e2b8ff', alpha: 0.9 },
+  failed: { color: '#ff7b6e', alpha: 0.24 },
 };
 const ALT_STYLES: Record<MiniatureLook, CharacterStyle> = {
   ordinary: { ...tintStyle(ALT_TINT.ordinary.color, ALT_TINT.ordinary.alpha), outline: '#1a1330', outlinePx: 1 },
   good: { ...tintStyle(ALT_TINT.good.color, ALT_TINT.good.alpha), outline: '#1a1330', outlinePx: 1 },
   failed: { ...tintStyle(ALT_TINT.failed.color, ALT_TINT.failed.alpha), outline: 'rgba(0,0,0,0.3)', outlinePx: 1 },
 };
+// the previews' rim is lighter than the ordinary set's: enough to read over the sky and the square
+const ALT_HALO: CharacterStyle = { ...tintStyle('#0b0e14', 0.35), outline: '#0b0e14', outlinePx: 2.5 };
+
+const ALT_COLOR = ALT_TINT.good.color;
 
 export interface MiniatureOptions {
   /** draw each rollout's strobe, older poses fainter */
   trails: boolean;
-  /**
-   * the mode-change previews: the dimmer violet set, each miniature marked with the key that makes
-   * the switch (`marker`, e.g. "Tab"), no leader lines (the ordinary set has them)
-   */
-  alternate?: { marker: string };
-}
-
-// a little key cap on the miniature's bit of ground: this one needs that key pressed
-function drawMarker(ctx: CanvasRenderingContext2D, text: string, x: number, y: number, color: string): void {
-  ctx.font = '9px system-ui, sans-serif';
-  const w = Math.ceil(ctx.measureText(text).width) + 6;
-  ctx.globalAlpha = 0.85;
-  ctx.fillStyle = '#1a1330';
-  ctx.strokeStyle = color;
-  ctx.lineWidth = 1;
-  ctx.beginPath();
-  ctx.roundRect(Math.round(x) + 0.5, Math.round(y) + 2.5, w, 12, 3);
-  ctx.fill();
-  ctx.stroke();
-  ctx.fillStyle = color;
-  ctx.textAlign = 'left';
-  ctx.textBaseline = 'middle';
-  ctx.fillText(text, Math.round(x) + 3.5, Math.round(y) + 8.5);
-  ctx.globalAlpha = 1;
 }
 
 function drawTrail(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, item: MiniatureItem, layout: MiniatureLayout): void {
   const r = item.prediction.result!;
   if (r.frames === 0) return;
-  const map = mapAround([layout.originX, 0], item.anchor, layout.scale);
+  const map = mapAround([layout.originX, 0], item.anchor, item.scale);
   const per = 3 * r.links;
   const color = TINT[item.look].color;
   for (let f = 0; f < r.frames; f++) {
@@ -88,73 +72,141 @@ function drawTrail(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, ite
   }
 }
 
+// the input point, and a leader to where the set stands when it was moved off it
+function drawInput(ctx: CanvasRenderingContext2D, item: MiniatureItem, lifted: boolean, tint: { color: string; alpha: number }): void {
+  const { input, at } = item;
+  ctx.strokeStyle = tint.color;
+  ctx.fillStyle = tint.color;
+  ctx.lineWidth = 1;
+  if (lifted) {
+    ctx.globalAlpha = 0.55 * tint.alpha;
+    ctx.beginPath();
+    ctx.moveTo(input.x, input.y);
+    ctx.lineTo(at.x, at.y);
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.arc(input.x, input.y, 2.5, 0, Math.PI * 2);
+    ctx.fill();
+  }
+  // a tick across the ground where the input stands: between the feet of a pair
+  ctx.globalAlpha = 0.8 * tint.alpha;
+  ctx.beginPath();
+  ctx.moveTo(Math.round(at.x) + 0.5, at.y - 3);
+  ctx.lineTo(Math.round(at.x) + 0.5, at.y + 3.5);
+  ctx.stroke();
+}
+
+function drawGround(ctx: CanvasRenderingContext2D, item: MiniatureItem, tint: { color: string; alpha: number }): void {
+  // its own bit of ground: an airborne prediction visibly floats above it
+  ctx.globalAlpha = 0.6 * tint.alpha;
+  ctx.strokeStyle = tint.color;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(item.ground.x0, Math.round(item.ground.y) + 0.5);
+  ctx.lineTo(item.ground.x1, Math.round(item.ground.y) + 0.5);
+  ctx.stroke();
+}
+
+function record(item: MiniatureItem): DrawnMiniature {
+  const p = item.prediction;
+  return { u: p.u, v: p.v, generation: p.generation, failed: p.failed, highlighted: p.highlighted, x: item.at.x, y: item.at.y, box: { ...item.box } };
+}
+
+/** The ordinary set of `layout`, in its drawing order; one entry per item. */
 export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, layout: MiniatureLayout, o: MiniatureOptions): DrawnMiniature[] {
   const drawn: DrawnMiniature[] = [];
-  const groundHalf = Math.max(6, layout.scale * 0.12);
   ctx.save();
-  const alt = o.alternate;
   for (const item of layout.items) {
-    const { anchor, input } = item;
-    const tint = (alt ? ALT_TINT : TINT)[item.look];
-    if (layout.lifted && !alt) {
-      // the input stays under the finger; a thin leader says which miniature it produces
-      ctx.globalAlpha = 0.55 * tint.alpha;
-      ctx.strokeStyle = tint.color;
-      ctx.lineWidth = 1;
-      ctx.beginPath();
-      ctx.moveTo(input.x, input.y);
-      ctx.lineTo(anchor.x, anchor.y);
-      ctx.stroke();
-      ctx.beginPath();
-      ctx.arc(input.x, input.y, 2.5, 0, Math.PI * 2);
-      ctx.fillStyle = tint.color;
-      ctx.fill();
-    }
-    // its own bit of ground: an airborne prediction visibly floats above it
-    ctx.globalAlpha = 0.6 * tint.alpha;
-    ctx.strokeStyle = tint.color;
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    ctx.moveTo(anchor.x - groundHalf, anchor.y + 0.5);
-    ctx.lineTo(anchor.x + groundHalf, anchor.y + 0.5);
-    ctx.stroke();
+    const tint = TINT[item.look];
+    drawInput(ctx, item, layout.lifted, tint);
+    drawGround(ctx, item, tint);
     ctx.globalAlpha = 1;
-    if (o.trails && !alt) drawTrail(ctx, drawing, item, layout);
-    const map = mapAround([layout.originX, 0], anchor, layout.scale);
+    if (o.trails) drawTrail(ctx, drawing, item, layout);
+    const map = mapAround([layout.originX, 0], item.anchor, item.scale);
     const final = item.prediction.result!.final;
     // a dark rim first: the miniature stays readable over the sky, the ground and the main character
-    if (item.look !== 'failed' && !alt) drawCharacter(ctx, drawing, final, map, HALO);
-    drawCharacter(ctx, drawing, final, map, (alt ? ALT_STYLES : STYLES)[item.look]);
-    if (alt) drawMarker(ctx, alt.marker, anchor.x + groundHalf + 2, anchor.y - 7, tint.color);
-    const p = item.prediction;
-    drawn.push({ u: p.u, v: p.v, generation: p.generation, failed: p.failed, highlighted: p.highlighted, x: anchor.x, y: anchor.y });
+    if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, HALO);
+    drawCharacter(ctx, drawing, final, map, STYLES[item.look]);
+    drawn.push(record(item));
   }
   ctx.restore();
   return drawn;
 }
 
 /**
- * The mode-change previews' legend, below the pattern (the miniatures stand above their inputs,
- * so that is free): a violet key cap with what the switch is, e.g. "Tab: swap legs".
+ * The mode-change previews of `layout`, in violet, each in its input's cell beside (or above) the
+ * ordinary miniature; drawn before the ordinary set so that one stays on top. One entry per item.
  */
-export function drawAltLabel(ctx: CanvasRenderingContext2D, label: string, cursor: { x: number; y: number }, spacing: number): void {
+export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, layout: MiniatureLayout): DrawnMiniature[] {
+  const drawn: DrawnMiniature[] = [];
   ctx.save();
-  const color = ALT_TINT.good.color;
-  ctx.font = '11px system-ui, sans-serif';
-  const text = `${label} ▸ violet`;
-  const w = Math.ceil(ctx.measureText(text).width) + 10;
-  const x = Math.round(cursor.x - w / 2) + 0.5, y = Math.round(cursor.y + spacing + 12) + 0.5;
-  ctx.globalAlpha = 0.9;
+  // each input's pair on a faint backing of its own: two futures of one input, apart from the next
+  ctx.fillStyle = 'rgba(12, 10, 24, 0.42)';
+  for (const g of layout.groups) {
+    ctx.beginPath();
+    ctx.roundRect(g.x, g.y, g.w, g.h, 5);
+    ctx.fill();
+  }
+  for (const item of layout.alternates) {
+    const tint = ALT_TINT[item.look];
+    if (layout.lifted) drawInput(ctx, item, true, tint);
+    drawGround(ctx, item, tint);
+    ctx.globalAlpha = 1;
+    const map = mapAround([layout.originX, 0], item.anchor, item.scale);
+    const final = item.prediction.result!.final;
+    if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, ALT_HALO);
+    drawCharacter(ctx, drawing, final, map, ALT_STYLES[item.look]);
+    drawn.push(record(item));
+  }
+  ctx.restore();
+  return drawn;
+}
+
+const LABEL_FONT = '11px system-ui, sans-serif';
+const LABEL_H = 19;
+
+/**
+ * The previews' one marker, next to the set (under it, else over it, never on automatic
+ * control's dot): the key as a violet key cap and what it does, e.g. [Tab] swap legs. Returns
+ * where it was drawn, null when there is nothing to label.
+ */
+export function drawAltLabel(
+  ctx: CanvasRenderingContext2D,
+  mode: { key: string; label: string },
+  layout: MiniatureLayout,
+  bounds: Box,
+  avoid: readonly { x: number; y: number; r: number }[] = [],
+): Box | null {
+  if (!layout.footprint || layout.alternates.length === 0) return null;
+  const prefix = `${mode.key}: `;
+  const what = mode.label.startsWith(prefix) ? mode.label.slice(prefix.length) : mode.label;
+  ctx.save();
+  ctx.font = LABEL_FONT;
+  const capW = Math.ceil(ctx.measureText(mode.key).width) + 8;
+  const textW = Math.ceil(ctx.measureText(what).width);
+  const size = { w: 4 + capW + 5 + textW + 6, h: LABEL_H };
+  const b = labelPlace(layout.footprint, size, bounds, avoid);
+  const x = Math.round(b.x) + 0.5, y = Math.round(b.y) + 0.5;
+  ctx.globalAlpha = 0.92;
   ctx.fillStyle = '#1a1330';
-  ctx.strokeStyle = color;
+  ctx.strokeStyle = ALT_COLOR;
   ctx.lineWidth = 1;
   ctx.beginPath();
-  ctx.roundRect(x, y, w, 17, 4);
+  ctx.roundRect(x, y, size.w, size.h, 4);
   ctx.fill();
   ctx.stroke();
-  ctx.fillStyle = color;
+  // the key cap: filled violet, dark letters, as a key reads
+  ctx.globalAlpha = 1;
+  ctx.fillStyle = ALT_COLOR;
+  ctx.beginPath();
+  ctx.roundRect(x + 3, y + 3, capW, size.h - 6, 3);
+  ctx.fill();
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
-  ctx.fillText(text, x + 5, y + 9);
+  ctx.fillStyle = '#1a1330';
+  ctx.fillText(mode.key, x + 7, y + size.h / 2 + 0.5);
+  ctx.fillStyle = ALT_COLOR;
+  ctx.fillText(what, x + 4 + capW + 5, y + size.h / 2 + 0.5);
   ctx.restore();
+  return b;
 }

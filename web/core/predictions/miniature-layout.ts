@@ -1,25 +1,64 @@
 // Where and how big each prediction miniature is drawn (paper §3.3): at the input location that
-// would produce it — spatially coincident — scaled so neighbours do not overlap, culled or
-// highlighted by verdict. Pure; the painter (ui/miniatures.ts) only follows this layout.
+// would produce it — spatially coincident — sized from the character's own extent so that no two
+// miniatures, and no miniature and the character's body, cover each other; culled or highlighted
+// by verdict. Pure; the painter (ui/miniatures.ts) only follows this layout.
 //
-// Placement: a miniature stands on its sample's point. The world point (x of the main character's
-// root link now — Luxo's base, the biped's pelvis — on the ground) maps to the point, so the
-// predicted pose keeps its own horizontal displacement relative to the main character (a forward
-// hop lands to the right of the point, a lamp that stays put stands centred on it) and its height
-// above the ground (an airborne prediction floats above the point). Standing on the
-// point, rather than centred on it, leaves the point itself — where the pointer sits — uncovered,
-// and lines a vertical pattern up as a stack of little stages.
+// Cells. The samples of a pattern stand on a grid `spacing` px apart, so each input point owns the
+// spacing × spacing cell above it (centred on it across, its bottom on it): the cells of a pattern
+// tile without overlapping. Everything drawn for a sample — its miniature, and its mode-change
+// preview when there is one — stays in that sample's cell, a small gap inside its edges, standing
+// on a ground mark through the point. So a miniature is always on (or, for the pair's second
+// figure, right next to) its input, and never over a neighbour's.
+//
+// Size. The character's standing box (width and height: the cat is long and low, the biped tall
+// and narrow) is fitted into its slot of the cell with some headroom, whichever way it is
+// limited. With previews the cell holds two slots: side by side for a tall character, one above
+// the other for a long one — whichever gives the bigger miniature. A predicted pose bigger than
+// its slot (the Cossack's kick, a lamp stretched out) shrinks the whole set, ordinary and previews
+// alike, until the biggest fits: the set keeps one scale, so poses compare at a glance.
+//
+// Displacement. The world point (x of the main character's root link now — Luxo's base, the
+// biped's pelvis — on the ground) maps to the slot's foot, so a prediction keeps its own
+// horizontal displacement relative to the main character (a forward hop lands to the right) and
+// its height above the ground (an airborne one floats), as far as its slot allows: beyond that it
+// is held at the slot's edge.
+//
+// Away from the body. The input square stands beside the character (core/stage-layout.ts), but a
+// cell reaches a spacing above its point: on a phone, where the square is under the ground, the
+// top row would stand on the character's feet. When any miniature would enter the body's box, the
+// whole set moves (as one, so every pair and row stays as it is) by the least distance that
+// clears it, and a leader line joins each input point to where its miniatures stand.
+import type { CharacterDrawing, Extent } from '../character';
+import { characterExtent } from '../character';
 import { inputToPoint, type Square } from '../input';
-import type { Prediction } from './predictions';
 import type { Point } from '../sampling';
+import { characterPpm, type StageLayout } from '../stage-layout';
+import type { Prediction } from './predictions';
+
+/** An axis-aligned box on screen, CSS px. */
+export interface Box {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** Share of the spacing kept free between neighbouring cells. */
+export const CELL_GAP = 0.08;
+/** Share of the spacing between a miniature and its preview in the same cell. */
+export const PAIR_GAP = 0.04;
+/** A preview is this much smaller than the ordinary miniature beside it: the set the pointer drives now leads. */
+export const PREVIEW_SHARE = 0.85;
+/** The standing box fills this share of its slot, leaving room for poses bigger than standing. */
+export const HEADROOM = 0.88;
+/** px kept between any miniature and the character's body box. */
+export const BODY_MARGIN = 4;
 
 /**
- * A standing character is this share of the spacing tall. Measured over the mappings' corner poses:
- * Luxo reaches 1.19× its standing height and 1.3× it in width, the biped never exceeds its standing
- * height and is narrow — so at 0.65 the tallest miniature is ≤ 0.78 × spacing and the widest
- * ≤ 0.85 × spacing: neighbours do not overlap unless a predicted pose travels sideways.
+ * How a cell holds its miniatures: 'alone' (no previews), or with the preview 'beside' the ordinary
+ * one (to its right) or 'above' it.
  */
-export const MINIATURE_HEIGHT_SHARE = 0.65;
+export type Arrangement = 'alone' | 'beside' | 'above';
 
 export type MiniatureLook = 'ordinary' | 'good' | 'failed';
 
@@ -27,20 +66,41 @@ export interface MiniatureItem {
   prediction: Prediction;
   /** the sample's input location on screen now, CSS px */
   input: Point;
-  /** where the miniature stands: the input point, lifted by the callout offset for touch */
+  /** where the input's miniatures stand: the input point, moved with the set (a pen's lift, clear of the body) */
+  at: Point;
+  /** where the world point (originX, 0) is drawn */
   anchor: Point;
+  /** the miniature's own bit of ground, through `at` for the ordinary one */
+  ground: { x0: number; x1: number; y: number };
+  /** the drawn pose's box; without a drawing to measure, the standing box's */
+  box: Box;
+  /** px per metre: the set's, or less for a failed one too big for its slot */
+  scale: number;
   look: MiniatureLook;
 }
 
 export interface MiniatureLayout {
-  /** px per metre, the same for every miniature of the set */
+  /** px per metre of the ordinary set (a failed miniature may be drawn smaller: its own `scale`) */
   scale: number;
+  /** px per metre of the previews */
+  altScale: number;
   /** the world x that lands on each anchor: the main character's root link now */
   originX: number;
-  /** the callout moved the miniatures away from their inputs (draw leader lines) */
+  arrangement: Arrangement;
+  /** the set was moved away from its inputs by `shift` (draw leader lines) */
   lifted: boolean;
+  shift: { dx: number; dy: number };
   /** drawing order: failed (faint) first, then ordinary, the highlighted ones on top */
   items: MiniatureItem[];
+  /** the mode-change previews, each in the cell of its input beside (or above) the ordinary one */
+  alternates: MiniatureItem[];
+  /**
+   * with previews, one box per input around its ordinary miniature and its preview: the pair's
+   * backing, so each reads as one input's two futures
+   */
+  groups: Box[];
+  /** the box around everything drawn and every input point; null when nothing is */
+  footprint: Box | null;
 }
 
 export interface LayoutOptions {
@@ -49,6 +109,10 @@ export interface LayoutOptions {
   spacing: number;
   /** height of the character's standing pose, metres */
   standingHeight: number;
+  /** width of the character's standing pose, metres; without it the miniatures are sized by height alone */
+  standingWidth?: number;
+  /** the character's shapes, to measure each predicted pose (the fit, the boxes); without it the standing box stands in */
+  drawing?: CharacterDrawing;
   /** the main character's root link now, world x */
   mainRootX: number;
   /** calloutOffset() for the pointer in use */
@@ -56,37 +120,294 @@ export interface LayoutOptions {
   /** draw failed predictions faint instead of culling them */
   showFailed: boolean;
   /**
-   * a second set beside the first (the mode-change previews): drawn this much smaller, its
-   * miniatures moved by `beside` px from their inputs so the two sets do not stand on each other
+   * the cells keep room for a preview beside each miniature (a mode switch is one key away), even
+   * before the previews arrive, so the ordinary set does not jump when they do
    */
-  shrink?: number;
-  beside?: { dx: number; dy: number };
+  paired?: boolean;
+  /** the mode-change previews' set, laid out with the ordinary one */
+  alternates?: readonly Prediction[];
+  /** the character's body on screen: nothing is drawn over it */
+  keepOut?: Box | null;
 }
 
 const ORDER: Record<MiniatureLook, number> = { failed: 0, ordinary: 1, good: 2 };
 
-/** px per metre so a standing character is MINIATURE_HEIGHT_SHARE × spacing tall. */
-export function miniatureScale(spacing: number, standingHeight: number): number {
-  return (MINIATURE_HEIGHT_SHARE * Math.max(1, spacing)) / Math.max(0.05, standingHeight);
+/** A slot of a cell, relative to the cell's input point (y down, the point at 0, 0). */
+interface Slot {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+interface CellPlan {
+  arrangement: Arrangement;
+  ordinary: Slot;
+  preview: Slot | null;
+  /** px per metre of the ordinary miniature before the fit */
+  scale: number;
+}
+
+function fitScale(slot: Slot, width: number, height: number): number {
+  return HEADROOM * Math.min(slot.h / height, slot.w / width);
+}
+
+/**
+ * Without the width (a caller that knows only the height), a standing miniature is this share of
+ * the spacing tall: a character no wider than it is tall then stays clear of its neighbours.
+ */
+export const HEIGHT_ONLY_SHARE = 0.65;
+
+/** The cell's slots and the ordinary scale, for a standing box of `width` × `height` metres. */
+export function planCell(spacing: number, width: number, height: number, paired: boolean): CellPlan {
+  const plan = planFor(spacing, width, height, paired);
+  if (!(width > 0)) plan.scale = Math.min(plan.scale, (HEIGHT_ONLY_SHARE * Math.max(1, spacing)) / Math.max(0.05, height));
+  return plan;
+}
+
+function planFor(spacing: number, width: number, height: number, paired: boolean): CellPlan {
+  const s = Math.max(1, spacing);
+  const W = Math.max(0.02, width), H = Math.max(0.05, height);
+  const inner = s * (1 - CELL_GAP), gap = s * PAIR_GAP;
+  const left = -inner / 2, top = -inner;
+  const alone: Slot = { x: left, y: top, w: inner, h: inner };
+  if (!paired) return { arrangement: 'alone', ordinary: alone, preview: null, scale: fitScale(alone, W, H) };
+  // side by side the input point is the middle of the gap between the two: the pair stands either
+  // side of it; one above the other, the ordinary one takes the larger share of the height
+  const halfW = (inner - gap) / 2;
+  const beside: CellPlan = {
+    arrangement: 'beside',
+    ordinary: { x: left, y: top, w: halfW, h: inner },
+    preview: { x: gap / 2, y: top, w: halfW, h: inner },
+    scale: 0,
+  };
+  const first = (inner - gap) / (1 + PREVIEW_SHARE), second = PREVIEW_SHARE * first;
+  beside.scale = fitScale(beside.ordinary, W, H);
+  const above: CellPlan = {
+    arrangement: 'above',
+    ordinary: { x: left, y: -first, w: inner, h: first },
+    preview: { x: left, y: top, w: inner, h: second },
+    scale: 0,
+  };
+  above.scale = fitScale(above.ordinary, W, H);
+  return above.scale > beside.scale ? above : beside;
+}
+
+/** px per metre of an ordinary miniature of a character standing `width` × `height` metres, before any fit. */
+export function miniatureScale(spacing: number, standingHeight: number, standingWidth?: number, paired = false): number {
+  return planCell(spacing, standingWidth ?? 0, standingHeight, paired).scale;
+}
+
+/** The box a pose's extent takes when (originX, 0) is drawn at `anchor`, `scale` px per metre. */
+function boxAt(e: Extent, originX: number, anchor: Point, scale: number): Box {
+  return { x: anchor.x + (e.minX - originX) * scale, y: anchor.y - e.maxY * scale, w: (e.maxX - e.minX) * scale, h: (e.maxY - e.minY) * scale };
+}
+
+/** How far to move `lo..hi` so it lies within `min..max` (it fits: the fit saw to that). */
+function into(lo: number, hi: number, min: number, max: number): number {
+  if (lo < min) return min - lo;
+  if (hi > max) return max - hi;
+  return 0;
+}
+
+interface Placed {
+  prediction: Prediction;
+  look: MiniatureLook;
+  input: Point;
+  extent: Extent;
 }
 
 export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOptions): MiniatureLayout {
-  const items: MiniatureItem[] = [];
-  for (const p of predictions) {
-    // a timed-out sample has nothing to draw; a failed one only if asked to (culling, §3.3)
-    if (p.verdict === 'missing' || !p.result) continue;
-    if (p.failed && !o.showFailed) continue;
-    // through the current square, so a resize keeps every miniature on its input
-    const input = inputToPoint({ u: p.u, v: p.v }, o.square);
-    const look: MiniatureLook = p.failed ? 'failed' : p.highlighted ? 'good' : 'ordinary';
-    const dx = o.offset.dx + (o.beside?.dx ?? 0), dy = o.offset.dy + (o.beside?.dy ?? 0);
-    items.push({ prediction: p, input, anchor: { x: input.x + dx, y: input.y + dy }, look });
-  }
-  items.sort((a, b) => ORDER[a.look] - ORDER[b.look]);
-  return {
-    scale: miniatureScale(o.spacing, o.standingHeight) * (o.shrink ?? 1),
-    originX: o.mainRootX,
-    lifted: o.offset.dx !== 0 || o.offset.dy !== 0,
-    items,
+  const alts = o.alternates ?? [];
+  const paired = (o.paired ?? false) || alts.length > 0;
+  const standing: Extent = { minX: -(o.standingWidth ?? 0) / 2, maxX: (o.standingWidth ?? 0) / 2, minY: 0, maxY: o.standingHeight };
+  const plan = planCell(o.spacing, o.standingWidth ?? 0, o.standingHeight, paired);
+  const place = (set: readonly Prediction[]): Placed[] => {
+    const out: Placed[] = [];
+    for (const p of set) {
+      // a timed-out sample has nothing to draw; a failed one only if asked to (culling, §3.3)
+      if (p.verdict === 'missing' || !p.result) continue;
+      if (p.failed && !o.showFailed) continue;
+      const look: MiniatureLook = p.failed ? 'failed' : p.highlighted ? 'good' : 'ordinary';
+      // measured around the main character's root, so a pose keeps where it went
+      const e = o.drawing ? characterExtent(o.drawing, p.result.final) : { ...standing, minX: standing.minX + o.mainRootX, maxX: standing.maxX + o.mainRootX };
+      // through the current square, so a resize keeps every miniature on its input
+      out.push({ prediction: p, look, input: inputToPoint({ u: p.u, v: p.v }, o.square), extent: e });
+    }
+    return out;
   };
+  const ordinary = place(predictions);
+  const previews = plan.preview ? place(alts) : [];
+
+  // one scale for the set: the biggest pose that did not fail fits its slot (a fallen one, drawn
+  // faint, may lie far wider than anyone standing: it is shrunk on its own instead)
+  const sizeOf = (q: Placed, slot: Slot, scale: number) => {
+    const w = (q.extent.maxX - q.extent.minX) * scale, h = (q.extent.maxY - q.extent.minY) * scale;
+    return Math.min(1, w > 0 ? slot.w / w : 1, h > 0 ? slot.h / h : 1);
+  };
+  let fit = 1;
+  const altBase = plan.scale * PREVIEW_SHARE;
+  for (const q of ordinary) if (!q.prediction.failed) fit = Math.min(fit, sizeOf(q, plan.ordinary, plan.scale));
+  if (plan.preview) for (const q of previews) if (!q.prediction.failed) fit = Math.min(fit, sizeOf(q, plan.preview, altBase));
+  const scale = plan.scale * fit, altScale = altBase * fit;
+
+  const build = (list: Placed[], slot: Slot, setScale: number, preview: boolean): MiniatureItem[] =>
+    list.map((q) => {
+      const sc = q.prediction.failed ? setScale * sizeOf(q, slot, setScale) : setScale;
+      // side by side, each standing figure leans on the gap at its input: the pair hugs the point
+      const halfStanding = ((o.standingWidth ?? 0) * sc) / 2;
+      const home = plan.arrangement !== 'beside' ? slot.x + slot.w / 2 : preview ? slot.x + halfStanding : slot.x + slot.w - halfStanding;
+      const feet = { x: q.input.x + home, y: q.input.y + slot.y + slot.h };
+      const raw = boxAt(q.extent, o.mainRootX, feet, sc);
+      const dx = into(raw.x, raw.x + raw.w, q.input.x + slot.x, q.input.x + slot.x + slot.w);
+      const dy = into(raw.y, raw.y + raw.h, q.input.y + slot.y, q.input.y + slot.y + slot.h);
+      const box = { ...raw, x: raw.x + dx, y: raw.y + dy };
+      // the ordinary figure's ground runs through its input point; beside it, the preview's carries
+      // that line on, so the pair stands on one ground with the input between their feet
+      const through = !preview || plan.arrangement === 'beside';
+      const x0 = Math.min(box.x - 2, through ? q.input.x : Infinity), x1 = Math.max(box.x + box.w + 2, through ? q.input.x : -Infinity);
+      return {
+        prediction: q.prediction,
+        input: q.input,
+        at: { ...q.input },
+        anchor: { x: feet.x + dx, y: feet.y + dy },
+        ground: { x0, x1, y: feet.y },
+        box,
+        scale: sc,
+        look: q.look,
+      };
+    });
+  const items = build(ordinary, plan.ordinary, scale, false);
+  const alternates = plan.preview ? build(previews, plan.preview, altScale, true) : [];
+
+  // the pen's lift first, then clear of the body
+  let shift = { dx: o.offset.dx, dy: o.offset.dy };
+  const all = [...items, ...alternates];
+  if (o.keepOut) {
+    const moved = all.map((i) => ({ ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy }));
+    const away = clearOf(moved, grow(o.keepOut, BODY_MARGIN));
+    shift = { dx: shift.dx + away.dx, dy: shift.dy + away.dy };
+  }
+  if (shift.dx !== 0 || shift.dy !== 0) {
+    for (const i of all) {
+      i.at = { x: i.input.x + shift.dx, y: i.input.y + shift.dy };
+      i.anchor = { x: i.anchor.x + shift.dx, y: i.anchor.y + shift.dy };
+      i.box = { ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy };
+      i.ground = { x0: i.ground.x0 + shift.dx, x1: i.ground.x1 + shift.dx, y: i.ground.y + shift.dy };
+    }
+  }
+  const byLook = (a: MiniatureItem, b: MiniatureItem) => ORDER[a.look] - ORDER[b.look];
+  items.sort(byLook);
+  alternates.sort(byLook);
+  return {
+    scale,
+    altScale,
+    originX: o.mainRootX,
+    arrangement: plan.arrangement,
+    lifted: shift.dx !== 0 || shift.dy !== 0,
+    shift,
+    items,
+    alternates,
+    groups: alternates.length > 0 ? groupsOf(all, o.spacing) : [],
+    footprint: footprintOf(all),
+  };
+}
+
+/** px of backing around each input's figures, within its cell. */
+const PAD = 3;
+
+function groupsOf(all: readonly MiniatureItem[], spacing: number): Box[] {
+  const byInput = new Map<string, MiniatureItem[]>();
+  for (const i of all) {
+    const key = `${i.at.x}|${i.at.y}`;
+    byInput.set(key, [...(byInput.get(key) ?? []), i]);
+  }
+  const half = (spacing * (1 - CELL_GAP / 2)) / 2;
+  return [...byInput.values()].map((list) => {
+    const at = list[0]!.at;
+    const x0 = Math.max(at.x - half, Math.min(...list.map((i) => i.box.x)) - PAD);
+    const x1 = Math.min(at.x + half, Math.max(...list.map((i) => i.box.x + i.box.w)) + PAD);
+    const y0 = Math.max(at.y - 2 * half, Math.min(...list.map((i) => i.box.y)) - PAD);
+    const y1 = at.y + PAD;
+    return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
+  });
+}
+
+function footprintOf(all: readonly MiniatureItem[]): Box | null {
+  if (all.length === 0) return null;
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const i of all) {
+    for (const [x, y] of [[i.box.x, i.box.y], [i.box.x + i.box.w, i.box.y + i.box.h], [i.input.x, i.input.y], [i.ground.x0, i.ground.y], [i.ground.x1, i.ground.y]] as const) {
+      x0 = Math.min(x0, x);
+      y0 = Math.min(y0, y);
+      x1 = Math.max(x1, x);
+      y1 = Math.max(y1, y);
+    }
+  }
+  return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
+}
+
+export function grow(b: Box, by: number): Box {
+  return { x: b.x - by, y: b.y - by, w: b.w + 2 * by, h: b.h + 2 * by };
+}
+
+/** Area two boxes share, px². */
+export function overlapArea(a: Box, b: Box): number {
+  const w = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x);
+  const h = Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+/**
+ * The least move of all `boxes` together (along one axis) after which none overlaps `k`. Each box
+ * that crosses k's band forbids the moves that would leave it over k; the answer is the smallest
+ * move, either way along either axis, that no box forbids.
+ */
+export function clearOf(boxes: readonly Box[], k: Box): { dx: number; dy: number } {
+  if (!boxes.some((b) => overlapArea(b, k) > 0)) return { dx: 0, dy: 0 };
+  const along = (lo: (b: Box) => number, size: (b: Box) => number, crossLo: (b: Box) => number, crossSize: (b: Box) => number, kLo: number, kSize: number, kCross: number, kCrossSize: number) => {
+    // moves t for which box b overlaps k: kLo - (lo + size) < t < kLo + kSize - lo
+    const forbidden = boxes
+      .filter((b) => crossLo(b) < kCross + kCrossSize && crossLo(b) + crossSize(b) > kCross)
+      .map((b) => [kLo - (lo(b) + size(b)), kLo + kSize - lo(b)] as const);
+    const free = (t: number) => forbidden.every(([a, z]) => t <= a || t >= z);
+    // the least free move each way is an end of some forbidden interval
+    const ends = forbidden.flatMap(([a, z]) => [a, z]);
+    const up = ends.filter((t) => t >= 0 && free(t)).reduce((m, t) => Math.min(m, t), Infinity);
+    const down = ends.filter((t) => t <= 0 && free(t)).reduce((m, t) => Math.max(m, t), -Infinity);
+    return Math.abs(down) < up ? down : up;
+  };
+  const dx = along((b) => b.x, (b) => b.w, (b) => b.y, (b) => b.h, k.x, k.w, k.y, k.h);
+  const dy = along((b) => b.y, (b) => b.h, (b) => b.x, (b) => b.w, k.y, k.h, k.x, k.w);
+  return Math.abs(dx) < Math.abs(dy) ? { dx, dy: 0 } : { dx: 0, dy };
+}
+
+/**
+ * The character's body on the stage: its standing box at the scale and place the stage gives it
+ * (core/stage-layout.ts), as wide as the room the stage keeps for it, so a centre of mass a little
+ * off the box's middle is still inside.
+ */
+export function bodyBox(stage: StageLayout, standing: Extent): Box {
+  const ppm = characterPpm(stage, standing);
+  const half = 0.6 * (standing.maxX - standing.minX) * ppm;
+  const top = stage.groundY - standing.maxY * ppm;
+  return { x: stage.characterX - half, y: top, w: 2 * half, h: stage.groundY - Math.min(0, standing.minY) * ppm - top };
+}
+
+/**
+ * Where a label of `size` goes for the set: centred under the footprint, else over it, inside
+ * `bounds`, and never on any of the `avoid` discs (automatic control's dot).
+ */
+export function labelPlace(footprint: Box, size: { w: number; h: number }, bounds: Box, avoid: readonly { x: number; y: number; r: number }[] = [], gap = 8): Box {
+  const cx = footprint.x + footprint.w / 2;
+  const x = Math.max(bounds.x + 2, Math.min(bounds.x + bounds.w - size.w - 2, cx - size.w / 2));
+  const below = { x, y: footprint.y + footprint.h + gap, ...size };
+  const over = { x, y: footprint.y - gap - size.h, ...size };
+  const hits = (b: Box) => avoid.some((d) => overlapArea(b, { x: d.x - d.r, y: d.y - d.r, w: 2 * d.r, h: 2 * d.r }) > 0);
+  const inside = (b: Box) => b.y >= bounds.y && b.y + b.h <= bounds.y + bounds.h;
+  for (const b of [below, over]) if (inside(b) && !hits(b)) return b;
+  // neither side is free of the dot: beside the footprint, to its right, at its middle
+  const side = { x: footprint.x + footprint.w + gap, y: footprint.y + footprint.h / 2 - size.h / 2, ...size };
+  if (!hits(side)) return side;
+  return inside(below) ? below : over;
 }

@@ -9,13 +9,16 @@
 // the character would do with a key pose under physics is Try's (trial.ts), on a Sim of its own.
 import type { PhysicsSim } from '../physics-port';
 import type { ShownPose } from '../session';
-import { messageOf, utf8Bytes } from '../text';
-import { MappingDraft } from './draft';
-import { dragAngle, editorOverlay, grabOffset, groundedRootY, pickJoint, standingPoses, type EditorOverlay } from './posing';
-import { nameMaxBytes, PREVIEW_NAME, type EditorSpec } from './spec';
-import { Trial, type TrialSim, type TrialState } from './trial';
+import { messageOf } from '../text';
+import type { MappingDraft } from './draft';
+import { BLANK, draftFrom } from './draft-source';
+import { editorOverlay, type EditorOverlay } from './posing';
+import { PICK_PX, PosingSession } from './posing-session';
+import { PREVIEW_NAME, type EditorSpec } from './spec';
+import { Trying, type TrialSim, type TrialState } from './trial';
 import type { CustomMappings } from './store';
 
+export { BLANK, PICK_PX };
 export type { EditorOverlay, ShownPose, TrialSim, TrialState };
 
 /** What the editor reads of the live Sim (it never changes it). */
@@ -45,12 +48,6 @@ export interface EditorHost {
   onClosed?(saved: string | null, storeChanged: boolean): void;
 }
 
-/** `open(BLANK)`: a mapping whose every key pose is the character's starting pose. */
-export const BLANK = '';
-
-/** How close (CSS px) to a part of the character a press must be to grab it. */
-export const PICK_PX = 14;
-
 /** What the panel shows: it renders this after every change. */
 export interface EditorView {
   character: string;
@@ -79,17 +76,11 @@ export class EditorSession {
   private source = BLANK;
   /** the saved custom mapping the draft was opened from: saving it replaces it */
   private replacing: string | null = null;
-  /** where the character stands (root x) and the centre of mass the camera follows, read when opened */
-  private stand: { x: number; com: Float64Array } | null = null;
+  /** the key pose on the canvas, standing where the character stood when opened */
+  private posing: PosingSession | null = null;
   /** the selected key pose as it was when picked, for R */
   private picked: { col: number; row: number; pose: number[] } | null = null;
-  private trial: Trial | null = null;
-  /** the try's state as the panel last heard of it */
-  private trialSaid = '';
-  /** the root's height is held during a drag, so the part dragged stays under the pointer */
-  private drag: { joint: number; offset: number; rootY: number } | null = null;
-  private selectedJoint: number | null = null;
-  private hoverJoint: number | null = null;
+  private readonly trying = new Trying();
   private confirmDelete = false;
   private errorText = '';
 
@@ -126,7 +117,7 @@ export class EditorSession {
       confirmDelete: this.confirmDelete,
       changedSincePicked: this.changedSincePicked(),
       canTry: this.host.trialSim !== undefined,
-      trying: this.trial?.state() ?? null,
+      trying: this.trying.now?.state() ?? null,
     };
   }
 
@@ -136,11 +127,12 @@ export class EditorSession {
    * the camera stays where it was. Null when closed.
    */
   shown(): ShownPose | null {
-    const stand = this.stand;
-    if (!this.draftNow || !stand) return null;
-    if (this.trial) return { poses: this.trial.poses(), target: this.trial.target(), com: stand.com.slice() };
-    const poses = this.editedPoses();
-    return poses ? { poses, target: poses.slice(), com: stand.com.slice() } : null;
+    const p = this.posing;
+    if (!this.draftNow || !p) return null;
+    const t = this.trying.now;
+    if (t) return { poses: t.poses(), target: t.target(), com: p.stand.com.slice() };
+    const poses = p.poses(this.draftNow);
+    return { poses, target: poses.slice(), com: p.stand.com.slice() };
   }
 
   /**
@@ -156,7 +148,8 @@ export class EditorSession {
     const at = safe(() => sim.linkPoses());
     const x = at && Number.isFinite(at[0]) ? at[0]! : 0;
     const com = safe(() => sim.com());
-    this.stand = { x, com: com && com.length >= 2 ? Float64Array.from(com) : new Float64Array([x, 0]) };
+    const stand = { x, com: com && com.length >= 2 ? Float64Array.from(com) : new Float64Array([x, 0]) };
+    this.posing = new PosingSession(this.spec, stand, (px, py) => this.host.canvasToWorld(px, py));
     const now = safe(() => sim.mapping());
     this.start(from ?? (now && now !== PREVIEW_NAME ? now : BLANK));
     this.after();
@@ -195,7 +188,7 @@ export class EditorSession {
     const d = this.draftNow;
     const p = this.picked;
     if (!d || !p || p.col !== d.selected.col || p.row !== d.selected.row) return;
-    this.drag = null;
+    this.posing?.letGo();
     d.restorePose(p.pose);
     this.after();
   }
@@ -203,22 +196,21 @@ export class EditorSession {
   /** Try: the selected key pose held with physics on a Sim of its own, or back to posing when one is on. */
   tryIt(): void {
     const d = this.draftNow;
-    if (!d || !this.stand) return;
-    if (this.trial) {
-      this.stopTrial();
+    const p = this.posing;
+    if (!d || !p) return;
+    if (this.trying.stop()) {
       this.changed();
       return;
     }
     const make = this.host.trialSim;
     if (!make) return;
-    this.drag = null;
+    p.letGo();
     try {
-      this.trial = new Trial(make(this.character), d, this.stand.x);
+      this.trying.start(make(this.character), d, p.stand.x);
     } catch (e) {
       this.fail(`The character cannot try this pose: ${messageOf(e)}`);
       return;
     }
-    this.trialSaid = '';
     this.errorText = '';
     this.changed();
   }
@@ -251,8 +243,8 @@ export class EditorSession {
   setAngle(index: number, deg: number, final: boolean): void {
     if (!this.draftNow || !Number.isFinite(deg)) return;
     this.draftNow.setAngle(index, deg);
-    this.selectedJoint = index;
-    const wasTrying = this.stopTrial();
+    this.posing?.selectJoint(index);
+    const wasTrying = this.trying.stop();
     // rewriting the field while it is typed in would fight the typing: only once it is done
     if (final || wasTrying) this.changed();
   }
@@ -297,39 +289,32 @@ export class EditorSession {
 
   pointerDown(px: number, py: number): boolean {
     // a press during a try is back to posing: the pose on screen is not the one a drag would turn
-    if (this.trial) {
-      this.stopTrial();
+    if (this.trying.stop()) {
       this.changed();
       return true;
     }
-    const hit = this.pickAt(px, py);
-    if (!hit || !this.spec || !this.draftNow) return false;
-    this.drag = { joint: hit.joint, offset: grabOffset(this.spec, hit.poses, hit.joint, hit.x, hit.y), rootY: hit.poses[1]! };
-    this.selectedJoint = hit.joint;
-    return true;
+    return this.draftNow !== null && this.posing !== null && this.posing.grab(this.draftNow, px, py);
   }
 
   /** True while dragging; a hover only updates the highlight and returns false. */
   pointerMove(px: number, py: number): boolean {
-    if (!this.draftNow || !this.spec) return false;
-    if (!this.drag) {
-      this.hoverJoint = this.pickAt(px, py)?.joint ?? null;
+    const d = this.draftNow;
+    const p = this.posing;
+    if (!d || !p) return false;
+    if (!p.dragging) {
+      p.hover(d, px, py);
       return false;
     }
-    const w = this.worldAt(px, py);
-    const poses = this.editedPoses();
-    if (w && poses) {
-      this.draftNow.setAngle(this.drag.joint, dragAngle(this.spec, poses, this.drag.joint, w[0], w[1], this.drag.offset));
-      this.changed();
-    }
+    if (p.dragTo(d, px, py)) this.changed();
     return true;
   }
 
   /** The end of a drag: the key pose stands on the ground again (its lowest point may have changed). */
   pointerUp(px: number, py: number): boolean {
-    if (!this.drag) return false;
+    const p = this.posing;
+    if (!p?.dragging) return false;
     this.pointerMove(px, py);
-    this.drag = null;
+    p.letGo();
     this.changed();
     return true;
   }
@@ -341,16 +326,16 @@ export class EditorSession {
   overlay(realSeconds = 0): EditorOverlay | null {
     const d = this.draftNow;
     const s = this.spec;
-    if (!d || !s) return null;
+    const p = this.posing;
+    if (!d || !s || !p) return null;
     if (this.host.character() !== this.character) {
       // the character was switched under the editor: its draft means nothing for the new one
       this.close();
       return null;
     }
-    if (this.trial) this.runTrial(realSeconds);
-    if (this.trial) return editorOverlay(this.character, s, d, this.trial.poses(), null, null, this.trial.state());
-    const poses = this.editedPoses();
-    return poses ? editorOverlay(this.character, s, d, poses, this.selectedJoint, this.hoverJoint) : null;
+    if (this.trying.now) this.runTrial(realSeconds);
+    const t = this.trying.now;
+    return t ? editorOverlay(this.character, s, d, t.poses(), null, null, t.state()) : p.overlay(this.character, d);
   }
 
   // ---- internals
@@ -358,37 +343,16 @@ export class EditorSession {
   private start(from: string): void {
     const spec = this.spec;
     if (!spec) return;
-    const store = this.host.store;
+    // a source that cannot be read leaves the draft as it was, no longer replacing anything
     this.replacing = null;
-    if (from === BLANK) {
-      this.draftNow = MappingDraft.blank(spec, 2, 2, this.suggestName('pose'));
-      this.source = BLANK;
-    } else if (store.names(this.character).includes(from)) {
-      this.draftNow = MappingDraft.fromJSON(spec, store.json(this.character, from)!);
-      this.replacing = from;
-      this.source = `c:${from}`;
-    } else {
-      const built = spec.builtIns.some((m) => m.name === from) ? from : spec.builtIns[0]!.name;
-      this.draftNow = MappingDraft.copy(spec, built, this.suggestName(built));
-      this.source = `b:${built}`;
-    }
-    this.drag = null;
-    this.selectedJoint = null;
-    this.hoverJoint = null;
+    const started = draftFrom(spec, this.host.store, this.character, from);
+    this.draftNow = started.draft;
+    this.source = started.source;
+    this.replacing = started.replacing;
+    this.posing?.reset();
     this.confirmDelete = false;
-    this.stopTrial();
+    this.trying.stop();
     this.pick();
-  }
-
-  private suggestName(base: string): string {
-    for (let k = 2; k < 100; k++) {
-      let stem = base;
-      const suffix = ` ${k}`;
-      while (utf8Bytes(stem + suffix) > nameMaxBytes()) stem = [...stem].slice(0, -1).join('');
-      const name = stem.trim() + suffix;
-      if (this.host.store.nameProblem(this.character, name) === null) return name;
-    }
-    return '';
   }
 
   private edit(f: (d: MappingDraft) => void): void {
@@ -421,36 +385,20 @@ export class EditorSession {
   private after(): void {
     this.errorText = '';
     this.confirmDelete = false;
-    this.stopTrial();
+    this.trying.stop();
     this.changed();
-  }
-
-  /** Ends a try, if one is on; true if one was. */
-  private stopTrial(): boolean {
-    const t = this.trial;
-    if (!t) return false;
-    this.trial = null;
-    this.trialSaid = '';
-    t.free();
-    return true;
   }
 
   // a try runs on by a frame; the panel hears when it falls or ends, not every frame
   private runTrial(realSeconds: number): void {
-    const t = this.trial!;
     try {
-      t.advance(realSeconds, this.host.tempo?.() ?? 1);
+      this.trying.now!.advance(realSeconds, this.host.tempo?.() ?? 1);
     } catch (e) {
-      this.stopTrial();
+      this.trying.stop();
       this.fail(`The try stopped: ${messageOf(e)}`);
       return;
     }
-    const st = t.state();
-    const said = `${st.fellAt}|${st.done}`;
-    if (said !== this.trialSaid) {
-      this.trialSaid = said;
-      this.changed();
-    }
+    if (this.trying.news()) this.changed();
   }
 
   private fail(text: string): void {
@@ -458,37 +406,14 @@ export class EditorSession {
     this.changed();
   }
 
-  /** The edited key pose's link poses, standing on the ground where the character stands (during a drag, at the height it had when grabbed). */
-  private editedPoses(): Float64Array | null {
-    if (!this.draftNow || !this.spec || !this.stand) return null;
-    const pose = this.draftNow.pose();
-    return standingPoses(this.spec, this.stand.x, pose, this.drag?.rootY ?? groundedRootY(this.spec, pose));
-  }
-
-  private worldAt(px: number, py: number): readonly [number, number] | null {
-    const w = this.host.canvasToWorld(px, py);
-    return w && Number.isFinite(w[0]) && Number.isFinite(w[1]) ? w : null;
-  }
-
-  private pickAt(px: number, py: number): { joint: number; x: number; y: number; poses: Float64Array } | null {
-    if (!this.draftNow || !this.spec) return null;
-    const w = this.worldAt(px, py);
-    const edge = this.worldAt(px + PICK_PX, py);
-    const poses = this.editedPoses();
-    if (!w || !edge || !poses) return null;
-    const joint = pickJoint(this.spec, poses, w[0], w[1], Math.hypot(edge[0] - w[0], edge[1] - w[1]));
-    return joint === null ? null : { joint, x: w[0], y: w[1], poses };
-  }
-
   /** Closes and tells the app; `storeChanged` after a save or a delete. */
   private finish(saved: string | null, notify = true, storeChanged = false): void {
     if (!this.draftNow) return;
-    this.stopTrial();
+    this.trying.stop();
     this.draftNow = null;
     this.spec = null;
-    this.stand = null;
+    this.posing = null;
     this.picked = null;
-    this.drag = null;
     this.errorText = '';
     this.changed();
     if (notify) {

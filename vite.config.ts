@@ -22,13 +22,6 @@ export default defineConfig({
   root: here('./web'),
   publicDir: here('./public'),
   base: './',
-  resolve: {
-    alias: [
-      // lil-gui's package "exports" lists only its scripts; the panel imports its stylesheet as a file
-      // (injectStyles: false), so the site needs no inline <style> under its CSP
-      { find: /^lil-gui\/dist\/lil-gui\.css$/, replacement: here('./node_modules/lil-gui/dist/lil-gui.css') },
-    ],
-  },
   build: {
     // GLIMPSE_DIST: a separate build folder, so two browser-test runs on one machine do not share one
     outDir: process.env.GLIMPSE_DIST ? here(process.env.GLIMPSE_DIST) : here('./dist'),

@@ -5,8 +5,7 @@ export const CSP = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
   "style-src 'self'",
-  // lil-gui's stylesheet embeds its icon font as a data: URL
-  "font-src 'self' data:",
+  "font-src 'self'",
   "img-src 'self' data:",
   "connect-src 'self'",
   // the rollout workers are bundled files under the site's own origin: no blob: needed

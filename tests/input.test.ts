@@ -1,17 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { inputSquare, inputToPoint, pointToInput } from '../web/core/input';
-
-describe('input square', () => {
-  test('is a centred square that fits the play area', () => {
-    for (const [w, h] of [[1280, 720], [720, 1280], [300, 200], [1920, 1080]]) {
-      const sq = inputSquare(w, h);
-      expect(sq.size).toBeGreaterThan(0);
-      expect(sq.size).toBeLessThanOrEqual(Math.min(w, h));
-      expect(sq.x + sq.size / 2).toBeCloseTo(w / 2, 9);
-      expect(sq.y + sq.size / 2).toBeCloseTo(h / 2, 9);
-    }
-  });
-});
+import { inputToPoint, pointToInput } from '../web/core/input';
 
 describe('pointToInput', () => {
   const sq = { x: 100, y: 50, size: 400 };

@@ -1082,7 +1082,10 @@ describe('while the editor is open the body holds still and nothing is recorded'
 
   test('after a save the app goes on with the saved mapping: the take before is kept, a new one begins', () => {
     const { s, editor, frames, run } = performing('luxo');
-    frames(120);
+    // a performance worth keeping: the input moved, for over 2 s
+    frames(10);
+    s.setInput(0.45, 0.6);
+    frames(130);
     const take = s.timeline.state().take;
     run({ type: 'editor' });
     editor.select(1, 0);

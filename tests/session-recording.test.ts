@@ -187,12 +187,34 @@ describe('scrubbing back and re-taking', () => {
 
   test('a reset keeps the take before it (unless it is a stray moment)', () => {
     const { s, perform } = bipedSession();
-    perform(KEEP_MIN_STEPS); // 3 steps a frame at tempo 1
+    perform(KEEP_MIN_STEPS / 3 + 2); // 3 steps a frame at tempo 1
     s.reset();
     expect(s.timeline.state().takes).toHaveLength(2);
     perform(5);
     s.reset();
     expect(s.timeline.state().takes).toHaveLength(2);
+  });
+
+  test('resets with no performance make no take, fragments are not kept, and the takes kept are numbered without gaps', () => {
+    const { s, perform, clock } = bipedSession();
+    const idle = (frames: number) => {
+      for (let k = 0; k < frames; k++) s.frame((clock.ms += FRAME_MS));
+    };
+    // standing there for 5 s, five times over: nothing performed
+    for (let i = 0; i < 5; i++) {
+      idle(300);
+      s.reset();
+    }
+    expect(s.timeline.state().takes.map((t) => t.name)).toEqual(['take 1']);
+    // a second of performing is a fragment
+    perform(60);
+    s.reset();
+    expect(s.timeline.state().takes.map((t) => t.name)).toEqual(['take 1']);
+    // three seconds is a take; the next live one is take 2
+    perform(180);
+    s.reset();
+    expect(s.timeline.state().takes.map((t) => [t.name, t.live])).toEqual([['take 1', false], ['take 2', true]]);
+    expect(s.timeline.takes.finished()[0]!.recording.endStep).toBeGreaterThanOrEqual(KEEP_MIN_STEPS);
   });
 
   test('a take stops at the longest a recording holds; scrubbing back re-takes from a good moment', () => {

@@ -40,9 +40,9 @@ describe('takes across a reload', () => {
   test('finished takes and the live one come back with their names, marks and lineage, and replay exactly', async () => {
     const store = new MemoryStorage();
     const { s, perform, now } = performer();
-    perform(60);
+    perform(70);
     s.timeline.mark('in');
-    perform(60);
+    perform(70);
     s.timeline.rename('first <try>');
     s.reset();
     perform(150);
@@ -89,7 +89,7 @@ describe('takes across a reload', () => {
     await archive.flush();
     // 10 frames: too short to be a take
     expect(JSON.parse(store.getItem(TAKES_KEY)!).takes).toEqual([]);
-    perform(60);
+    perform(125);
     for (let i = 0; i < 30; i++) archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now());
     await archive.flush();
     expect(writes).toBe(1);
@@ -102,9 +102,9 @@ describe('takes across a reload', () => {
   test('damaged entries are left out with a message each; the rest load', async () => {
     const store = new MemoryStorage();
     const { s, perform, now } = performer();
-    perform(120);
+    perform(125);
     s.reset();
-    perform(120);
+    perform(125);
     const archive = new TakeArchive(store, () => expect.unreachable());
     archive.update(s.timeline.takes.finished(), () => s.timeline.kept(), now() + LIVE_EVERY_MS);
     await archive.flush();

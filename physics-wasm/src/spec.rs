@@ -49,6 +49,11 @@ struct SpecFile {
     #[serde(default)]
     #[allow(dead_code)]
     control: serde_json::Value,
+    /// the first-minute guide's words (what each mapping's directions do, what to try), read by
+    /// the front end only
+    #[serde(default)]
+    #[allow(dead_code)]
+    perform: serde_json::Value,
 }
 
 #[derive(Deserialize)]

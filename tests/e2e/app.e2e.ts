@@ -1,7 +1,7 @@
 // The main screen in headless Chromium, against the production build: what a performer sees and
 // what every control does, read back through window.glimpse and the canvas pixels.
 import { describe, expect, test } from 'vitest';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, screenshotPath, until, type App, shows } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, screenshotPath, shows, touchDrag, until, type App } from './browser';
 
 // every test also insists the page logged no error and loaded every resource (see browserSuite)
 const suite = browserSuite();
@@ -19,7 +19,8 @@ function inspectCanvas(a: App) {
     let light = 0;
     for (let y = 0; y < h; y++) {
       const r0 = px[y * w * 4], g0 = px[y * w * 4 + 1], b0 = px[y * w * 4 + 2];
-      for (let x = Math.floor(w / 3); x < Math.floor((2 * w) / 3); x++) {
+      // the character's half of the stage (the input square stands in the other)
+      for (let x = 0; x < Math.floor(w / 2); x++) {
         const i = (y * w + x) * 4;
         if (Math.abs(px[i] - r0) + Math.abs(px[i + 1] - g0) + Math.abs(px[i + 2] - b0) > 60) drawn++;
         if (px[i] > 200 && px[i + 1] > 200 && px[i + 2] > 190) light++;
@@ -43,23 +44,26 @@ describe('the main screen', () => {
     // it runs (how fast in wall time is the browser bench's figure, not a test's)
     await until(a, (x) => x.time > s.time, 'simulated time to move on');
     expect(s.runningTempo).toBeLessThanOrEqual(s.tempo);
-    // "tempo 1/3×", or on a machine too busy for the predictions "tempo 1/3 → 1/4: predictions behind"
+    // "tempo 1/3×", or on a machine too busy for the predictions "tempo 1/3 → 1/4 for the predictions"
     await shows(a, '#hud', 'tempo 1/3');
   });
 
-  test('the canvas fills the window at device resolution and shows the lamp', async () => {
+  test('the canvas fills the stage beside the panel at device resolution and shows the lamp', async () => {
     const a = await start({ width: 1000, height: 640, deviceScaleFactor: 2 });
     await frames(a, 3);
     const c = await inspectCanvas(a);
-    expect([c.cssWidth, c.cssHeight]).toEqual([1000, 640]);
-    expect([c.width, c.height]).toEqual([2000, 1280]);
+    const panel = (await a.page.locator('#panel').boundingBox())!;
+    expect(panel.x + panel.width).toBeCloseTo(1000, 0);
+    expect([c.cssWidth, c.cssHeight]).toEqual([1000 - panel.width, 640]);
+    expect([c.width, c.height]).toEqual([2 * (1000 - panel.width), 1280]);
     // the lamp covers well over 20,000 device pixels at this size; an empty backdrop covers none
     expect(c.drawn).toBeGreaterThan(20_000);
     expect(c.light).toBeGreaterThan(10_000);
     await a.page.setViewportSize({ width: 700, height: 500 });
     await frames(a, 3);
     const d = await inspectCanvas(a);
-    expect([d.width, d.height]).toEqual([1400, 1000]);
+    const docked = (await a.page.locator('#panel').boundingBox())!;
+    expect([d.width, d.height]).toEqual([2 * (700 - docked.width), 1000]);
   });
 
   test('the pointer over the play area sets (u, v), and the joints follow over time', async () => {
@@ -75,17 +79,27 @@ describe('the main screen', () => {
     await inputReaches(a, 0.85, 0.15);
     expect(maxDiff((await advance(a, { seconds: 0.3 })).jointAngles, later.jointAngles)).toBeGreaterThan(0.2);
 
-    // outside the square the input holds at its edge
-    await a.page.mouse.move(3, 3);
-    await inputReaches(a, 0, 1);
-    expect((await a.state()).input).toEqual({ u: 0, v: 1 });
+    // a flick just past the edge clamps there; further out, the clutch lets go and the input holds
+    const sq = (await a.state()).inputSquare;
+    await a.page.mouse.move(sq.x + sq.size + 20, sq.y + 0.15 * sq.size);
+    await inputReaches(a, 1, 0.85);
+    // on towards the panel, staying out of the square
+    await a.page.mouse.move(sq.x + sq.size + 200, 20, { steps: 4 });
+    await frames(a, 3);
+    expect((await a.state()).input).toEqual({ u: 1, v: expect.closeTo(0.85, 2) });
+    expect((await a.state()).clutch.grip).toBeNull();
   });
 
-  test('touch works like the mouse (Pointer Events)', async () => {
+  test('touch (Pointer Events): a finger drags the input from where it is held; a tap moves nothing', async () => {
     const a = await start({ width: 900, height: 700, touch: true });
-    const sq = (await a.state()).inputSquare;
+    const s = await a.state();
+    const sq = s.inputSquare;
     await a.page.touchscreen.tap(sq.x + 0.25 * sq.size, sq.y + 0.7 * sq.size);
-    await inputReaches(a, 0.25, 0.3);
+    await frames(a, 3);
+    expect((await a.state()).input).toEqual(s.input);
+    // a drag of a tenth of the square right and a fifth down, started anywhere
+    await touchDrag(a, { x: sq.x + 40, y: sq.y + 40 }, { x: sq.x + 40 + 0.1 * sq.size, y: sq.y + 40 + 0.2 * sq.size });
+    await inputReaches(a, s.input.u + 0.1, s.input.v - 0.2);
   });
 
   test('Space pauses (time stops), . steps one frame, Space resumes', async () => {
@@ -122,7 +136,7 @@ describe('the main screen', () => {
     expect((await a.state()).mirror).toBe(false);
     expect(await focus()).toBe('BODY');
     // the panel's checkbox does the same, and leaves Tab the mirror switch
-    await a.page.getByLabel('mirror legs (Tab)').click({ timeout: 5000 });
+    await panelButton(a, 'Mirror');
     expect((await a.state()).mirror).toBe(true);
     await a.page.keyboard.press('Tab');
     expect((await a.state()).mirror).toBe(false);

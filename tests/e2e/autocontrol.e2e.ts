@@ -9,7 +9,7 @@ import type { GlimpseState } from '../../web/ui/automation';
 import { compiledPhysics } from '../support/delayed-workers';
 import { liveRig } from '../support/live-harness';
 import { loadWasm } from '../support/wasm';
-import { advance, browserSuite, frames, manualClock, moveToInput, screenshotPath, tempoOne, until as untilState, type App, shows } from './browser';
+import { advance, browserSuite, frames, manualClock, moveToInput, panelControl, screenshotPath, tempoOne, until as untilState, type App, shows } from './browser';
 
 const until = (a: App, ok: (s: GlimpseState) => boolean, what: string, ms = 10_000) => untilState(a, ok, what, ms, (s) => ({ auto: s.auto, pattern: s.pattern, steps: s.steps, paused: s.paused }));
 
@@ -118,7 +118,7 @@ describe('automatic control', () => {
     const off = await until(a, (x) => x.auto === null && x.pattern === 'cross5', 'automatic control off');
     expect(off.pattern).toBe('cross5');
     expect(await a.page.isVisible('.hud-auto')).toBe(false);
-    await a.page.getByLabel('objective (A)').selectOption({ label: 'upright — torso upright' });
+    await (await panelControl(a, 'Automatic control')).selectOption({ label: 'torso upright' });
     const upright = await until(a, (x) => x.auto?.objective === 'upright', 'the upright objective');
     expect(upright.pattern).toBe('line3h');
     await shows(a, '#hud', 'auto upright');

@@ -2,7 +2,7 @@
 // Content-Security-Policy violation collected so each test can insist there were none.
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type Locator, type Page } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
 import type { AdvanceRequest } from '../../web/core/manual-clock';
 import type { GlimpseState } from '../../web/ui/automation';
@@ -35,7 +35,15 @@ export interface OpenOptions {
   context?: BrowserContext;
   /** opened at this fragment ("#r=…"): a shared link */
   hash?: string;
+  /**
+   * a first visit: the first-minute guide shows, and the mouse is left where it is (no hold
+   * taken). By default a test opens the app as a returning performer: guide done, input held.
+   */
+  firstVisit?: boolean;
 }
+
+/** The shipped characters, for a returning performer who has seen every guide. */
+const SHIPPED = ['luxo', 'biped', 'cat'];
 
 export async function open(browser: Browser, opts: OpenOptions = {}): Promise<App> {
   const context =
@@ -65,6 +73,11 @@ export async function open(browser: Browser, opts: OpenOptions = {}): Promise<Ap
   page.on('response', (r) => {
     if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
   });
+  if (!opts.firstVisit) {
+    await page.addInitScript((coached) => {
+      if (localStorage.getItem('glimpse.settings.v1') === null) localStorage.setItem('glimpse.settings.v1', JSON.stringify({ coached }));
+    }, SHIPPED);
+  }
   await page.goto(inject('baseURL') + (opts.hash ?? ''));
   // ready = the handle exists and the loop has produced a frame (of the live take, or of the player)
   await page.waitForFunction(
@@ -85,7 +98,7 @@ export async function open(browser: Browser, opts: OpenOptions = {}): Promise<Ap
   // park the mouse on the input the character already holds: a later gesture then starts from
   // there, not from the page corner (dragging through the square's corner would fling Luxo)
   const { input } = await app.state();
-  if (!opts.hash) await moveToInput(app, input.u, input.v);
+  if (!opts.hash && !opts.firstVisit) await moveToInput(app, input.u, input.v);
   return app;
 }
 
@@ -101,8 +114,17 @@ export async function inputReaches(app: App, u: number, v: number): Promise<void
   );
 }
 
-/** Moves the mouse to input (u, v) of the app's input square. */
+/** Takes hold of the input with the mouse, as a performer does: onto the ring where the clutch holds it. */
+export async function takeHold(app: App): Promise<void> {
+  const { clutch } = await app.state();
+  if (clutch.grip !== null) return;
+  await app.page.mouse.move(clutch.at.x, clutch.at.y);
+  await until(app, (s) => s.clutch.grip !== null, `the clutch to take hold at ${JSON.stringify(clutch.at)}`, 5000, (s) => ({ clutch: s.clutch, square: s.inputSquare, mode: s.mode, editor: s.editor.open }));
+}
+
+/** Moves the mouse to input (u, v) of the app's input square, taking hold first. */
 export async function moveToInput(app: App, u: number, v: number, steps = 1): Promise<void> {
+  await takeHold(app);
   const { inputSquare: sq } = await app.state();
   await app.page.mouse.move(sq.x + u * sq.size, sq.y + (1 - v) * sq.size, { steps });
 }
@@ -216,4 +238,48 @@ export async function playToEnd(b: App): Promise<GlimpseState> {
   await b.page.selectOption('#player-speed', '4');
   await b.page.click('#player-play');
   return until(b, (s) => s.player?.verdict !== null && s.player?.verdict !== undefined, 'the end of the replay', 20_000);
+}
+
+/** Opens the settings panel (a closed drawer, a hidden dock) and the folded section holding `target`. */
+export async function reveal(a: App, target: Locator): Promise<Locator> {
+  await a.page.evaluate(() => {
+    if (document.getElementById('app')!.dataset.panel === 'closed') document.getElementById('panel-button')!.click();
+  });
+  await target.first().evaluate((el) => {
+    const d = el.closest('details');
+    if (d && !d.open) d.open = true;
+  });
+  return target.first();
+}
+
+/** Clicks the settings panel's button labelled `name`, opening the panel and its section if need be. */
+export async function panelButton(a: App, name: string): Promise<void> {
+  // the part of the panel for what is on screen (performing, or the player)
+  await (await reveal(a, a.page.locator('#panel .pn-part:not([hidden]) button', { hasText: name }))).click();
+}
+
+/** The settings panel's control (input or select) in the row labelled `label`, revealed. */
+export async function panelControl(a: App, label: string): Promise<Locator> {
+  return reveal(a, a.page.locator('#panel .pn-part:not([hidden]) .pn-row', { has: a.page.locator('label', { hasText: label }) }).locator('input, select'));
+}
+
+/**
+ * A finger down at the first point, through the others, lifted at the last, as a touch screen
+ * sends it (CDP touch events); `between` runs after each move (e.g. advancing simulated time).
+ */
+export async function touchPath(a: App, points: readonly { x: number; y: number }[], between?: () => Promise<unknown>, lift = true): Promise<void> {
+  const cdp = await a.context.newCDPSession(a.page);
+  const at = (p: { x: number; y: number }) => [{ x: p.x, y: p.y, id: 1, radiusX: 4, radiusY: 4, force: 1 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(points[0]!) });
+  for (const p of points.slice(1)) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(p) });
+    await between?.();
+  }
+  if (lift) await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}
+
+/** A finger's straight drag from `from` to `to` in `steps` moves; `lift` false leaves it down. */
+export function touchDrag(a: App, from: { x: number; y: number }, to: { x: number; y: number }, steps = 8, lift = true): Promise<void> {
+  return touchPath(a, Array.from({ length: steps + 1 }, (_, k) => ({ x: from.x + (k / steps) * (to.x - from.x), y: from.y + (k / steps) * (to.y - from.y) })), undefined, lift);
 }

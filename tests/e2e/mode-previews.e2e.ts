@@ -5,7 +5,7 @@
 // turns them off; a character with nothing to switch to shows none.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, pause, screenshotPath, until, type App } from './browser';
+import { browserSuite, moveToInput, panelControl, pause, screenshotPath, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -81,7 +81,7 @@ describe('mode-change previews', () => {
     await moveToInput(a, 0.5, 0.35, 3);
     await pause(a);
     await bothSettled(a);
-    const box = a.page.locator('.lil-gui .lil-controller', { hasText: 'mode-change previews' }).locator('input');
+    const box = await panelControl(a, 'Mirror previews');
     await box.click();
     const off = await until(a, (x) => x.alternates === null, 'the previews gone');
     expect(off.predictions.length).toBe(5);

@@ -3,7 +3,7 @@
 // window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, pause, screenshotPath, sleep, touchDrag, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelControl, pause, screenshotPath, sleep, touchDrag, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -85,6 +85,8 @@ function drawnPixels(a: App, box: { x: number; y: number; w: number; h: number }
 describe('predictions', () => {
   test('appear around the cursor in the chosen pattern at the chosen spacing, and the HUD shows the budget', async () => {
     const a = await suite.open();
+    // the budget figures are behind the status box's "Performance figures" option
+    await (await panelControl(a, 'Performance figures')).check();
     await manualClock(a);
     await moveToInput(a, 0.5, 0.5, 8);
     await inputReaches(a, 0.5, 0.5);
@@ -250,7 +252,7 @@ describe('predictions', () => {
     const box = { x: fx - 32, y: top, w: 29, h: fy + 4 - top };
     expect(await drawnPixels(a, box)).toBe(0);
 
-    await a.page.getByLabel('show failed faint').click({ timeout: 5000 });
+    await (await panelControl(a, 'Show falls faintly')).click({ timeout: 5000 });
     await a.page.waitForFunction(() => window.glimpse!.state().predictions.some((p) => p.failed && p.drawn), undefined, { timeout: 5000 });
     s = await a.state();
     expect(s.predictions.filter((p) => p.failed).every((p) => p.drawn)).toBe(true);
@@ -365,19 +367,20 @@ describe('predictions', () => {
 
   test('over budget with adaptive tempo the tempo comes down and the drawn predictions stay within 2 frames; without it they refresh less often, visibly', async () => {
     const a = await suite.open();
+    await (await panelControl(a, 'Performance figures')).check();
     await a.page.keyboard.press('c'); // the biped: the dearer rollouts
     await moveToInput(a, 0.5, 0.9, 3);
     // the paper's rejected baseline, a fixed grid over the whole square, at its densest: 9 × 9 = 81
     // rollouts of 1 s are several frames of work for one worker on any machine this runs on
     await choosePattern(a, 'fixed');
-    await a.page.getByLabel('fixed grid per side').fill('9');
-    await a.page.getByLabel('fixed grid per side').press('Enter');
+    // the slider's far end: 9 points a side
+    await (await panelControl(a, 'Fixed grid size')).press('End');
     await moveToInput(a, 0.5, 0.9, 1); // straight back from the panel, not across the square's edge
     await chooseLookahead(a, 1.0);
     const t0 = await a.page.evaluate(() => performance.now());
     const lowered = await until(a, (x) => x.predictions.length === 81 && x.adaptiveTempo.running < x.tempo, 'the tempo lowered', 30_000, (x) => x.adaptiveTempo);
     expect(lowered.adaptiveTempo.behind).toBe('predictions');
-    await a.page.waitForFunction(() => /tempo 1\/3 → 1\/\d+: predictions behind/.test(document.getElementById('hud')!.textContent!), undefined, { timeout: 5000 });
+    await a.page.waitForFunction(() => /tempo 1\/3 → 1\/\d+ for the predictions/.test(document.getElementById('hud')!.textContent!), undefined, { timeout: 5000 });
     // the generations take several frames (their age), yet on every frame drawn since the grid
     // went up, the state on screen was at most 2 frames (of the tempo chosen) past the set's state
     await sleep(1500);
@@ -388,7 +391,7 @@ describe('predictions', () => {
     await a.page.screenshot({ path: screenshotPath('glimpse-predictions-adaptive.png') });
 
     // adaptive tempo off: the tempo chosen, and the predictions refresh less often, visibly
-    await a.page.getByLabel('adaptive tempo').click({ timeout: 5000 });
+    await (await panelControl(a, 'Slow down to keep up')).click({ timeout: 5000 });
     await moveToInput(a, 0.5, 0.9, 1);
     const off = await until(a, (x) => !x.adaptiveTempo.on && x.adaptiveTempo.running === x.tempo, 'the tempo chosen again');
     expect(off.runningTempo).toBe(off.tempo);
@@ -410,17 +413,17 @@ describe('predictions', () => {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const first = await open(browser, { context });
     await first.page.waitForFunction(() => window.glimpse!.state().predictions.length > 0, undefined, { timeout: 5000 });
-    await first.page.getByLabel('predictions', { exact: true }).click({ timeout: 5000 });
+    await (await panelControl(first, 'Show predictions')).click({ timeout: 5000 });
     await first.page.waitForFunction(() => window.glimpse!.state().predictions.length === 0, undefined, { timeout: 5000 });
     expect((await first.state()).predictionsOn).toBe(false);
     expect((await first.state()).generation).toBeNull();
-    await first.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('predictions off'), undefined, { timeout: 5000 });
+    await first.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('look-ahead off'), undefined, { timeout: 5000 });
     await first.close();
     const second = await open(browser, { context });
     const s = await frames(second, 10);
     expect(s.predictionsOn).toBe(false);
     expect(s.predictions).toEqual([]);
-    await second.page.getByLabel('predictions', { exact: true }).click({ timeout: 5000 });
+    await (await panelControl(second, 'Show predictions')).click({ timeout: 5000 });
     await second.page.waitForFunction(() => window.glimpse!.state().predictions.length > 0, undefined, { timeout: 5000 });
     await second.close();
     await context.close();

@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, shows, sleep, tempoOne, until, type App } from './browser';
+import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, playToEnd, screenshotPath, shows, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL(`../../${process.env.GLIMPSE_DIST ?? 'dist'}/index.html`, import.meta.url));
@@ -52,10 +52,6 @@ async function clickRange(a: App, selector: string, fraction: number): Promise<v
   await a.page.mouse.click(x, box.y + box.height / 2);
 }
 
-/** Clicks a button of the settings panel by its label. */
-async function panelButton(a: App, name: string): Promise<void> {
-  await a.page.locator('.lil-gui button', { hasText: name }).click();
-}
 
 describe('recording and sharing', () => {
   test('the build carries the Content-Security-Policy in index.html, and the page is held to it', async () => {
@@ -210,18 +206,18 @@ describe('recording and sharing', () => {
       await dl.saveAs(path);
       return { name: dl.suggestedFilename(), path, size: statSync(path).size };
     };
-    const csv = await save('export motion (CSV)');
+    const csv = await save('Motion CSV');
     expect(csv.name).toMatch(/\.csv$/);
     const rows = readFileSync(csv.path, 'utf8').trimEnd().split('\n');
     expect(rows[0]).toMatch(/^step,time,base_x,base_y,base_angle,/);
     expect(rows).toHaveLength(Math.ceil(live.steps / 3) + 2);
-    const json = await save('export motion (JSON)');
+    const json = await save('Motion JSON');
     expect(JSON.parse(readFileSync(json.path, 'utf8'))).toMatchObject({ format: 'glimpse-motion', character: 'luxo', finalHash: live.hash });
-    const file = await save('download recording (.glimpse)');
+    const file = await save('Save file');
     expect(file.name).toMatch(/\.glimpse$/);
     expect(file.size).toBeGreaterThan(20);
     // WebM: played in real time into a canvas and recorded (about 2 s of performance)
-    const video = await save('export video (WebM)', 30_000);
+    const video = await save('Video', 30_000);
     expect(video.name).toMatch(/\.webm$/);
     expect(video.size).toBeGreaterThan(2000);
     // the EBML header every WebM file starts with
@@ -272,8 +268,9 @@ describe('recording and sharing', () => {
 
     // a valid link can still carry hostile text: a take named like markup shows as those characters
     const name = '<img src=x onerror=alert(1)>';
-    await a.page.getByLabel('take name').fill(name);
-    await a.page.getByLabel('take name').press('Enter');
+    const takeName = await panelControl(a, 'Name');
+    await takeName.fill(name);
+    await takeName.press('Enter');
     expect((await a.state()).recording.name).toBe(name);
     const named = await a.page.evaluate(() => window.glimpse!.shareUrl());
     const b = await open(suite.browser(), { hash: new URL(named).hash });
@@ -286,7 +283,8 @@ describe('recording and sharing', () => {
       expect(p.player!.name).toBe(name);
       expect(await b.page.textContent('#player-title')).toBe(`${name} · ${p.player!.character}`);
       expect(await b.page.locator('#player img, #hud img').count()).toBe(0);
-      await sleep(200);
+      // a few drawn frames for anything the hostile name could still set off
+      await b.page.evaluate(() => new Promise((done) => { let n = 10; const f = () => (--n > 0 ? requestAnimationFrame(f) : done(null)); requestAnimationFrame(f); }));
       expect(b.problems).toEqual([]);
     } finally {
       await b.close();
@@ -297,7 +295,7 @@ describe('recording and sharing', () => {
   test('the gallery lists public/gallery/index.json; a piece opens in the player and replays exactly', async () => {
     const index = JSON.parse(readFileSync(fileURLToPath(new URL('../../public/gallery/index.json', import.meta.url)), 'utf8')) as { title: string; character: string }[];
     const a = await suite.open();
-    for (const e of index) await a.page.locator('.lil-gui button', { hasText: `${e.title} (${e.character})` }).waitFor();
+    for (const e of index) await a.page.locator('#panel button', { hasText: `${e.title} (${e.character})` }).waitFor({ state: 'attached' });
     const piece = index[0]!;
     await panelButton(a, `${piece.title} (${piece.character})`);
     const s = await until(a, (x) => x.player !== null, 'the gallery piece');
@@ -363,7 +361,7 @@ describe('recording and sharing', () => {
     expect(ghostAt.at(-1)).toEqual(first.at(-1));
     // the HUD's and the timeline's running numbers redraw a few times a second: the picture waits for them
     await a.page.waitForFunction(
-      () => document.getElementById('hud')!.textContent!.includes('t 2.00 s') && document.getElementById('timeline')!.textContent!.includes('2.00 / 2.00 s'),
+      () => document.getElementById('hud')!.textContent!.includes('· 2.00 s') && document.getElementById('timeline')!.textContent!.includes('2.00 / 2.00 s'),
       undefined,
       { timeout: 3000 },
     );
@@ -385,8 +383,9 @@ describe('recording and sharing', () => {
     await a.page.keyboard.press('r');
     await until(a, (s) => s.steps === 0, 'a fresh take');
     const hold = (u: number, v: number, steps: number) => a.page.evaluate(([u, v, n]) => window.glimpse!.debug.holdInput(u!, v!, n!), [u, v, steps]);
-    await hold(0.3, 0.1, 120);
-    await hold(0.7, 0.9, 120);
+    // 2.2 s: long enough to be kept as a take
+    await hold(0.3, 0.1, 200);
+    await hold(0.7, 0.9, 200);
     const first = await a.state();
     await a.page.keyboard.press('r');
     await until(a, (s) => s.recording.take !== first.recording.take, 'the next take');
@@ -396,13 +395,13 @@ describe('recording and sharing', () => {
     await a.page.waitForFunction(() => (window.glimpse?.state().time ?? 0) > 0);
     const back = await a.state();
     expect(back.notice).toBeNull();
-    expect(back.recording.takes.find((t) => t.id === first.recording.take)).toMatchObject({ live: false, steps: 240, name: first.recording.name });
+    expect(back.recording.takes.find((t) => t.id === first.recording.take)).toMatchObject({ live: false, steps: 400, name: first.recording.name });
     expect(back.recording.take).toBeGreaterThan(first.recording.take);
     // the take list offers it; choosing it replays it into the page and continues from its end
     await a.page.selectOption('#take-select', String(first.recording.take));
     const resumed = await until(a, (s) => s.recording.take === first.recording.take, 'the kept take taken up again');
     expect(resumed.error).toBeNull();
-    expect(resumed.steps).toBe(240);
+    expect(resumed.steps).toBe(400);
     expect(resumed.hash).toBe(first.hash);
   });
 });

@@ -3,7 +3,8 @@
 // workers run the worker's own code and answer when DelayedWorkers says. No DOM: what the page
 // would draw is left out; everything that decides what the simulation does is in.
 import { AutoPilot } from '../../web/core/control/auto-pilot';
-import { inputSquare, type Square } from '../../web/core/input';
+import type { Square } from '../../web/core/input';
+import { stageLayout } from '../../web/core/stage-layout';
 import { LiveLoop } from '../../web/core/live';
 import type { Advanced, AdvanceRequest } from '../../web/core/manual-clock';
 import { PredictionDriver } from '../../web/core/predictions/prediction-driver';
@@ -16,7 +17,7 @@ import { DelayedWorkers } from './delayed-workers';
 export const FRAME_MS = 1000 / 60;
 
 /** The page's input square at 1280 × 720 (what the browser tests open). */
-export const DESKTOP_SQUARE: Square = inputSquare(1280, 720);
+export const DESKTOP_SQUARE: Square = stageLayout(1280, 720).square;
 
 export interface LiveRig {
   session: Session;

@@ -1,6 +1,5 @@
-// The camera: a scale (pixels per metre) chosen per character so it fills a steady share of the
-// window, a ground line at a fixed height, and a horizontal centre that follows the character.
-import type { Extent } from './character';
+// The camera: a scale (pixels per metre, core/stage-layout.ts chooses it per character), a ground
+// line, and a horizontal centre that follows the character.
 
 export interface Camera {
   /** world x at the horizontal centre of the view, metres */
@@ -9,22 +8,14 @@ export interface Camera {
   ppm: number;
   /** screen y of the ground (world y = 0), CSS px */
   groundY: number;
+  /** screen x of world x = `x`, CSS px: where the character is kept */
+  centerX: number;
   /** view width, CSS px */
   width: number;
 }
 
-/** Share of the view height the standing character takes. */
-export const CHARACTER_SHARE = 0.42;
-/** Screen height of the ground line, as a share of the view height from the top. */
-export const GROUND_AT = 0.8;
 /** Follow time constant, real seconds: long enough to be calm, short enough to keep up with a hop. */
 export const FOLLOW_SECONDS = 0.4;
-
-/** Pixels per metre for a character whose standing pose has height `extent` in a view `height` px tall. */
-export function framePpm(extent: Extent, height: number): number {
-  const standing = Math.max(0.05, extent.maxY - Math.min(0, extent.minY));
-  return (CHARACTER_SHARE * height) / standing;
-}
 
 /** Moves the camera centre towards `targetX` by one frame of `realSeconds` (exponential follow). */
 export function followX(x: number, targetX: number, realSeconds: number): number {
@@ -34,12 +25,12 @@ export function followX(x: number, targetX: number, realSeconds: number): number
 
 /** world → screen (CSS px). */
 export function worldToScreen(cam: Camera, wx: number, wy: number): [number, number] {
-  return [cam.width / 2 + (wx - cam.x) * cam.ppm, cam.groundY - wy * cam.ppm];
+  return [cam.centerX + (wx - cam.x) * cam.ppm, cam.groundY - wy * cam.ppm];
 }
 
 /** The inverse of worldToScreen: canvas CSS px → world metres. */
 export function screenToWorld(cam: Camera, px: number, py: number): [number, number] {
-  return [cam.x + (px - cam.width / 2) / cam.ppm, (cam.groundY - py) / cam.ppm];
+  return [cam.x + (px - cam.centerX) / cam.ppm, (cam.groundY - py) / cam.ppm];
 }
 
 /** Keeps the camera centre following the character, snapping when the simulation was replaced. */

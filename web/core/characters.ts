@@ -1,8 +1,9 @@
 // The characters as the app reads them: each character's JSON (Sim.characterSpec) parsed once into
 // what each part needs — the drawing, automatic control's body and objectives, the mapping
 // editor's joints and limits, the link and joint names of the motion export, the mappings that
-// mirror — each part parsed when first asked for, by the module that owns its meaning.
+// mirror, the guide's words — each part parsed when first asked for, by the module that owns its meaning.
 import { parseCharacterDrawing, type CharacterDrawing } from './character';
+import { parsePerform, type PerformWords } from './coach';
 import { parseControlBody, type ControlBody } from './control/autocontrol';
 import { editorSpec, type EditorSpec } from './mapping/spec';
 import { bodyNames } from './motion-export';
@@ -27,6 +28,10 @@ export class CharacterEntry {
   }
   get names(): { links: string[]; joints: string[] } {
     return this.once('names', () => bodyNames(this.json));
+  }
+  /** the first-minute guide's words, null when the character has none */
+  get perform(): PerformWords | null {
+    return this.once('perform', () => parsePerform(this.json));
   }
   /** the built-in mappings that swap legs (Tab) */
   get mirrored(): ReadonlySet<string> {

@@ -14,16 +14,6 @@ export interface Input {
   v: number;
 }
 
-/**
- * The input square for a play area of `width` × `height`: centred, as large as fits with a margin.
- * A square (not the whole window) keeps u and v equally sensitive, and keeps the prediction spacing
- * (pixels) meaning the same input step in both directions.
- */
-export function inputSquare(width: number, height: number): Square {
-  const size = Math.max(1, Math.min(height * 0.62, width * 0.56));
-  return { x: (width - size) / 2, y: (height - size) / 2, size };
-}
-
 const clamp01 = (t: number) => (t < 0 ? 0 : t > 1 ? 1 : t);
 
 /** The input at point (px, py); points outside the square clamp to its edge. */

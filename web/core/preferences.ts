@@ -21,10 +21,16 @@ export interface DisplaySettings {
   wireframe: boolean;
   /** the input square's outline */
   inputSquare: boolean;
-  /** fps, frame time, simulated time, tempo */
+  /** the performer's HUD: character, mapping, tempo, look-ahead, recording */
   hud: boolean;
+  /** the HUD's budget figures too: fps, frame time, the predictions' cost and freshness */
+  details: boolean;
   /** the state hash in the HUD */
   hash: boolean;
+  /** the mapping's key poses drawn faintly at their grid points on the square */
+  keyPoses: boolean;
+  /** what the miniatures' colours mean, under the HUD */
+  legend: boolean;
 }
 
 export interface Settings {
@@ -43,6 +49,8 @@ export interface Settings {
   display: DisplaySettings;
   /** pattern, spacing, look-ahead and how predictions are drawn */
   predictions: PredictionSettings;
+  /** the characters whose first-minute guide the performer has finished or dismissed */
+  coached: string[];
 }
 
 /** The two methods of the Web Storage API that persistence needs (localStorage, or a fake). */
@@ -60,7 +68,8 @@ export function defaultSettings(): Settings {
     tempo: TEMPO_DEFAULT,
     adaptiveTempo: true,
     gainScale: 1,
-    display: { wireframe: true, inputSquare: true, hud: true, hash: false },
+    display: { wireframe: true, inputSquare: true, hud: true, details: false, hash: false, keyPoses: false, legend: true },
+    coached: [],
     predictions: defaultPredictionSettings(),
   };
 }
@@ -91,6 +100,7 @@ export function sanitiseSettings(raw: unknown): Settings {
     }
   }
   if ('predictions' in raw) out.predictions = sanitisePredictions(raw.predictions);
+  if (Array.isArray(raw.coached)) out.coached = [...new Set(raw.coached.filter((c): c is string => typeof c === 'string' && c.length > 0 && c.length <= 64))].slice(0, 64);
   return out;
 }
 
@@ -209,6 +219,20 @@ export class Preferences {
   setAdaptiveTempo(on: boolean): void {
     if (on === this.settings.adaptiveTempo) return;
     this.settings.adaptiveTempo = on;
+    this.changed();
+  }
+
+  /** The first-minute guide for `character` is done (finished or dismissed): it does not come back. */
+  coachedOn(character: string): void {
+    if (this.settings.coached.includes(character)) return;
+    this.settings.coached.push(character);
+    this.changed();
+  }
+
+  /** Every character's guide shows again, from its first step. */
+  coachAgain(): void {
+    if (this.settings.coached.length === 0) return;
+    this.settings.coached = [];
     this.changed();
   }
 

@@ -3,6 +3,7 @@
 // pointer and keys a person uses, so a test exercises what a person would. The one exception is
 // `debug`: hooks for the browser tests only (killing a worker, the oracle check), never used by
 // the app itself.
+import type { ClutchView } from '../core/clutch';
 import type { Budget } from '../core/predictions/budget';
 import type { Square } from '../core/input';
 import type { PlayerState } from '../core/player';
@@ -73,6 +74,14 @@ export interface GlimpseState extends SessionState {
   lookaheadLabel: string | null;
   /** what the last pointer event was: 'mouse', 'touch', 'pen' (null before one) */
   pointerType: string | null;
+  /** the live character's box on screen in the last frame drawn (CSS px), null before one */
+  characterBox: { x: number; y: number; width: number; height: number } | null;
+  /** the first-minute guide's card: the step shown ('take', 'axes', 'try') and its text, null when none */
+  coach: { text: string } | null;
+  /** the settings panel: open or not, and whether it is a drawer under the stage (a narrow screen) */
+  panel: { open: boolean; drawer: boolean };
+  /** the clutch: whether the pointer has the input ('pointer', 'drag' for a finger) or it is held (null), and where it is on screen */
+  clutch: ClutchView;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
   /**
@@ -240,6 +249,9 @@ export interface AutomationParts {
   help: { readonly open: boolean };
   lookaheadLabel(): string | null;
   pointerType(): string | null;
+  clutch(): ClutchView;
+  coach(): string | null;
+  dock: { readonly open: boolean; readonly drawer: boolean };
   editor: Pick<EditorSession, 'isOpen'>;
   /** the mapping editor's overlay as last drawn, null when none */
   editorOverlay(): EditorOverlay | null;
@@ -278,7 +290,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
   const cam = view.camera;
   return {
     ...session.state(),
-    inputSquare: { ...a.screen.square },
+    inputSquare: { ...a.screen.stage.square },
     help: a.help.open,
     predictionsOn: p.on,
     pattern: predictions.patternOverride ?? p.pattern,
@@ -294,6 +306,10 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     budget: b ? { ...b, A: hud.A!, n: hud.n, l: hud.l, K: hud.K, R: hud.R, workers: hud.workers } : null,
     lookaheadLabel: a.lookaheadLabel(),
     pointerType: a.pointerType(),
+    clutch: a.clutch(),
+    characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,
+    coach: (({ text }) => (text === null ? null : { text }))({ text: a.coach() }),
+    panel: { open: a.dock.open, drawer: a.dock.drawer },
     frame: { fps: a.screen.meter.fps, workMs: a.screen.meter.workMs },
     auto: live.autoNow ? { ...live.autoNow } : null,
     adaptiveTempo: { on: session.settings.adaptiveTempo, running: session.runningTempo, behind: live.adaptive.reason },

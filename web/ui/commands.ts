@@ -11,6 +11,8 @@ export interface CommandTargets {
   editor: { readonly isOpen: boolean; close(): void; putBack(): void };
   help: { readonly open: boolean; toggle(): void; close(): void };
   shareBox: { readonly open: boolean; hide(): void };
+  /** the settings panel; Escape closes it where it is a drawer over the stage's room */
+  dock: { readonly open: boolean; readonly drawer: boolean; close(): void };
   share(): void;
   toggleEditor(): void;
   toggleGhost(): void;
@@ -53,8 +55,11 @@ export function commands(t: CommandTargets): (a: Action) => void {
       case 'ghost': return t.toggleGhost();
       case 'help': return help.toggle();
       case 'escape':
-        shareBox.hide();
-        return editor.isOpen ? editor.close() : help.close();
+        if (help.open) return help.close();
+        if (shareBox.open) return shareBox.hide();
+        if (editor.isOpen) return editor.close();
+        if (t.dock.drawer && t.dock.open) return t.dock.close();
+        return;
     }
   };
 }

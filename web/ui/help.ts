@@ -1,29 +1,71 @@
-// The help overlay: the shortcut table, shown with `?`, closed with `?`, Esc or a click.
+// The help: how to perform first (the first minute, then this character's square), then sharing,
+// then every key. Opaque, always inside the window, its body scrolls (a finger's swipe too);
+// closed with ?, Esc, its button or a click outside it.
+import type { MappingWords } from '../core/coach';
 import { SHORTCUTS } from './keys';
+
+export interface HelpHost {
+  /** the character and mapping being performed, in the guide's words (null: it has none) */
+  words(): { who: string; mapping: string; m: MappingWords | null };
+  /** show the first-minute guide again */
+  coachAgain(): void;
+}
+
+const el = <K extends keyof HTMLElementTagNameMap>(tag: K, text?: string): HTMLElementTagNameMap[K] => {
+  const e = document.createElement(tag);
+  if (text !== undefined) e.textContent = text;
+  return e;
+};
 
 export class Help {
   private readonly root: HTMLElement;
+  private readonly character: HTMLElement;
+  private readonly backdrop: HTMLElement;
+  private readonly body: HTMLElement;
 
-  constructor(root: HTMLElement) {
+  constructor(root: HTMLElement, private readonly host: HelpHost) {
     this.root = root;
-    const title = document.createElement('h2');
-    title.textContent = 'Glimpse — perform with a simulated character';
-    const table = document.createElement('dl');
-    for (const s of SHORTCUTS) {
-      const dt = document.createElement('dt');
-      dt.textContent = s.keys;
-      const dd = document.createElement('dd');
-      dd.textContent = s.does;
-      table.append(dt, dd);
-    }
-    const hint = document.createElement('p');
-    hint.textContent = 'Luxo: a quick crouch (bottom of the square) then extend (top) hops; left/right leans. Biped: the squat mapping stands at the top and crouches at the bottom; left/right leans on the ankles.';
-    const predictions = document.createElement('p');
-    predictions.textContent = 'The small figures around the pointer are predictions: each stands where you would move the pointer to, showing the pose the character will reach if you hold it there for the look-ahead. Bright green ones do well (upright, balanced); ones that would fall are hidden. Pause to explore them from a frozen moment.';
-    const recording = document.createElement('p');
-    recording.textContent = 'Everything is recorded from the last reset. Share (S) copies a link that replays the take exactly, from the in mark (I) to the out mark (O); the panel saves it as a file, exports video and motion data, and opens the Gallery of performances. The red dot is automatic control (A) keeping the balance.';
-    root.append(title, table, hint, predictions, recording);
-    root.addEventListener('click', () => this.close());
+    const head = el('div');
+    head.className = 'help-head';
+    const title = el('h2', 'How to perform');
+    title.id = 'help-title';
+    const close = el('button', 'Close');
+    close.type = 'button';
+    close.className = 'help-close';
+    close.addEventListener('click', () => this.close());
+    head.append(title, close);
+
+    const body = (this.body = el('div'));
+    body.className = 'help-body';
+    body.tabIndex = 0;
+    body.setAttribute('aria-label', 'Help text');
+    const first = el('ol');
+    for (const text of [
+      'The square beside the character (under it on a phone) is your input: every place in it is a pose. Move the pointer onto the ring to take hold. Off the square the input holds still, so you can reach for the settings without moving the character. A click in the square jumps there. On a touch screen, touch anywhere and drag.',
+      'The small figures around the input are predictions. Each one stands where you could move to, and shows the pose the character reaches if you move there and hold for the look-ahead (the mouse wheel sets it). Green ones stay up; futures that fall are not shown. Move towards the future you want.',
+      'Fallen? R starts again. Space pauses; the predictions keep answering, so you can look ahead from a still moment. [ and ] change the tempo. Without a keyboard, Settings has Pause and Reset.',
+      'A turns on automatic control: it steers one direction of the square to keep the balance (the red dot) while you steer the other.',
+    ])
+      first.append(el('li', text));
+    this.character = el('div');
+    const sharing = el('p', 'Everything since the last reset is recorded. S copies a link that replays the take exactly, from the in mark (I) to the out mark (O); the timeline goes back to any moment, and Space there re-takes from it. The panel saves takes as files, exports video and motion data, and opens the gallery of performances.');
+    const keys = el('dl');
+    for (const s of SHORTCUTS) keys.append(el('dt', s.keys), el('dd', s.does));
+    const again = el('button', 'Show the first-minute guide again');
+    again.type = 'button';
+    again.className = 'help-close';
+    again.addEventListener('click', () => {
+      host.coachAgain();
+      this.close();
+    });
+    body.append(el('h3', 'The first minute'), first, this.character, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
+    root.append(head, body);
+
+    this.backdrop = el('div');
+    this.backdrop.className = 'help-backdrop';
+    this.backdrop.hidden = true;
+    this.backdrop.addEventListener('click', () => this.close());
+    root.before(this.backdrop);
   }
 
   get open(): boolean {
@@ -31,10 +73,28 @@ export class Help {
   }
 
   toggle(): void {
-    this.root.hidden = !this.root.hidden;
+    if (this.open) this.close();
+    else this.show();
   }
 
   close(): void {
     this.root.hidden = true;
+    this.backdrop.hidden = true;
+  }
+
+  private show(): void {
+    const { who, mapping, m } = this.host.words();
+    const parts: HTMLElement[] = [el('h3', `With ${who} (${mapping})`)];
+    if (m) {
+      const p = el('p');
+      p.append(el('b', 'Up and down'), ` ${m.down} ↔ ${m.up}; `, el('b', 'left and right'), ` ${m.left} ↔ ${m.right}. `, m.try);
+      parts.push(p);
+    } else {
+      parts.push(el('p', 'The mapping editor (E) shows this mapping’s key poses at the corners of the square.'));
+    }
+    this.character.replaceChildren(...parts);
+    this.root.hidden = false;
+    this.backdrop.hidden = false;
+    this.body.scrollTop = 0;
   }
 }

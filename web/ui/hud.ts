@@ -1,6 +1,7 @@
-// The heads-up display (fps, frame time, simulated time, tempo, optional state hash, the
-// predictions' budget) and the status banner (paused, fallen, simulation error). Plain DOM text,
-// updated a few times a second so the numbers are readable; state changes show at once.
+// The performer's status box (character and mapping, tempo and look-ahead, automatic control,
+// the take being recorded; on request the budget figures and the state hash) and the banner
+// (fallen, paused, simulation error). Plain DOM text, updated a few times a second so the numbers
+// are readable; state changes show at once.
 import { formatTempo } from '../core/tempo';
 
 /** The paper's budget (§3.4), measured live, and how fresh the drawn predictions are. */
@@ -30,6 +31,8 @@ export interface PredictionHud {
 
 export interface HudInfo {
   visible: boolean;
+  /** the budget figures too */
+  details: boolean;
   fps: number;
   workMs: number;
   time: number;
@@ -92,20 +95,24 @@ export function predictionsDegraded(p: PredictionHud): boolean {
 
 const plural = (n: number, one: string) => `${n} ${one}${n === 1 ? '' : 's'}`;
 
-/** "tempo 1/3×", or while adaptive tempo holds it back "tempo 1/3 → 1/4: predictions behind". */
+/** "tempo 1/3×", or while adaptive tempo holds it back "tempo 1/3 → 1/4 for the predictions". */
 export function tempoText(info: Pick<HudInfo, 'tempo' | 'runningTempo' | 'behind'>): string {
   if (!(info.runningTempo < info.tempo)) return `tempo ${formatTempo(info.tempo)}`;
   const bare = (t: number) => formatTempo(t).replace('×', '');
-  const why = info.behind === 'control' ? 'automatic control waits for its predictions' : 'predictions behind';
-  return `tempo ${bare(info.tempo)} → ${bare(info.runningTempo)}: ${why}`;
+  const why = info.behind === 'control' ? 'for automatic control' : 'for the predictions';
+  return `tempo ${bare(info.tempo)} → ${bare(info.runningTempo)} ${why}`;
 }
+
+/** Real seconds after a start in which the budget figures settle: no freshness warning then. */
+const WARM_UP_MS = 2500;
 
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
-  private readonly lines: Record<'title' | 'rate' | 'time' | 'hash' | 'predict' | 'budget' | 'fresh' | 'auto' | 'take', HTMLElement>;
+  private readonly lines: Record<'title' | 'time' | 'auto' | 'take' | 'hash' | 'figures', HTMLElement>;
   private lastAt = -Infinity;
   private lastKey = '';
+  private startedAt: number | null = null;
 
   constructor(root: HTMLElement, banner: HTMLElement) {
     this.root = root;
@@ -116,54 +123,48 @@ export class Hud {
       root.append(el);
       return el;
     };
-    this.lines = {
-      title: line('title'),
-      rate: line('rate'),
-      time: line('time'),
-      hash: line('hash'),
-      predict: line('predict'),
-      budget: line('budget'),
-      fresh: line('fresh'),
-      auto: line('auto'),
-      take: line('take'),
-    };
+    this.lines = { title: line('title'), time: line('time'), auto: line('auto'), take: line('take'), hash: line('hash'), figures: line('figures') };
   }
 
   update(info: HudInfo, nowMs: number): void {
     const p = info.predictions;
+    this.startedAt ??= nowMs;
     // what the performer just changed shows this frame; the running numbers only a few times a second
     const a = info.auto;
     const r = info.replay;
-    const key = [info.visible, info.tempo, info.runningTempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed].join('|');
+    const key = [info.visible, info.details, info.tempo, info.runningTempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed, info.take].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
 
     this.root.hidden = !info.visible;
+    const { title, time, hash, figures } = this.lines;
+    hash.hidden = info.hash === null;
+    hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
+    figures.hidden = !info.details;
     if (r) return this.showReplay(info, r);
-    for (const el of Object.values(this.lines)) el.hidden = false;
-    this.lines.title.textContent = `${info.character} · ${info.mapping}${info.mirror ? ' · mirrored' : ''}`;
-    this.lines.rate.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
-    this.lines.time.textContent = `t ${info.time.toFixed(2)} s · ${tempoText(info)}`;
-    this.lines.time.classList.toggle('hud-warn', info.runningTempo < info.tempo);
-    this.lines.hash.hidden = info.hash === null;
-    this.lines.hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
-    this.showPredictions(p);
+    title.textContent = `${info.character} · ${info.mapping}${info.mirror ? ' · mirrored' : ''}`;
+    time.textContent = `${tempoText(info)} · look-ahead ${p.on ? `${p.l.toFixed(2)} s` : 'off'}`;
     this.showAuto(info.auto);
     this.lines.take.hidden = info.take === null;
     this.lines.take.textContent = info.take ?? '';
+    this.lines.take.className = info.take?.startsWith('●') ? 'hud-take hud-rec' : 'hud-take';
+    if (info.details) figures.textContent = this.figures(info, nowMs);
+    this.showBanner(info);
+  }
 
+  private showBanner(info: HudInfo): void {
     let text = '';
     let kind = '';
     if (info.error) {
       text = `Simulation error: ${info.error} — press R to reset`;
       kind = 'error';
-    } else if (info.paused) {
-      text = 'Paused — predictions keep updating; Space resumes, . steps';
-      kind = 'paused';
     } else if (info.failed) {
-      text = 'Fallen — press R to reset';
+      text = 'Fallen — press R to start again';
       kind = 'failed';
+    } else if (info.paused) {
+      text = 'Paused — Space plays; the predictions keep answering';
+      kind = 'paused';
     }
     this.banner.textContent = text;
     this.banner.hidden = text === '';
@@ -172,12 +173,11 @@ export class Hud {
 
   // a replay: what is playing and where; the live screen's lines and banner are not about it
   private showReplay(info: HudInfo, r: ReplayHud): void {
-    const { title, rate, time, hash } = this.lines;
-    for (const el of Object.values(this.lines)) el.hidden = !(el === title || el === rate || el === time || (el === hash && info.hash !== null));
+    const { title, time, auto, take, figures } = this.lines;
+    auto.hidden = take.hidden = true;
     title.textContent = `replay · ${r.name || 'untitled'} · ${r.character}`;
-    rate.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
     time.textContent = `t ${r.time.toFixed(2)} / ${r.duration.toFixed(2)} s · ${r.playing ? 'playing' : 'paused'} at ${r.speed}×`;
-    hash.textContent = info.hash === null ? '' : `hash ${info.hash}`;
+    if (info.details) figures.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
     this.banner.textContent = '';
     this.banner.hidden = true;
     this.banner.dataset.kind = '';
@@ -193,23 +193,21 @@ export class Hud {
     el.classList.toggle('hud-warn', a.saturated);
   }
 
-  private showPredictions(p: PredictionHud): void {
-    const { predict, budget, fresh } = this.lines;
-    if (!p.on) {
-      predict.textContent = 'predictions off';
-      budget.hidden = fresh.hidden = true;
-      return;
-    }
-    budget.hidden = fresh.hidden = false;
-    predict.textContent = `predict ${p.pattern} ×${p.n} · l ${p.l.toFixed(2)} s · ${plural(p.workers, 'worker')}`;
+  // the budget behind the predictions (paper §3.4), for whoever asks for it
+  private figures(info: HudInfo, nowMs: number): string {
+    const p = info.predictions;
+    const lines = [`${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms · t ${info.time.toFixed(2)} s`];
+    if (!p.on) return [...lines, 'predictions off'].join('\n');
+    lines.push(`predict ${p.pattern} ×${p.n} · l ${p.l.toFixed(2)} s · ${plural(p.workers, 'worker')}`);
     const A = p.A === null ? 'A –' : `A ${p.A.toPrecision(2)}`;
     const gen = p.generationMs === null ? '' : ` · gen ${p.generationMs.toFixed(1)} ms`;
-    budget.textContent = `${A} · K ${(p.K * 1000).toFixed(1)} ms · R ${formatTempo(p.R)}${gen}`;
-    const degraded = predictionsDegraded(p);
+    lines.push(`${A} · K ${(p.K * 1000).toFixed(1)} ms · R ${formatTempo(p.R)}${gen}`);
     const age = p.age === null ? 'age –' : `age ${plural(p.age, 'frame')}`;
     const every = Math.max(1, Math.round(p.refreshFrames ?? 1));
-    // the degradation policy made visible: predictions refresh less often, the animation does not wait
-    fresh.textContent = degraded ? `refresh every ${plural(every, 'frame')} · ${age}` : age;
-    fresh.classList.toggle('hud-warn', degraded);
+    // the degradation policy made visible, once the first seconds' figures have settled
+    const degraded = predictionsDegraded(p) && nowMs - (this.startedAt ?? nowMs) > WARM_UP_MS;
+    lines.push(degraded ? `refresh every ${plural(every, 'frame')} · ${age}` : age);
+    this.lines.figures.classList.toggle('hud-warn', degraded);
+    return lines.join('\n');
   }
 }

@@ -105,24 +105,40 @@ export function actionFor(e: KeyLike): Action | null {
   return null;
 }
 
-function isTextEntry(target: EventTarget | null): boolean {
+/** Where the keys are the writer's, not the performer's: a text field. A button, a select, a slider or a box is not one. */
+export function isTextEntry(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
-  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
-  return target instanceof HTMLInputElement && !['checkbox', 'button', 'range', 'radio'].includes(target.type);
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement) return true;
+  return target instanceof HTMLInputElement && !['checkbox', 'button', 'range', 'radio', 'submit', 'reset', 'file', 'color'].includes(target.type);
 }
 
-/** Listens on `target`; returns the function that stops listening. */
+/**
+ * Listens on `target` before anything on the page does (the capture phase), so a control that
+ * has the focus after a click never gets the performer's keys: Space pauses instead of pressing
+ * the focused button, P steps the pattern instead of searching a focused list. Returns the
+ * function that stops listening.
+ */
 export function bindKeys(target: Window, run: (a: Action) => void): () => void {
   const onKey = (e: KeyboardEvent) => {
     const action = actionFor(e);
+    const typing = isTextEntry(e.target);
     // Tab is the performer's mirror switch everywhere: it never moves focus
     if (e.code === 'Tab' || e.key === 'Tab') e.preventDefault();
     if (!action) return;
-    // typing a number into the panel keeps its keys, except the two that must always work
-    if (isTextEntry(e.target) && action.type !== 'mirror' && action.type !== 'escape') return;
+    // typing into a text field keeps its keys, except the two that must always work
+    if (typing && action.type !== 'mirror' && action.type !== 'escape') return;
     e.preventDefault();
+    e.stopPropagation();
     run(action);
   };
-  target.addEventListener('keydown', onKey);
-  return () => target.removeEventListener('keydown', onKey);
+  // a button "clicks" on Space's release: that half of the press is the performer's too
+  const onKeyUp = (e: KeyboardEvent) => {
+    if ((e.code === 'Space' || e.key === ' ') && !isTextEntry(e.target)) e.preventDefault();
+  };
+  target.addEventListener('keydown', onKey, { capture: true });
+  target.addEventListener('keyup', onKeyUp, { capture: true });
+  return () => {
+    target.removeEventListener('keydown', onKey, { capture: true });
+    target.removeEventListener('keyup', onKeyUp, { capture: true });
+  };
 }

@@ -3,12 +3,15 @@
 // (each miniature where it stood, the last frames' sets), because state() reports what is on
 // screen, not the scheduler's newest set, which may have arrived since.
 import { calloutOffset } from '../core/callout';
-import { CameraRig, framePpm, GROUND_AT, type Camera } from '../core/camera';
+import { CameraRig, worldToScreen, type Camera } from '../core/camera';
+import { characterExtent, type Extent } from '../core/character';
 import type { FrameData } from '../core/live';
-import { inputToPoint, type Square } from '../core/input';
+import { characterPpm, type StageLayout } from '../core/stage-layout';
+import { inputToPoint } from '../core/input';
 import { bodyBox, layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Prediction } from '../core/predictions/predictions';
+import type { Point } from '../core/sampling';
 import type { Session } from '../core/session';
 import type { DrawnRecord, PredictionState } from './automation';
 import type { Surface } from './canvas';
@@ -37,12 +40,21 @@ export function stateEntries(on: OnScreen): PredictionState[] {
     });
 }
 
+/** A world box on screen, CSS px (y down). */
+export function screenBox(cam: Camera, e: Extent): { x: number; y: number; width: number; height: number } {
+  const [x0, y0] = worldToScreen(cam, e.minX, e.maxY);
+  const [x1, y1] = worldToScreen(cam, e.maxX, e.minY);
+  return { x: x0, y: y0, width: x1 - x0, height: y1 - y0 };
+}
+
 export class LiveView {
   /** the ordinary set and the previews as last drawn */
   onScreen: OnScreen = NOTHING;
   altOnScreen: OnScreen = NOTHING;
   /** the camera of the last frame drawn, null before one */
   camera: Camera | null = null;
+  /** the character's box on screen in the last frame, CSS px */
+  characterBox: { x: number; y: number; width: number; height: number } | null = null;
   /** the ghost was drawn in the last frame */
   ghostDrawn = false;
   readonly drawnLog: DrawnRecord[] = [];
@@ -53,20 +65,26 @@ export class LiveView {
     private readonly session: Session,
     /** layers drawn over the scene and the miniatures, in order */
     private readonly overlays: readonly OverlayLayer[],
+    /** layers drawn over the scene, under the miniatures (the key poses on the square) */
+    private readonly underlays: readonly OverlayLayer[] = [],
   ) {}
 
-  draw(f: FrameData, square: Square, pointerType: string, at: number): void {
+  draw(f: FrameData, stage: StageLayout, pointer: { type: string; held: Point | null }, at: number): void {
+    const pointerType = pointer.type;
+    const { square } = stage;
     const { session } = this;
     const surf = this.surface;
     const display = session.settings.display;
     const p = session.settings.predictions;
     const camera = {
       x: this.rig.update(session.generation, f.com[0]!, f.tick.realSeconds),
-      ppm: framePpm(session.standingExtent, surf.height),
-      groundY: surf.height * GROUND_AT,
+      ppm: characterPpm(stage, session.standingExtent),
+      groundY: stage.groundY,
+      centerX: stage.characterX,
       width: surf.width,
     };
     this.camera = camera;
+    this.characterBox = screenBox(camera, characterExtent(session.drawing, f.poses));
     this.ghostDrawn = f.ghost !== null;
     drawScene(surf.ctx, {
       width: surf.width,
@@ -78,7 +96,10 @@ export class LiveView {
       inputSquare: display.inputSquare ? square : null,
       input: session.input(),
       ghost: f.ghost,
+      held: pointer.held,
+      axes: session.catalog.get(session.character).perform?.mappings[session.sim.mapping()] ?? null,
     });
+    drawOverlays(surf.ctx, this.underlays, { camera, square, cursor: f.question.cursor, predictions: f.shown });
     const e = session.standingExtent;
     const alt = f.alternates;
     const ordinary = f.shown && p.on ? f.shown : null;

@@ -1,14 +1,15 @@
-// The settings panel (lil-gui). It edits the session through its commands and re-reads the
-// session after every change, so keys and panel never disagree. Styles come from lil-gui's own
-// stylesheet, imported as a file (no <style> injection: the site's CSP forbids inline styles).
-import GUI, { type Controller } from 'lil-gui';
-import 'lil-gui/dist/lil-gui.css';
+// The settings panel: what a performer needs first (character, mapping, pause, reset, tempo,
+// look-ahead, predictions, automatic control, share) always in view, the rest in folded
+// sections. It edits the session through its commands and re-reads the session after every
+// change, so keys and panel never disagree; every control says in plain words what it does. In
+// the player it shows only what applies to playing a recording.
 import type { Session } from '../core/session';
 import type { DisplaySettings } from '../core/preferences';
 import { physicsLimits } from '../physics';
-import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, type PredictionSettings } from '../core/predictions/prediction-settings';
-import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, patternLabel, PATTERNS, type PatternName } from '../core/sampling';
-import { TEMPO_MAX, TEMPO_MIN } from '../core/tempo';
+import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, SPACING_STEP_PX } from '../core/predictions/prediction-settings';
+import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, LOOKAHEAD_STEP_S, patternLabel, PATTERNS, type PatternName } from '../core/sampling';
+import { formatTempo, TEMPO_STOPS } from '../core/tempo';
+import { ControlKit, el, setOptions, type Tooltip } from './controls';
 
 /** Automatic control as the panel edits it (main.ts adapts the AutoPilot). */
 export interface AutoChoice {
@@ -17,6 +18,8 @@ export interface AutoChoice {
   /** the objective on, or null */
   current(): string | null;
   choose(id: string | null): void;
+  /** the pattern it samples with while on (it overrides the performer's), null while off */
+  pattern(): PatternName | null;
 }
 
 /** The take: its name and marks, sharing, files and exports (main.ts does the work). */
@@ -48,254 +51,172 @@ export interface PanelActions {
   help(): void;
   /** opens or closes the mapping editor */
   editor(): void;
+  /** the first-minute guide, from its first step */
+  coach(): void;
   auto: AutoChoice;
   recording: RecordingActions;
   ghost: GhostChoice;
+  /** the player is showing a recording: the panel shows what applies to it */
+  player: { readonly active: boolean; close(): void; share(): void; download(): void };
 }
 
-const AUTO_OFF = 'off';
-const GHOST_OFF = -1;
-
-// "1 · squat" labels teach the number keys
-const mappingOptions = (names: string[]) => Object.fromEntries(names.map((n, i) => [i < 9 ? `${i + 1} · ${n}` : n, n]));
-
-const patternOptions = Object.fromEntries(PATTERNS.map((p) => [patternLabel(p), p]));
-
-// the prediction settings under panel-unique names (display already has its own keys)
-const predictionModel = (p: PredictionSettings) => ({
-  predictionsOn: p.on,
-  pattern: p.pattern,
-  spacing: p.spacing,
-  lookahead: p.lookahead,
-  fixedSize: p.fixedSize,
-  showFailed: p.showFailed,
-  trails: p.trails,
-  modePreviews: p.modePreviews,
-});
-
-// a panel control keeps focus after a click; give it back to the page so Space, Tab… perform
-const release = () => {
-  const el = document.activeElement;
-  if (el instanceof HTMLElement && !(el instanceof HTMLInputElement && el.type === 'text')) el.blur();
-};
+const OFF = 'off';
+const GHOST_OFF = '-1';
+const range = (lo: number, hi: number, step: number) => Array.from({ length: Math.round((hi - lo) / step) + 1 }, (_, i) => Math.round((lo + i * step) * 1e6) / 1e6);
+// read when the panel is built: the limits come from the physics, loaded by then
+const gainStops = () => range(physicsLimits().gainScaleMin, physicsLimits().gainScaleMax, 0.05);
 
 export class Panel {
-  readonly gui: GUI;
   private readonly session: Session;
-  private readonly model;
-  private readonly characterFolder: GUI;
-  private mappingCtl: Controller;
-  private mappingFor = '';
-  private readonly autoFolder: GUI;
-  private autoCtl: Controller;
-  private autoFor = '';
   private readonly actions: PanelActions;
-  private readonly galleryFolder: GUI;
-  private readonly recordingFolder: GUI;
-  private ghostCtl: Controller;
-  private ghostFor = '';
+  private readonly kit: ControlKit;
+  private readonly live: HTMLElement;
+  private readonly playing: HTMLElement;
+  private readonly c: ReturnType<Panel['build']>;
+  private readonly gallery: HTMLElement;
 
-  constructor(session: Session, actions: PanelActions, container?: HTMLElement) {
+  constructor(session: Session, actions: PanelActions, private readonly root: HTMLElement, tips: Tooltip) {
     this.session = session;
     this.actions = actions;
-    const s = session.settings;
-    this.model = {
-      character: s.character,
-      mapping: session.sim.mapping(),
-      mirror: session.sim.mirror(),
-      paused: session.paused,
-      tempo: s.tempo,
-      adaptiveTempo: s.adaptiveTempo,
-      gainScale: s.gainScale,
-      ...s.display,
-      ...predictionModel(s.predictions),
-      step: () => session.stepOnce(),
-      reset: () => session.reset(),
-      help: () => actions.help(),
-      editor: () => actions.editor(),
-      ghost: actions.ghost.current() ?? GHOST_OFF,
-      auto: actions.auto.current() ?? AUTO_OFF,
-      takeName: actions.recording.name(),
-      // bound, not spread: the actions may be a class instance whose methods live on its prototype
-      markIn: () => actions.recording.markIn(),
-      markOut: () => actions.recording.markOut(),
-      clearMarks: () => actions.recording.clearMarks(),
-      share: () => actions.recording.share(),
-      download: () => actions.recording.download(),
-      upload: () => actions.recording.upload(),
-      exportVideo: () => actions.recording.exportVideo(),
-      exportCsv: () => actions.recording.exportCsv(),
-      exportJson: () => actions.recording.exportJson(),
-    };
-    this.gui = new GUI({ title: 'Settings', injectStyles: false, container, width: 250 });
-    this.characterFolder = this.gui.addFolder('Character');
-    this.mappingCtl = this.addCharacter();
-    this.addPerformance();
-    this.addDisplay();
-    this.addPredictions();
-    this.autoFolder = this.gui.addFolder('Automatic control');
-    this.autoCtl = this.addAuto();
-    this.recordingFolder = this.gui.addFolder('Recording');
-    this.ghostCtl = this.addRecording();
-    this.galleryFolder = this.gui.addFolder('Gallery');
-    this.gui.add(this.model, 'help').name('keyboard shortcuts (?)').onFinishChange(release);
+    this.kit = new ControlKit(tips);
+    root.classList.add('panel');
+    this.playing = el('div', 'pn-part');
+    this.live = el('div', 'pn-part');
+    const shared = el('div', 'pn-part');
+    root.append(this.playing, this.live, shared);
+    this.c = this.build(shared);
+    this.gallery = this.kit.section(shared, 'Gallery of performances');
     session.onChange(() => this.sync());
     session.preferences.onChange(() => this.sync());
+    this.sync();
   }
 
-  private addCharacter(): Controller {
-    const { session, model: m } = this;
-    this.characterFolder.add(m, 'character', session.characters).onChange((v: string) => session.setCharacter(v)).onFinishChange(release);
-    this.characterFolder.add(m, 'mirror').name('mirror legs (Tab)').onChange((v: boolean) => session.setMirror(v)).onFinishChange(release);
-    this.characterFolder.add(m, 'editor').name('mapping editor (E)').onFinishChange(release);
-    // last in its folder: options() rebuilds the controller at the end of its parent
-    return this.addMapping();
-  }
+  private build(shared: HTMLElement) {
+    const { kit, session, actions } = this;
+    const prefs = session.preferences;
+    const essentials = el('div', 'pn-essentials');
+    this.live.append(essentials);
+    const character = kit.select(essentials, 'Character', 'Who you perform with. C switches to the next one.', (v) => session.setCharacter(v), 'C');
+    const mapping = kit.select(essentials, 'Mapping', 'How the pointer in the square becomes a pose: each mapping is a different set of key poses. Keys 1–9 choose one.', (v) => session.selectMapping(v), '1–9');
+    const buttons = el('div', 'pn-buttons');
+    essentials.append(buttons);
+    const pause = kit.button(buttons, 'Pause', 'Freeze the character. The predictions keep answering, so you can look ahead from a still moment.', () => session.togglePause(), 'Space');
+    kit.button(buttons, 'Reset', 'Start again from the standing pose. A take with something in it is kept in the take list.', () => session.reset(), 'R');
+    const mirror = kit.button(buttons, 'Mirror', 'Swap left and right legs (the Cossack switch). Only mappings with a left and a right side have it.', () => session.toggleMirror(), 'Tab');
+    const tempo = kit.stops(essentials, 'Tempo', 'How fast the world runs: 1/3× gives you three times longer to react than real time. [ and ] step it.', TEMPO_STOPS, formatTempo, (v) => prefs.setTempo(v), '[ ]');
+    const lookahead = kit.stops(essentials, 'Look-ahead', 'How far into the future the small figures show: longer sees further, shorter is more precise. The mouse wheel sets it too.', range(LOOKAHEAD_MIN_S, LOOKAHEAD_MAX_S, LOOKAHEAD_STEP_S), (v) => `${v.toFixed(2)} s`, (v) => prefs.setPrediction('lookahead', v), 'wheel');
+    const predictionsOn = kit.check(essentials, 'Show predictions', 'The small figures around the input: each shows the pose you reach if you move there and hold.', (on) => prefs.setPrediction('on', on));
+    const auto = kit.select(essentials, 'Automatic control', 'Let the computer steer one direction of the square to keep something true (balance, say) while you steer the other. The red dot is its choice.', (v) => actions.auto.choose(v === OFF ? null : v), 'A', true);
+    const share = el('div', 'pn-buttons');
+    essentials.append(share);
+    kit.button(share, 'Share link', 'Copy a link that replays this take exactly, from its in mark to its out mark.', () => actions.recording.share(), 'S');
+    kit.button(share, 'Help', 'How to perform, and every key.', () => actions.help(), '?');
 
-  private addPerformance(): void {
-    const { session, model: m } = this;
-    const perf = this.gui.addFolder('Performance');
-    perf.add(m, 'paused').name('paused (Space)').onChange((v: boolean) => session.setPaused(v)).onFinishChange(release);
-    perf.add(m, 'step').name('single step (.)').onFinishChange(release);
-    perf.add(m, 'reset').name('reset (R)').onFinishChange(release);
-    perf.add(m, 'tempo', TEMPO_MIN, TEMPO_MAX, 0.005).name('tempo ([ ])').decimals(3).onChange((v: number) => session.preferences.setTempo(v)).onFinishChange(release);
-    perf.add(m, 'adaptiveTempo').name('adaptive tempo').onChange((v: boolean) => session.preferences.setAdaptiveTempo(v)).onFinishChange(release);
-    perf.add(m, 'gainScale', physicsLimits().gainScaleMin, physicsLimits().gainScaleMax, 0.05).name('PD gain scale').onChange((v: number) => session.setGainScale(v)).onFinishChange(release);
-  }
+    const pred = kit.section(this.live, 'Predictions');
+    const pattern = kit.select(pred, 'Sample pattern', 'Where around the input the futures are tried: a cross of five by default. P steps through them.', (v: PatternName) => prefs.setPrediction('pattern', v), 'P', true);
+    const spacing = kit.stops(pred, 'Spacing', 'How far apart the tried inputs are, in screen pixels. - and = change it.', range(SPACING_MIN_PX, SPACING_MAX_PX, SPACING_STEP_PX), (v) => `${v} px`, (v) => prefs.setPrediction('spacing', v), '- =');
+    const fixedSize = kit.stops(pred, 'Fixed grid size', 'Points per side of the fixed grid pattern (it covers the whole square, whatever the pointer does).', range(FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1), (v) => `${v} × ${v}`, (v) => prefs.setPrediction('fixedSize', v));
+    const showFailed = kit.check(pred, 'Show falls faintly', 'Futures in which the character falls are hidden; this draws them faint red instead.', (on) => prefs.setPrediction('showFailed', on));
+    const trails = kit.check(pred, 'Trails', 'Each small figure also shows a few poses on its way there.', (on) => prefs.setPrediction('trails', on));
+    const modePreviews = kit.check(pred, 'Mirror previews', 'Violet figures beside the others show what pressing Tab (or another mapping) now would give.', (on) => prefs.setPrediction('modePreviews', on));
 
-  private addDisplay(): void {
-    const { session, model: m } = this;
-    // closed by default: set once, rarely changed, and the panel is long
-    const display = this.gui.addFolder('Display').close();
-    const toggle = (key: keyof DisplaySettings, name: string) =>
-      display.add(m, key).name(name).onChange((v: boolean) => session.preferences.setDisplay(key, v)).onFinishChange(release);
-    toggle('wireframe', 'desired pose');
-    toggle('inputSquare', 'input square');
-    toggle('hud', 'HUD');
-    toggle('hash', 'state hash');
-  }
+    const take = kit.section(this.live, 'Take');
+    const takeName = kit.text(take, 'Name', 'What this take is called in the take list and in a shared link.', (v) => actions.recording.rename(v));
+    const marks = el('div', 'pn-buttons');
+    take.append(marks);
+    kit.button(marks, 'In here', 'A shared link starts here.', () => actions.recording.markIn(), 'I');
+    kit.button(marks, 'Out here', 'A shared link ends here.', () => actions.recording.markOut(), 'O');
+    kit.button(marks, 'Clear marks', 'Share the whole take again.', () => actions.recording.clearMarks());
+    const ghost = kit.select(take, 'Ghost', 'An earlier take drawn faintly in step with this one, to perform against. G turns the last one on or off.', (v) => actions.ghost.choose(v === GHOST_OFF ? null : Number(v)), 'G', true);
+    const files = el('div', 'pn-buttons');
+    take.append(files);
+    kit.button(files, 'Save file', 'Download this take as a .glimpse file; open it here later, on any machine.', () => actions.recording.download());
+    kit.button(files, 'Open file…', 'Play a .glimpse file in the player.', () => actions.recording.upload());
+    kit.button(files, 'Video', 'Export the take as a WebM video.', () => actions.recording.exportVideo());
+    kit.button(files, 'Motion CSV', 'Export every link’s position and angle per step, for other tools.', () => actions.recording.exportCsv());
+    kit.button(files, 'Motion JSON', 'The same motion data as JSON.', () => actions.recording.exportJson());
 
-  private addPredictions(): void {
-    const { session, model: m } = this;
-    const pred = this.gui.addFolder('Predictions');
-    pred.add(m, 'predictionsOn').name('predictions').onChange((v: boolean) => session.preferences.setPrediction('on', v)).onFinishChange(release);
-    pred.add(m, 'pattern', patternOptions).name('pattern (P, ⇧P)').onChange((v: PatternName) => session.preferences.setPrediction('pattern', v)).onFinishChange(release);
-    pred.add(m, 'spacing', SPACING_MIN_PX, SPACING_MAX_PX, 1).name('spacing px (- =)').onChange((v: number) => session.preferences.setPrediction('spacing', v)).onFinishChange(release);
-    pred.add(m, 'lookahead', LOOKAHEAD_MIN_S, LOOKAHEAD_MAX_S, 0.01).name('look-ahead s (wheel)').decimals(2).onChange((v: number) => session.preferences.setPrediction('lookahead', v)).onFinishChange(release);
-    pred.add(m, 'fixedSize', FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1).name('fixed grid per side').onChange((v: number) => session.preferences.setPrediction('fixedSize', v)).onFinishChange(release);
-    pred.add(m, 'showFailed').name('show failed faint').onChange((v: boolean) => session.preferences.setPrediction('showFailed', v)).onFinishChange(release);
-    pred.add(m, 'trails').name('trails (strobe)').onChange((v: boolean) => session.preferences.setPrediction('trails', v)).onFinishChange(release);
-    pred.add(m, 'modePreviews').name('mode-change previews').onChange((v: boolean) => session.preferences.setPrediction('modePreviews', v)).onFinishChange(release);
-  }
+    const more = kit.section(this.live, 'More');
+    const stiffness = kit.stops(more, 'Stiffness', 'How strongly every joint pulls towards its pose: softer is floppier, stiffer snappier.', gainStops(), (v) => `${v.toFixed(2)}×`, (v) => session.setGainScale(v));
+    const adaptive = kit.check(more, 'Slow down to keep up', 'When the predictions cannot keep pace on this computer, the world runs slower instead of showing stale futures.', (on) => prefs.setAdaptiveTempo(on));
+    const moreButtons = el('div', 'pn-buttons');
+    more.append(moreButtons);
+    kit.button(moreButtons, 'Step', 'One step of 1/60 s while paused.', () => session.stepOnce(), '.');
+    kit.button(moreButtons, 'Mapping editor', 'Make your own mapping: pose the character at each corner of the square.', () => actions.editor(), 'E');
+    kit.button(moreButtons, 'Guide again', 'Show the first-minute guide again.', () => actions.coach());
 
-  private addRecording(): Controller {
-    const { actions, model: m } = this;
-    const rec = this.recordingFolder;
-    rec.add(m, 'takeName').name('take name').onFinishChange((v: string) => actions.recording.rename(v));
-    rec.add(m, 'markIn').name('in mark here (I)').onFinishChange(release);
-    rec.add(m, 'markOut').name('out mark here (O)').onFinishChange(release);
-    rec.add(m, 'clearMarks').name('clear marks').onFinishChange(release);
-    rec.add(m, 'share').name('share link (S)').onFinishChange(release);
-    rec.add(m, 'download').name('download recording (.glimpse)').onFinishChange(release);
-    rec.add(m, 'upload').name('open recording file…').onFinishChange(release);
-    rec.add(m, 'exportVideo').name('export video (WebM)').onFinishChange(release);
-    rec.add(m, 'exportCsv').name('export motion (CSV)').onFinishChange(release);
-    rec.add(m, 'exportJson').name('export motion (JSON)').onFinishChange(release);
-    // last in its folder: it is rebuilt whenever the takes change
-    return this.addGhost();
-  }
+    const playerPart = el('div', 'pn-essentials');
+    this.playing.append(playerPart);
+    const playerButtons = el('div', 'pn-buttons');
+    playerPart.append(playerButtons);
+    kit.button(playerButtons, 'Back to performing', 'Leave the player; your own take is where you left it.', () => actions.player.close(), 'Esc');
+    kit.button(playerButtons, 'Share link', 'Copy the link to this recording.', () => actions.player.share(), 'S');
+    kit.button(playerButtons, 'Save file', 'Download this recording as a .glimpse file.', () => actions.player.download());
 
-  // the dropdown is rebuilt when the character or its mapping list (saved custom ones) changes
-  private mappingKey(): string {
-    return `${this.session.character}|${this.session.sim.mappings().join('\u0000')}`;
-  }
-
-  private addMapping(): Controller {
-    this.mappingFor = this.mappingKey();
-    return this.characterFolder
-      .add(this.model, 'mapping', mappingOptions(this.session.sim.mappings()))
-      .onChange((v: string) => this.session.selectMapping(v))
-      .onFinishChange(release);
-  }
-
-  // off, then the character's objectives ("balance — centre of mass over the feet")
-  private addAuto(): Controller {
-    this.autoFor = this.session.character;
-    const options: Record<string, string> = { off: AUTO_OFF };
-    for (const o of this.actions.auto.objectives()) options[`${o.id} — ${o.label}`] = o.id;
-    this.model.auto = this.actions.auto.current() ?? AUTO_OFF;
-    return this.autoFolder
-      .add(this.model, 'auto', options)
-      .name('objective (A)')
-      .onChange((v: string) => this.actions.auto.choose(v === AUTO_OFF ? null : v))
-      .onFinishChange(release);
-  }
-
-  private ghostKey(): string {
-    return this.actions.ghost
-      .takes()
-      .map((t) => `${t.id}:${t.label}`)
-      .join('\u0000');
-  }
-
-  // none, then every finished take ("take 3 (biped, 12.5 s)")
-  private addGhost(): Controller {
-    this.ghostFor = this.ghostKey();
-    const options: Record<string, number> = { none: GHOST_OFF };
-    for (const t of this.actions.ghost.takes()) options[t.label] = t.id;
-    this.model.ghost = this.actions.ghost.current() ?? GHOST_OFF;
-    return this.recordingFolder
-      .add(this.model, 'ghost', options)
-      .name('ghost of take (G)')
-      .onChange((v: number) => this.actions.ghost.choose(v === GHOST_OFF ? null : v))
-      .onFinishChange(release);
+    const display = kit.section(shared, 'Display');
+    const toggle = (key: keyof DisplaySettings, name: string, tip: string) => kit.check(display, name, tip, (on) => prefs.setDisplay(key, on));
+    const checks = {
+      wireframe: toggle('wireframe', 'Desired pose', 'The pose the mapping asks for, drawn as a blue outline over the character.'),
+      inputSquare: toggle('inputSquare', 'Input square', 'The square’s outline and its edge labels.'),
+      keyPoses: toggle('keyPoses', 'Key poses on the square', 'The mapping’s key poses drawn faintly where they are on the square.'),
+      legend: toggle('legend', 'Colour legend', 'What the small figures’ colours mean, under the status box.'),
+      hud: toggle('hud', 'Status box', 'Character, mapping, tempo, look-ahead and recording, top left.'),
+      details: toggle('details', 'Performance figures', 'Frame rate and what the predictions cost, in the status box.'),
+      hash: toggle('hash', 'State hash', 'A fingerprint of the exact simulation state, to check that a replay matches.'),
+    };
+    return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, showFailed, trails, modePreviews, takeName, ghost, stiffness, adaptive, checks };
   }
 
   /** Lists the gallery's pieces, each a button that opens it in the player. */
   setGallery(entries: readonly { title: string; character: string }[], open: (index: number) => void): void {
-    for (const c of [...this.galleryFolder.controllers]) c.destroy();
-    entries.forEach((e, i) => {
-      const o = { open: () => open(i) };
-      this.galleryFolder.add(o, 'open').name(`${e.title} (${e.character})`).onFinishChange(release);
-    });
+    this.gallery.replaceChildren();
+    const list = el('div', 'pn-list');
+    this.gallery.append(list);
+    entries.forEach((e, i) => this.kit.button(list, `${e.title} (${e.character})`, `Play “${e.title}” in the player, exactly as it was performed.`, () => open(i)));
   }
 
-  /** Says in the gallery folder why it is empty. */
+  /** Says in the gallery section why it is empty. */
   galleryUnavailable(why: string): void {
-    for (const c of [...this.galleryFolder.controllers]) c.destroy();
-    const o = { why };
-    this.galleryFolder.add(o, 'why').name('unavailable').disable();
+    const p = el('p', 'pn-note');
+    p.textContent = `The gallery is unavailable: ${why}`;
+    this.gallery.replaceChildren(p);
   }
 
   /** Re-reads the session into the controls. */
   sync(): void {
-    const s = this.session;
-    Object.assign(this.model, {
-      character: s.character,
-      mapping: s.sim.mapping(),
-      mirror: s.sim.mirror(),
-      paused: s.paused,
-      tempo: s.tempo,
-      adaptiveTempo: s.settings.adaptiveTempo,
-      gainScale: s.settings.gainScale,
-      ...s.settings.display,
-      ...predictionModel(s.settings.predictions),
-    });
-    if (this.mappingFor !== this.mappingKey()) {
-      this.mappingCtl.destroy();
-      this.mappingCtl = this.addMapping();
-    }
-    this.model.auto = this.actions.auto.current() ?? AUTO_OFF;
-    this.model.takeName = this.actions.recording.name();
-    if (this.autoFor !== s.character) {
-      this.autoCtl.destroy();
-      this.autoCtl = this.addAuto();
-    }
-    this.model.ghost = this.actions.ghost.current() ?? GHOST_OFF;
-    if (this.ghostFor !== this.ghostKey()) {
-      this.ghostCtl.destroy();
-      this.ghostCtl = this.addGhost();
-    }
-    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    const { session: s, actions, c } = this;
+    const player = actions.player.active;
+    this.live.hidden = player;
+    this.playing.hidden = !player;
+    this.root.dataset.mode = player ? 'player' : 'live';
+    const set = s.settings;
+    setOptions(c.character, s.characters.map((n) => ({ value: n, label: n })), s.character);
+    // "1 · squat": the label teaches the number keys
+    setOptions(c.mapping, s.sim.mappings().map((n, i) => ({ value: n, label: i < 9 ? `${i + 1} · ${n}` : n })), s.sim.mapping());
+    c.pause.firstChild!.textContent = s.paused ? 'Play' : 'Pause';
+    c.pause.setAttribute('aria-pressed', String(s.paused));
+    const mirrors = s.catalog.get(s.character).mirrored.has(s.sim.mapping());
+    c.mirror.disabled = !mirrors || s.editing;
+    c.mirror.setAttribute('aria-pressed', String(s.sim.mirror()));
+    c.tempo.set(s.tempo);
+    c.lookahead.set(set.predictions.lookahead);
+    c.predictionsOn.checked = set.predictions.on;
+    setOptions(c.auto, [{ value: OFF, label: 'off' }, ...actions.auto.objectives().map((o) => ({ value: o.id, label: o.label }))], actions.auto.current() ?? OFF);
+    // while automatic control is on it samples along its own axis: say so instead of showing a pattern it is not using
+    const forced = actions.auto.pattern();
+    setOptions(c.pattern, PATTERNS.map((p) => ({ value: p, label: forced === p ? `${patternLabel(p)} (automatic control)` : patternLabel(p) })), forced ?? set.predictions.pattern);
+    c.pattern.disabled = forced !== null;
+    c.spacing.set(set.predictions.spacing);
+    c.fixedSize.set(set.predictions.fixedSize);
+    c.fixedSize.input.closest('.pn-row')!.toggleAttribute('hidden', set.predictions.pattern !== 'fixed');
+    c.showFailed.checked = set.predictions.showFailed;
+    c.trails.checked = set.predictions.trails;
+    c.modePreviews.checked = set.predictions.modePreviews;
+    if (document.activeElement !== c.takeName) c.takeName.value = actions.recording.name();
+    setOptions(c.ghost, [{ value: GHOST_OFF, label: 'none' }, ...actions.ghost.takes().map((t) => ({ value: String(t.id), label: t.label }))], String(actions.ghost.current() ?? GHOST_OFF));
+    c.stiffness.set(set.gainScale);
+    c.adaptive.checked = set.adaptiveTempo;
+    for (const [key, box] of Object.entries(c.checks)) box.checked = set.display[key as keyof DisplaySettings];
+    c.checks.details.disabled = !set.display.hud;
   }
 }

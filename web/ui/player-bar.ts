@@ -53,6 +53,7 @@ export class PlayerBar {
     });
     this.speed = el('select', 'player-speed');
     this.speed.title = 'Speed (simulated seconds per real second)';
+    this.speed.setAttribute('aria-label', 'Speed');
     for (const s of PLAYER_SPEEDS) {
       const o = document.createElement('option');
       o.value = String(s);

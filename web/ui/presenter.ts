@@ -23,6 +23,10 @@ export interface SceneFrame {
   inputSquare: Square | null;
   /** the input the targets came from, marked in the square */
   input: Input | null;
+  /** the performer's input while the clutch holds it (the ring to take it back at); null while the pointer has it */
+  held?: Point | null;
+  /** what each direction of the square does, in the character's words; null: u and v */
+  axes?: { left: string; right: string; down: string; up: string } | null;
   /** an earlier take in step with this one, drawn faint behind the character; null: none */
   ghost?: { drawing: CharacterDrawing; poses: ArrayLike<number> } | null;
 }
@@ -37,7 +41,7 @@ const GROUND_LINE = '#8b93a1';
 
 /** The camera's world → screen as a ScreenMap for the character painter. */
 export function cameraMap(cam: Camera): ScreenMap {
-  return mapAround([cam.x, 0], { x: cam.width / 2, y: cam.groundY }, cam.ppm);
+  return mapAround([cam.x, 0], { x: cam.centerX, y: cam.groundY }, cam.ppm);
 }
 
 // ground marks at a round spacing that lands 60–150 px apart, so following the character shows motion
@@ -57,7 +61,7 @@ function drawBackdrop(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   ctx.fillRect(0, cam.groundY, w, h - cam.groundY);
 
   const step = tickSpacing(cam.ppm);
-  const left = cam.x - w / 2 / cam.ppm;
+  const left = cam.x - cam.centerX / cam.ppm;
   ctx.strokeStyle = 'rgba(139, 147, 161, 0.45)';
   ctx.lineWidth = 1;
   ctx.beginPath();
@@ -96,7 +100,7 @@ function drawShadow(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   ctx.restore();
 }
 
-function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input | null): void {
+function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input | null, axes: SceneFrame['axes']): void {
   ctx.save();
   ctx.fillStyle = 'rgba(255, 255, 255, 0.025)';
   ctx.fillRect(sq.x, sq.y, sq.size, sq.size);
@@ -105,14 +109,27 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
   ctx.setLineDash([6, 6]);
   ctx.strokeRect(Math.round(sq.x) + 0.5, Math.round(sq.y) + 0.5, Math.round(sq.size), Math.round(sq.size));
   ctx.setLineDash([]);
-  ctx.fillStyle = 'rgba(255, 255, 255, 0.35)';
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.42)';
   ctx.font = '11px system-ui, sans-serif';
-  ctx.textBaseline = 'top';
-  ctx.textAlign = 'right';
-  ctx.fillText('u →', sq.x + sq.size - 4, sq.y + sq.size + 4);
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'top';
-  ctx.fillText('v ↑', sq.x - 6, sq.y + 2);
+  if (axes) {
+    // each direction's meaning at its edge, inside the square
+    const m = 6;
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'left';
+    ctx.fillText(`← ${axes.left}`, sq.x + m, sq.y + sq.size / 2);
+    ctx.textAlign = 'right';
+    ctx.fillText(`${axes.right} →`, sq.x + sq.size - m, sq.y + sq.size / 2);
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    ctx.fillText(`↑ ${axes.up}`, sq.x + sq.size / 2, sq.y + m);
+    ctx.textBaseline = 'bottom';
+    ctx.fillText(`↓ ${axes.down}`, sq.x + sq.size / 2, sq.y + sq.size - m);
+  } else {
+    ctx.textBaseline = 'top';
+    ctx.textAlign = 'right';
+    ctx.fillText('u →', sq.x + sq.size - 4, sq.y + sq.size + 4);
+    ctx.fillText('v ↑', sq.x - 6, sq.y + 2);
+  }
   if (input) {
     const p = inputToPoint(input, sq);
     ctx.strokeStyle = 'rgba(100, 224, 255, 0.8)';
@@ -132,9 +149,23 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
   ctx.restore();
 }
 
+// the held input: a ring big enough to aim at, in the warm colour of "waiting for you"
+function drawHeld(ctx: CanvasRenderingContext2D, p: Point): void {
+  ctx.save();
+  ctx.strokeStyle = 'rgba(255, 196, 92, 0.95)';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, 13, 0, Math.PI * 2);
+  ctx.stroke();
+  ctx.fillStyle = 'rgba(255, 196, 92, 0.16)';
+  ctx.fill();
+  ctx.restore();
+}
+
 export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   drawBackdrop(ctx, f);
-  if (f.inputSquare) drawInputSquare(ctx, f.inputSquare, f.input);
+  if (f.inputSquare) drawInputSquare(ctx, f.inputSquare, f.input, f.axes ?? null);
+  if (f.held) drawHeld(ctx, f.held);
   drawShadow(ctx, f);
   const map = cameraMap(f.camera);
   if (f.ghost) drawCharacter(ctx, f.ghost.drawing, f.ghost.poses, map, GHOST_STYLE);

@@ -24,9 +24,8 @@ export interface ReplayDrawOptions {
 }
 
 /**
- * The miniatures of `set` and the marker. Nobody's finger is on the square while a recording plays,
- * so the miniatures stand on their points whatever the pointer (the live screen lifts them above
- * a finger); the marker is drawn last, over them, because it is the reference they are read from.
+ * The miniatures of `set` and the marker. The miniatures stand on their points, as on the live
+ * screen; the marker is drawn last, over them, because it is the reference they are read from.
  */
 export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
   const onScreen: OnScreen = { shown: set, drawn: new Map() };

@@ -2,7 +2,7 @@
 // player (a recording on the stage; the live take waits where it was) or the live frame (core/
 // live.ts, drawn by LiveView), and around them the HUD, the timeline and the kept takes.
 import type { AutoPilot } from '../core/control/auto-pilot';
-import { inputSquare, type Square } from '../core/input';
+import { stageLayout, type StageLayout } from '../core/stage-layout';
 import type { FrameData, LiveLoop } from '../core/live';
 import { FrameMeter } from '../core/loop';
 import type { PredictionDriver } from '../core/predictions/prediction-driver';
@@ -10,6 +10,9 @@ import type { Session } from '../core/session';
 import type { TakeArchive } from '../core/takes/take-archive';
 import { fit, type Surface } from './canvas';
 import type { AutoHud, Hud, HudInfo, PredictionHud } from './hud';
+import type { Coach } from '../core/coach';
+import type { CoachCard } from './coach-card';
+import type { Legend } from './legend';
 import type { LiveView } from './live-view';
 import type { PlayerMode } from './player-mode';
 import type { TimelineBar } from './timeline-bar';
@@ -30,18 +33,26 @@ export interface ScreenParts {
   workers(): number;
   /** the pointer in CSS px once it moved since the state last jumped, else null; and its kind */
   pointer(): { at: { x: number; y: number } | null; type: string };
+  /** where the clutch holds the input, null while the pointer has it */
+  held(): { x: number; y: number } | null;
+  legend: Legend;
+  /** the first-minute guide and its card; `active`: not while the help, the editor or the player has the screen */
+  coach: { guide: Coach; card: CoachCard; active(): boolean; touch(): boolean };
   /** the player took the stage: whatever edits the live Sim (the mapping editor) lets go of it */
   onPlayer(): void;
+  /** the player took the stage or gave it back: the panel shows what applies */
+  playerChanged(): void;
 }
 
 export class Screen {
-  /** the input square on screen, CSS px */
-  square: Square = inputSquare(window.innerWidth, window.innerHeight);
+  /** where the character, the ground and the input square stand, CSS px */
+  stage: StageLayout = stageLayout(window.innerWidth, window.innerHeight);
   /** the last live frame drawn */
   last: FrameData | null = null;
   readonly meter = new FrameMeter();
   private lastNow: number | null = null;
   private playerWasActive = false;
+  private cardsAt = '';
 
   constructor(private readonly p: ScreenParts) {}
 
@@ -52,22 +63,48 @@ export class Screen {
     const realSeconds = this.lastNow === null ? 0 : Math.max(0, (now - this.lastNow) / 1000);
     this.lastNow = now;
     fit(p.canvas, p.surf);
-    this.square = inputSquare(p.surf.width, p.surf.height);
-    p.live.square = this.square;
+    // the bar at the bottom grows a row when it wraps (the player on a phone): keep clear of it as drawn
+    const bar = p.canvas.parentElement?.querySelector<HTMLElement>('.bottom');
+    this.stage = stageLayout(p.surf.width, p.surf.height, bar ? bar.offsetHeight + 18 : undefined);
+    p.live.square = this.stage.square;
+    this.placeCards();
     p.timeline.visible = !p.player.active;
     if (p.player.active) this.playerFrame(now, began, realSeconds);
     else this.present(p.live.frame(now, p.pointer().at), began, now);
+    if (this.playerWasActive !== p.player.active) p.playerChanged();
     this.playerWasActive = p.player.active;
+  }
+
+  // the guide, the banner and the notices stand over the square, where the performer looks
+  private placeCards(): void {
+    const sq = this.stage.square;
+    const key = `${Math.round(sq.x)}|${Math.round(sq.size)}`;
+    if (key === this.cardsAt) return;
+    this.cardsAt = key;
+    const area = this.p.canvas.parentElement!;
+    area.style.setProperty('--focus-x', `${Math.round(sq.x + sq.size / 2)}px`);
+    area.style.setProperty('--focus-w', `${Math.round(Math.max(300, sq.size))}px`);
   }
 
   /** A live frame drawn, with its HUD, timeline and kept takes (the manual clock's frames come here too). */
   present(f: FrameData, began: number, now: number): void {
     const { p } = this;
     this.last = f;
-    p.view.draw(f, this.square, p.pointer().type, began);
+    p.view.draw(f, this.stage, { type: p.pointer().type, held: p.held() }, began);
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
     this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud() });
+    const drawn = [...p.view.onScreen.drawn.values()];
+    p.legend.update({
+      visible: display.legend,
+      predictions: drawn.length > 0,
+      failed: drawn.some((d) => d.failed),
+      alternate: p.view.altOnScreen.drawn.size > 0 ? (f.alternates?.modeSwitch.key ?? null) : null,
+      auto: f.auto !== null,
+      held: p.held() === null ? null : p.coach.touch() ? 'touch' : 'pickup',
+    });
+    const c = p.coach;
+    c.card.show(c.active() ? c.guide.frame(p.session.stepper.performerInput(), p.held() === null, f.tick.realSeconds, c.touch()) : null);
     p.timeline.update(p.session.timeline.state(), p.session.sim.dt, now);
     p.archive.update(p.session.timeline.takes.finished(), () => p.session.timeline.kept(), now);
   }
@@ -119,7 +156,7 @@ export class Screen {
     const marks = r.marks.in === null && r.marks.out === null ? '' : ` · in ${mark(r.marks.in)} out ${mark(r.marks.out)}`;
     const shown = live.ghost.shown();
     const g = shown ? ` · ghost ${session.timeline.takes.info(0).find((t) => t.id === shown.ghost.take)?.name ?? ''}` : '';
-    return (r.scrub === null ? `● rec ${r.name}${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`) + g;
+    return (r.scrub === null ? `● rec ${r.name} · ${session.sim.time().toFixed(2)} s${marks}` : `◀ ${r.name} at ${(r.scrub * dt).toFixed(2)} s${marks}`) + g;
   }
 
   // the player's frame: the replay on the stage; the live take waits where it was
@@ -132,6 +169,8 @@ export class Screen {
       p.view.clear();
     }
     const display = p.session.settings.display;
+    p.legend.update({ visible: false, predictions: false, failed: false, alternate: null, auto: false, held: null });
+    p.coach.card.show(null);
     p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display);
     this.meter.add(realSeconds, performance.now() - began);
     const s = p.player.state();
@@ -145,6 +184,7 @@ export class Screen {
     this.p.hud.update(
       {
         visible: session.settings.display.hud,
+        details: session.settings.display.details,
         fps: this.meter.fps,
         workMs: this.meter.workMs,
         time: session.sim.time(),
@@ -161,4 +201,18 @@ export class Screen {
       now,
     );
   }
+}
+
+/** Draws `screen` every animation frame. A bug in drawing would repeat every frame: stop and say so once. */
+export function runFrames(screen: Screen, fatal: (e: unknown) => void): void {
+  const frame = (now: number) => {
+    try {
+      screen.frame(now);
+      requestAnimationFrame(frame);
+    } catch (e) {
+      fatal(e);
+      throw e;
+    }
+  };
+  requestAnimationFrame(frame);
 }

@@ -1,9 +1,10 @@
 // One frame of a simulation that is not the live session — the player's replay, the video export —
 // drawn the way the main screen draws the live one: scene, character, desired pose, input square
 // with the input held, and the red dot when that input came from automatic control.
-import { CameraRig, framePpm, GROUND_AT, type Camera } from '../core/camera';
+import { CameraRig, type Camera } from '../core/camera';
 import type { CharacterDrawing, Extent } from '../core/character';
-import { inputSquare, type Square } from '../core/input';
+import type { Square } from '../core/input';
+import { characterPpm, stageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene } from './presenter';
 import type { PhysicsSim } from '../core/physics-port';
@@ -34,13 +35,15 @@ export class SimFramePainter {
     const poses = sim.linkPoses();
     const i = sim.input();
     const input = { u: i[0], v: i[1] };
+    const stage = stageLayout(width, height);
     const camera: Camera = {
       x: this.rig.update(this.key, sim.com()[0], realSeconds),
-      ppm: framePpm(o.extent, height),
-      groundY: height * GROUND_AT,
+      ppm: characterPpm(stage, o.extent),
+      groundY: stage.groundY,
+      centerX: stage.characterX,
       width,
     };
-    const square = inputSquare(width, height);
+    const { square } = stage;
     drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input });
     if (o.auto) {
       const p = { x: square.x + input.u * square.size, y: square.y + (1 - input.v) * square.size };

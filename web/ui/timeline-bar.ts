@@ -61,7 +61,7 @@ export class TimelineBar {
     this.now = document.createElement('button');
     this.now.id = 'timeline-now';
     this.now.type = 'button';
-    this.now.textContent = 'now ⏭';
+    this.now.textContent = 'Now';
     this.now.title = 'Back to the end of the take, as it was';
     this.now.addEventListener('click', (e) => {
       controls.backToNow();
@@ -82,7 +82,7 @@ export class TimelineBar {
    * prediction workers' answers (docs/predictions.md). Anything the performer did shows at once.
    */
   update(r: RecordingState, dt: number, nowMs: number): void {
-    const takesKey = r.takes.map((t) => `${t.id}:${t.name}:${t.live}:${t.live ? '' : t.steps}`).join('|');
+    const takesKey = r.takes.map((t) => `${t.id}:${t.name}:${t.character}:${t.live}:${t.live ? '' : t.steps}:${t.from}`).join('|');
     if (takesKey !== this.takesKey) {
       this.takesKey = takesKey;
       this.takes.replaceChildren(

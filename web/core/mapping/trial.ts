@@ -88,3 +88,45 @@ export class Trial {
     return p;
   }
 }
+
+/**
+ * The editor's try, if one is on: at most one at a time. Who shows it hears when a try falls or
+ * ends (news()), not at every frame.
+ */
+export class Trying {
+  private trial: Trial | null = null;
+  /** the try's state as it was last told */
+  private said = '';
+
+  /** The try on screen, null while posing. */
+  get now(): Trial | null {
+    return this.trial;
+  }
+
+  /** Starts a try of the draft's selected key pose on `sim`, shown at `x`; throws as Trial does. */
+  start(sim: TrialSim, draft: MappingDraft, x: number): void {
+    this.trial = new Trial(sim, draft, x);
+    this.said = '';
+  }
+
+  /** Ends the try, if one is on; true if one was. */
+  stop(): boolean {
+    const t = this.trial;
+    if (!t) return false;
+    this.trial = null;
+    this.said = '';
+    t.free();
+    return true;
+  }
+
+  /** True once each time the try falls or ends. */
+  news(): boolean {
+    const t = this.trial;
+    if (!t) return false;
+    const st = t.state();
+    const said = `${st.fellAt}|${st.done}`;
+    if (said === this.said) return false;
+    this.said = said;
+    return true;
+  }
+}

@@ -121,7 +121,7 @@ export class LiveTake {
       sim.free();
       throw e;
     }
-    this.takes.finishLive(this.recordingOrNull(), 1);
+    this.takes.finishLive(this.recordingOrNull(), 'any');
     this.takes.resume(id);
     this.adopt(sim, recorder, keyframes);
     // a replay gives the Sim the recording's custom mappings, in the recording's order

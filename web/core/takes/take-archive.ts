@@ -5,7 +5,7 @@
 // an entry that is not a take is left out with a message and the rest load. No DOM.
 import { decode, encode, fromBase64url, RecordingError, toBase64url, type Recording } from '../recording';
 import type { KeyValueStore } from '../preferences';
-import { KEEP_MIN_STEPS, type FinishedTake } from './takes';
+import { worthKeeping, type FinishedTake } from './takes';
 import { messageOf } from '../text';
 
 export const TAKES_KEY = 'glimpse.takes.v1';
@@ -120,7 +120,7 @@ export class TakeArchive {
         const { finished, live } = this.wanted;
         this.wanted = null;
         // the live take as a reset would keep it: a stray moment after loading is not a take
-        const all = live && live.recording.endStep >= KEEP_MIN_STEPS ? [...finished, live] : finished;
+        const all = live && worthKeeping(live.recording) ? [...finished, live] : finished;
         const takes: StoredTake[] = [];
         for (const t of all) takes.push({ id: t.id, name: t.name, character: t.character, marks: t.marks, parent: t.parent, from: t.from, data: await this.data(t.recording) });
         if (this.wanted) continue;

@@ -41,7 +41,16 @@ interface Take extends TakeHead {
 }
 
 /** Takes shorter than this (steps) are not kept when the performer resets: a stray R or C. */
-export const KEEP_MIN_STEPS = 90;
+export const KEEP_MIN_STEPS = 360;
+
+/**
+ * A take worth keeping when the performer resets or switches: at least KEEP_MIN_STEPS long (2 s;
+ * shorter is a stray R) and performed, i.e. the performer moved the input after the start. A
+ * reset that follows a reset, or a character tried and left, makes no take.
+ */
+export function worthKeeping(rec: Recording): boolean {
+  return rec.endStep >= KEEP_MIN_STEPS && rec.events.some((e) => e.kind === 'input' && !e.auto && e.step > 0);
+}
 /** Finished takes kept; the oldest goes first. */
 export const KEEP_TAKES = 16;
 
@@ -87,14 +96,20 @@ export class Takes {
   }
 
   /**
-   * The live take ends as `recording` (or is dropped when shorter than `minSteps`, or null);
-   * no take is live until startLive or resume.
+   * The live take ends as `recording`, or is dropped when it is not worth keeping (worthKeeping;
+   * `keep: 'any'` keeps anything recorded, for a take the performer left on purpose); no take is
+   * live until startLive or resume. A dropped take gives its number back, so the takes kept are
+   * numbered without gaps.
    */
-  finishLive(recording: Recording | null, minSteps = KEEP_MIN_STEPS): void {
+  finishLive(recording: Recording | null, keep: 'performed' | 'any' = 'performed'): void {
     const t = this.find(this.liveId);
     if (!t) return;
-    if (recording === null || recording.endStep < minSteps) this.list = this.list.filter((x) => x !== t);
-    else t.recording = recording;
+    const kept = recording !== null && (keep === 'any' ? recording.endStep > 0 : worthKeeping(recording));
+    if (kept) t.recording = recording;
+    else {
+      this.list = this.list.filter((x) => x !== t);
+      if (t.id === this.nextId - 1 && t.name === `take ${t.id}`) this.nextId--;
+    }
     this.liveId = 0;
     this.prune();
   }

@@ -1,0 +1,79 @@
+// The first-minute guide: every shipped character has its words for every mapping, and the steps
+// are done by performing (holding the input, crossing the square, a few seconds of it), not clicks.
+import { beforeAll, describe, expect, test } from 'vitest';
+import { AXES_SPAN, Coach, parsePerform, TRY_SECONDS, type CoachHost } from '../web/core/coach';
+import { Sim } from '../web/physics';
+import { loadWasm } from './support/wasm';
+
+beforeAll(loadWasm);
+
+function guide(character = 'luxo') {
+  const done: string[] = [];
+  const host: CoachHost = {
+    character: () => character,
+    mapping: () => 'hop',
+    words: (c) => parsePerform(Sim.characterSpec(c)),
+    coached: (c) => done.includes(c),
+    done: (c) => done.push(c),
+    lookahead: () => 0.35,
+  };
+  return { coach: new Coach(host), done };
+}
+
+describe('the guide', () => {
+  test('every shipped character has words for each of its mappings', () => {
+    for (const c of Sim.characters()) {
+      const w = parsePerform(Sim.characterSpec(c));
+      expect(w, c).not.toBeNull();
+      const sim = new Sim(c);
+      try {
+        for (const m of sim.mappings()) expect(Object.keys(w!.mappings), `${c} ${m}`).toContain(m);
+      } finally {
+        sim.free();
+      }
+    }
+  });
+
+  test('words that are not there are refused, naming the field', () => {
+    expect(() => parsePerform(JSON.stringify({ perform: { who: 'x', mappings: { hop: { left: 'a', right: 'b', down: 'c', up: '' } } } }))).toThrow(/perform\.mappings\.hop\.up/);
+    expect(parsePerform(JSON.stringify({ name: 'plain' }))).toBeNull();
+  });
+
+  test('take hold, cross the square, perform a while: three steps, then done for good', () => {
+    const { coach, done } = guide();
+    const still = { u: 0.5, v: 0.5 };
+    expect(coach.frame(still, false, 1 / 60, false)!.kind).toBe('take');
+    // waiting does nothing: only taking hold moves on
+    for (let k = 0; k < 600; k++) coach.frame(still, false, 1 / 60, false);
+    expect(coach.frame(still, false, 1 / 60, false)!.kind).toBe('take');
+    const axes = coach.frame(still, true, 1 / 60, false)!;
+    expect(axes.kind).toBe('axes');
+    expect(axes.parts.map((p) => p.text).join('')).toMatch(/crouch ↔ stretch.*lean back ↔ lean forward/);
+    // up and down alone is not enough; then left and right too
+    coach.frame({ u: 0.5, v: 0.5 - AXES_SPAN.v / 2 }, true, 1 / 60, false);
+    expect(coach.frame({ u: 0.5, v: 0.5 + AXES_SPAN.v / 2 }, true, 1 / 60, false)!.kind).toBe('axes');
+    coach.frame({ u: 0.5 - AXES_SPAN.u / 2, v: 0.5 }, true, 1 / 60, false);
+    const tryIt = coach.frame({ u: 0.5 + AXES_SPAN.u / 2, v: 0.5 }, true, 1 / 60, false)!;
+    expect(tryIt.kind).toBe('try');
+    expect(tryIt.parts[0]!.text).toMatch(/^Hop/);
+    // seconds not holding the input do not count
+    for (let k = 0; k < 60 * TRY_SECONDS; k++) coach.frame(still, false, 1 / 60, false);
+    expect(done).toEqual([]);
+    let last = tryIt as ReturnType<Coach['frame']>;
+    for (let k = 0; k < 60 * TRY_SECONDS + 2; k++) last = coach.frame(still, true, 1 / 60, false);
+    expect(last).toBeNull();
+    expect(done).toEqual(['luxo']);
+    expect(coach.frame(still, true, 1 / 60, false)).toBeNull();
+  });
+
+  test('a finger is told to touch and drag; skip ends it; restart shows it from the start', () => {
+    const { coach, done } = guide();
+    expect(coach.frame({ u: 0.5, v: 0.5 }, false, 0, true)!.parts[0]!.text).toMatch(/Touch the square and drag/);
+    coach.skip();
+    expect(done).toEqual(['luxo']);
+    expect(coach.frame({ u: 0.5, v: 0.5 }, false, 0, true)).toBeNull();
+    done.length = 0;
+    coach.restart();
+    expect(coach.frame({ u: 0.5, v: 0.5 }, false, 0, false)!.step).toBe(1);
+  });
+});

@@ -1,0 +1,52 @@
+// axe-core's checks (WCAG 2.1 A and AA) on every screen a performer meets, at a desktop's and a
+// phone's size: none of the serious or critical kind may be found.
+import AxeBuilder from '@axe-core/playwright';
+import { describe, expect, test } from 'vitest';
+import { browserSuite, frames, panelButton, screenshotPath, until, type App } from './browser';
+
+const suite = browserSuite();
+
+async function serious(a: App): Promise<string[]> {
+  const r = await new AxeBuilder({ page: a.page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice']).analyze();
+  return r.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).slice(0, 4).join(', ')}`);
+}
+
+const SIZES = [
+  { name: 'desktop', width: 1280, height: 720, touch: false },
+  { name: 'phone', width: 390, height: 844, touch: true },
+];
+
+describe.each(SIZES)('accessibility at $name size', ({ name, width, height, touch }) => {
+  test('the live screen, with the panel open', async () => {
+    const a = await suite.open({ width, height, touch, firstVisit: true });
+    await frames(a, 3);
+    if (touch) await a.page.tap('#panel-button');
+    await frames(a, 2);
+    expect(await serious(a)).toEqual([]);
+    await a.page.screenshot({ path: screenshotPath(`axe-live-${name}.png`) });
+  });
+
+  test('the help', async () => {
+    const a = await suite.open({ width, height, touch });
+    if (touch) await a.page.tap('#help-button');
+    else await a.page.keyboard.press('?');
+    await frames(a, 2);
+    expect(await serious(a)).toEqual([]);
+  });
+
+  test('the player', async () => {
+    const a = await suite.open({ width, height, touch });
+    await panelButton(a, '(luxo)');
+    await until(a, (x) => x.player !== null, 'the player');
+    await frames(a, 3);
+    expect(await serious(a)).toEqual([]);
+  });
+
+  test('the mapping editor', async () => {
+    const a = await suite.open({ width, height, touch });
+    await panelButton(a, 'Mapping editor');
+    await until(a, (x) => x.editor.open, 'the editor');
+    await frames(a, 3);
+    expect(await serious(a)).toEqual([]);
+  });
+});

@@ -1,0 +1,52 @@
+// The stage's layout: the input square beside the character, never on it, inside the stage and
+// clear of the bottom bar, at desktop, laptop, tablet and phone sizes, for every character.
+import { beforeAll, describe, expect, test } from 'vitest';
+import { characterExtent, parseCharacterDrawing } from '../web/core/character';
+import { BAR_ROOM, characterPpm, stageLayout } from '../web/core/stage-layout';
+import { Sim } from '../web/physics';
+import { loadWasm } from './support/wasm';
+
+beforeAll(loadWasm);
+
+const SIZES: [number, number][] = [[1280, 720], [1920, 1080], [1024, 768], [980, 720], [768, 1024], [390, 844], [360, 640], [844, 390]];
+
+describe('stage layout', () => {
+  test.each(SIZES)('%i × %i: the square lies inside the stage, above the bottom bar', (w, h) => {
+    const { square: sq } = stageLayout(w, h);
+    expect(sq.x).toBeGreaterThanOrEqual(0);
+    expect(sq.y).toBeGreaterThanOrEqual(0);
+    expect(sq.x + sq.size).toBeLessThanOrEqual(w);
+    expect(sq.y + sq.size).toBeLessThanOrEqual(h - BAR_ROOM + 1e-9);
+    // big enough to perform in: a thumb's travel on a phone, a wrist's on a desktop
+    expect(sq.size).toBeGreaterThan(Math.min(w, h) * 0.4);
+  });
+
+  test.each(SIZES)('%i × %i: no character standing at its place overlaps the square', (w, h) => {
+    const layout = stageLayout(w, h);
+    const sq = layout.square;
+    for (const name of Sim.characters()) {
+      const sim = new Sim(name);
+      try {
+        const e = characterExtent(parseCharacterDrawing(Sim.characterSpec(name)), sim.linkPoses());
+        const ppm = characterPpm(layout, e);
+        const comX = sim.com()[0]!;
+        const box = { left: layout.characterX + (e.minX - comX) * ppm, right: layout.characterX + (e.maxX - comX) * ppm, top: layout.groundY - e.maxY * ppm, bottom: layout.groundY - e.minY * ppm };
+        const apart = box.right <= sq.x || box.left >= sq.x + sq.size || box.bottom <= sq.y || box.top >= sq.y + sq.size;
+        expect(apart, `${name} at ${w}×${h}: box ${JSON.stringify(box)}, square ${JSON.stringify(sq)}`).toBe(true);
+        // and the character is on the stage
+        expect(box.left).toBeGreaterThan(0);
+        expect(box.top).toBeGreaterThan(0);
+      } finally {
+        sim.free();
+      }
+    }
+  });
+
+  test('a tall stage puts the square under the ground, a wide one beside the character', () => {
+    const phone = stageLayout(390, 844);
+    expect(phone.square.y).toBeGreaterThan(phone.groundY);
+    const desk = stageLayout(1280, 720);
+    expect(desk.square.x).toBeGreaterThan(desk.characterX);
+    expect(desk.square.y + desk.square.size).toBeLessThanOrEqual(desk.groundY);
+  });
+});

@@ -1,0 +1,62 @@
+// Where things stand on the stage: the character, the ground and the input square. The square
+// stands beside the character, never on it, so the miniatures drawn in it (each at the input that
+// would produce it) never hide the body they predict: to its right on a wide screen, below the
+// ground on a tall one (a phone in the hand, the square under the thumb). Pure; CSS px.
+import type { Extent } from './character';
+import type { Square } from './input';
+
+export interface StageLayout {
+  /** the input square */
+  square: Square;
+  /** screen x the camera keeps the character's centre of mass at */
+  characterX: number;
+  /** screen y of the ground line */
+  groundY: number;
+  /** share of the stage height the standing character takes, at most */
+  characterShare: number;
+  /** px from characterX to the nearest thing the character must not reach (the square, the edge) */
+  characterRoom: number;
+  height: number;
+}
+
+/** Room kept clear at the bottom for the timeline or the player bar, and at the edges. */
+export const BAR_ROOM = 56;
+/** On a tall stage, room between the square and the bar for the guide's card and the banner. */
+export const CARD_ROOM = 72;
+const EDGE = 16;
+
+/** The stage is "tall" (the square goes under the ground) when it is this much higher than wide. */
+const TALL = 1.15;
+
+/** `bar`: px kept clear at the bottom (the bar's height as drawn; BAR_ROOM by default). */
+export function stageLayout(width: number, height: number, bar = BAR_ROOM): StageLayout {
+  const w = Math.max(1, width), h = Math.max(1, height);
+  const barRoom = Math.max(BAR_ROOM, bar);
+  if (h > TALL * w) {
+    // the character in the upper part, the square below the ground line, both centred, and under
+    // the square the guide's card, clear of both
+    const groundY = Math.round(h * 0.42);
+    const room = h - groundY - barRoom - CARD_ROOM - 2 * EDGE;
+    const size = Math.max(1, Math.min(w - 2 * EDGE, room));
+    return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: 0.28, characterRoom: w / 2 - EDGE, height: h };
+  }
+  // the character in the left part, the square in the right part, the square's foot near the ground
+  const groundY = Math.round(h * 0.8);
+  const size = Math.max(1, Math.min(h * 0.62, w * 0.44, groundY - EDGE, h - barRoom - EDGE));
+  const right = w * 0.5;
+  const x = Math.min(w - EDGE - size, right + (w - right - size) / 2);
+  const y = Math.max(EDGE, Math.min((h - size) / 2, groundY - size, h - barRoom - size));
+  const characterX = Math.max(w * 0.25, Math.min(w * 0.34, x - size * 0.45));
+  return { square: { x, y, size }, characterX, groundY, characterShare: 0.42, characterRoom: Math.min(characterX, x - characterX) - EDGE, height: h };
+}
+
+/**
+ * Pixels per metre for a character whose standing box is `extent`: its share of the stage height,
+ * unless that would make it wider than its room (the cat is long and low). The half-width allows
+ * for a centre of mass up to a tenth of the width off the box's middle.
+ */
+export function characterPpm(layout: StageLayout, extent: Extent): number {
+  const standing = Math.max(0.05, extent.maxY - Math.min(0, extent.minY));
+  const halfWidth = Math.max(0.05, 0.6 * (extent.maxX - extent.minX));
+  return Math.min((layout.characterShare * layout.height) / standing, Math.max(1, layout.characterRoom) / halfWidth);
+}

@@ -1,0 +1,47 @@
+// What the colours on the stage mean, in a line under the status box: only the colours that are
+// on screen now (a falling future only while those are shown, violet only while a mirror preview
+// is, the red dot only while automatic control steers).
+
+export interface LegendState {
+  visible: boolean;
+  predictions: boolean;
+  failed: boolean;
+  alternate: string | null;
+  auto: boolean;
+  /** the input is held: the ring, and what takes it back */
+  held: 'pickup' | 'touch' | null;
+}
+
+const ITEMS: { key: keyof LegendState | 'ok'; swatch: string; text: (s: LegendState) => string }[] = [
+  { key: 'predictions', swatch: 'good', text: () => 'stays up' },
+  { key: 'ok', swatch: 'ok', text: () => 'other futures' },
+  { key: 'failed', swatch: 'fail', text: () => 'falls' },
+  { key: 'alternate', swatch: 'alt', text: (s) => `after ${s.alternate ?? 'Tab'}` },
+  { key: 'auto', swatch: 'auto', text: () => 'automatic control' },
+  { key: 'held', swatch: 'held', text: (s) => (s.held === 'touch' ? 'input held: touch and drag' : 'input held: move onto the ring') },
+];
+
+export class Legend {
+  private key = '';
+
+  constructor(private readonly root: HTMLElement) {}
+
+  update(s: LegendState): void {
+    const shown = ITEMS.filter((i) => (i.key === 'ok' ? s.predictions : Boolean(s[i.key])));
+    const key = s.visible ? shown.map((i) => `${i.swatch}:${i.text(s)}`).join('|') : '';
+    if (key === this.key) return;
+    this.key = key;
+    this.root.hidden = key === '';
+    this.root.replaceChildren(
+      ...shown.map((i) => {
+        const item = document.createElement('span');
+        item.className = 'legend-item';
+        const sw = document.createElement('span');
+        sw.className = `legend-swatch legend-${i.swatch}`;
+        sw.setAttribute('aria-hidden', 'true');
+        item.append(sw, i.text(s));
+        return item;
+      }),
+    );
+  }
+}

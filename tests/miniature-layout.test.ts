@@ -7,8 +7,9 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../web/core/character';
 import { inputToPoint } from '../web/core/input';
 import {
-  bodyBox, CELL_GAP, clearOf, labelPlace, layoutMiniatures, miniatureScale, overlapArea, planCell, type Box, type LayoutOptions, type MiniatureItem, type MiniatureLayout,
+  bodyBox, CELL_GAP, layoutMiniatures, miniatureScale, planCell, type LayoutOptions, type MiniatureItem, type MiniatureLayout,
 } from '../web/core/predictions/miniature-layout';
+import { clearOf, labelPlace, overlapArea, type Box } from '../web/core/predictions/screen-box';
 import { alternateMode, mirroredMappings } from '../web/core/predictions/mode-previews';
 import { decodeRollout, type Prediction, type RolloutResult, type Verdict } from '../web/core/predictions/predictions';
 import { DEFAULT_SPACING_PX, LOOKAHEAD_DEFAULT_S, samplesFor, type PatternName } from '../web/core/sampling';

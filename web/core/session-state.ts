@@ -5,6 +5,16 @@ import type { Session } from './session';
 import type { SessionSim } from './stepper';
 import type { RecordingState } from './takes/live-take';
 
+/** What the stage shows of the character: [x, y, angle] per link, the desired pose, the centre of mass (the camera follows it). */
+export interface ShownPose {
+  poses: Float64Array;
+  target: Float64Array;
+  com: Float64Array;
+}
+
+/** What anyone may read of the main Sim. */
+export type SimReads = Pick<SessionSim, 'character' | 'dt' | 'time' | 'stepCount' | 'stateHash' | 'snapshot' | 'mappings' | 'mapping' | 'mirror' | 'input' | 'gainScale' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed'>;
+
 /** What `window.glimpse.state()` reports about the session (plain data, a fresh copy each call). */
 export interface SessionState {
   character: string;

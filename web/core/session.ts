@@ -7,7 +7,8 @@
 // editor is open the Sim stands still and nothing is recorded (the stage shows the editor's pose),
 // and closing leaves the performance where it was, unless a save or a delete changed the mappings.
 import { characterExtent, type CharacterDrawing, type Extent } from './character';
-import { sessionState, type SessionState } from './session-state';
+import { sessionState, type SessionState, type ShownPose, type SimReads } from './session-state';
+import { EditorHold } from './editor-hold';
 import { CharacterCatalog } from './characters';
 import type { Input } from './input';
 import type { Physics } from './physics-port';
@@ -18,17 +19,7 @@ import { LiveTake } from './takes/live-take';
 import type { FinishedTake } from './takes/takes';
 import { messageOf } from './text';
 
-export type { ScriptedPerformer, SessionSim, SessionState, SessionTick };
-
-/** What the stage shows of the character: [x, y, angle] per link, the desired pose, the centre of mass (the camera follows it). */
-export interface ShownPose {
-  poses: Float64Array;
-  target: Float64Array;
-  com: Float64Array;
-}
-
-/** What anyone may read of the main Sim. */
-export type SimReads = Pick<SessionSim, 'character' | 'dt' | 'time' | 'stepCount' | 'stateHash' | 'snapshot' | 'mappings' | 'mapping' | 'mirror' | 'input' | 'gainScale' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed'>;
+export type { ScriptedPerformer, SessionSim, SessionState, SessionTick, ShownPose, SimReads };
 
 export interface SessionOptions {
   /**
@@ -72,9 +63,8 @@ export class Session {
   private readonly options: SessionOptions;
   /** the main Sim's custom mappings, name → JSON, in its order */
   private customs: ReadonlyMap<string, string> = new Map();
-  private editingNow = false;
-  /** while the editor is open, the pose it holds up on the stage */
-  private editingPose: (() => ShownPose | null) | null = null;
+  /** the mapping editor's hold on the stage while it is open */
+  private readonly editor = new EditorHold();
   private readonly listeners = new Set<() => void>();
 
   constructor(physics: Physics<SessionSim>, preferences: Preferences, options: SessionOptions = {}) {
@@ -86,7 +76,7 @@ export class Session {
     this.stepper = new Stepper({
       sim: () => this.main,
       timeline: this.timeline,
-      editing: () => this.editingNow,
+      editing: () => this.editor.open,
       paused: () => this.paused,
       error: () => this.error,
       guard: (action) => this.guard(action),
@@ -138,7 +128,7 @@ export class Session {
   }
   /** The mapping editor is open: the Sim stands still and nothing the performer does is recorded until it closes. */
   get editing(): boolean {
-    return this.editingNow;
+    return this.editor.open;
   }
   /** The input the Sim holds (automatic control's when it is on). */
   input(): Input {
@@ -152,7 +142,7 @@ export class Session {
 
   /** What the stage shows (fresh arrays): the Sim's poses, or while the mapping editor is open the pose it holds up. */
   shown(): ShownPose {
-    return (this.editingNow ? this.editingPose?.() : null) ?? this.poses();
+    return this.editor.shown() ?? this.poses();
   }
 
   /** Plain data for window.glimpse.state(), a fresh copy each call. */
@@ -181,7 +171,7 @@ export class Session {
 
   /** Up to `n` steps now through the gate, whatever the loop's clock says (a manual clock's); none while paused or editing. */
   stepBy(n: number): { taken: number; held: Hold | null } {
-    if (this.paused || this.editingNow || this.timeline.scrubbing || this.error || !(Number.isInteger(n) && n > 0)) return { taken: 0, held: null };
+    if (this.paused || this.editor.open || this.timeline.scrubbing || this.error || !(Number.isInteger(n) && n > 0)) return { taken: 0, held: null };
     return this.stepper.stepBy(n);
   }
 
@@ -189,11 +179,9 @@ export class Session {
 
   setPaused(paused: boolean): void {
     if (paused === this.paused) return;
-    // listeners still hear of it, so a panel checkbox shows the state as it stays
-    if (this.editingNow) return this.changed();
-    // resuming after an error would only throw again; the performer resets instead (listeners
-    // still hear about it, so a panel checkbox that asked to resume shows paused again)
-    if (!paused && this.error) return this.changed();
+    // listeners hear of a refusal too, so a panel checkbox shows the state as it stays: nothing
+    // changes while editing, and resuming after an error would only throw again (reset instead)
+    if (this.editor.open || (!paused && this.error)) return this.changed();
     // resuming from a past moment re-takes from there
     if (!paused) this.retake();
     this.paused = paused;
@@ -202,13 +190,11 @@ export class Session {
     this.changed();
   }
 
-  togglePause(): void {
-    this.setPaused(!this.paused);
-  }
+  togglePause = (): void => this.setPaused(!this.paused);
 
   /** `.`: one display frame of simulated time, paused first; what the gate holds back the next frames take. */
   stepOnce(): void {
-    if (this.error || this.editingNow) return;
+    if (this.error || this.editor.open) return;
     if (!this.paused) this.setPaused(true);
     this.retake();
     this.stepper.stepOnce(Math.max(1, Math.round(SINGLE_STEP_SECONDS / this.main.dt)));
@@ -220,7 +206,7 @@ export class Session {
    * the pointer on a sample), recorded like any other input so the take stays replayable.
    */
   stepHolding(u: number, v: number, steps: number): void {
-    if (this.error || this.editingNow || !(Number.isInteger(steps) && steps >= 0)) return;
+    if (this.error || this.editor.open || !(Number.isInteger(steps) && steps >= 0)) return;
     this.retake();
     this.stepper.hold(u, v, steps);
     this.changed();
@@ -228,7 +214,7 @@ export class Session {
 
   /** Back to the character's starting state; keeps mapping, tempo and gains, clears mirror and errors. */
   reset(): void {
-    if (this.editingNow) return;
+    if (this.editor.open) return;
     const hadError = this.error !== null;
     this.guard(() => {
       this.install(this.character);
@@ -239,7 +225,7 @@ export class Session {
 
   setCharacter(name: string): void {
     if (name === this.character || !this.characters.includes(name)) return;
-    if (this.editingNow) return this.changed();
+    if (this.editor.open) return this.changed();
     this.guard(() => this.install(name));
     this.changed();
   }
@@ -253,7 +239,7 @@ export class Session {
   selectMapping(which: string | number): boolean {
     const names = this.main.mappings();
     const name = typeof which === 'number' ? names[which] : which;
-    if (name === undefined || !names.includes(name) || this.editingNow) return false;
+    if (name === undefined || !names.includes(name) || this.editor.open) return false;
     if (name !== this.main.mapping()) {
       this.retake();
       this.guard(() => this.timeline.mapping(name));
@@ -264,20 +250,18 @@ export class Session {
   }
 
   setMirror(on: boolean): void {
-    if (on === this.main.mirror() || this.editingNow) return;
+    if (on === this.main.mirror() || this.editor.open) return;
     this.retake();
     this.guard(() => this.timeline.mirror(on));
     this.changed();
   }
 
-  toggleMirror(): void {
-    this.setMirror(!this.main.mirror());
-  }
+  toggleMirror = (): void => this.setMirror(!this.main.mirror());
 
   setGainScale(s: number): void {
     const scale = clampGainScale(s);
     if (scale === this.settings.gainScale) return;
-    if (this.editingNow) return this.changed();
+    if (this.editor.open) return this.changed();
     this.retake();
     this.preferences.rememberGainScale(scale);
     this.guard(() => this.timeline.gainScale(scale));
@@ -291,7 +275,7 @@ export class Session {
    * re-takes from here. Also the way out of a blow-up or a full take: every moment shown is good.
    */
   scrubTo(step: number): void {
-    if (this.editingNow) return;
+    if (this.editor.open) return;
     this.paused = true;
     this.error = null;
     this.guard(() => this.timeline.show(step));
@@ -301,7 +285,7 @@ export class Session {
 
   /** Back to the head of the take, as it was before scrubbing. */
   endScrub(): void {
-    if (!this.timeline.scrubbing || this.editingNow) return;
+    if (!this.timeline.scrubbing || this.editor.open) return;
     this.guard(() => this.timeline.back());
     this.generation++;
     this.changed();
@@ -313,7 +297,7 @@ export class Session {
    */
   switchTake(id: number): void {
     const t = this.timeline.takes;
-    if (this.editingNow || id === t.live || t.recording(id) === null) return;
+    if (this.editor.open || id === t.live || t.recording(id) === null) return;
     this.endScrub();
     this.guard(() => {
       const { sim, customs } = this.timeline.resume(id, this.physics);
@@ -333,10 +317,7 @@ export class Session {
    * being edited) instead of the Sim while it gives one.
    */
   beginEditing(pose?: () => ShownPose | null): void {
-    if (this.editingNow) return;
-    this.editingNow = true;
-    this.editingPose = pose ?? null;
-    this.changed();
+    if (this.editor.begin(pose)) this.changed();
   }
 
   /**
@@ -345,9 +326,7 @@ export class Session {
    * mappings, so it is reinstalled with them: a new take, the one before kept as any take is.
    */
   endEditing(mappingsChanged = false): void {
-    if (!this.editingNow) return;
-    this.editingNow = false;
-    this.editingPose = null;
+    if (!this.editor.end()) return;
     if (mappingsChanged) this.guard(() => this.install(this.character));
     this.changed();
   }

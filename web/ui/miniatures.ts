@@ -5,7 +5,8 @@
 // stand. The mode-change previews are painted in violet in the same cells, and the set gets one
 // label saying which key makes them. Returns what it drew, for window.glimpse.
 import type { CharacterDrawing } from '../core/character';
-import { labelPlace, type Box, type MiniatureItem, type MiniatureLayout, type MiniatureLook } from '../core/predictions/miniature-layout';
+import type { MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/predictions/miniature-layout';
+import { labelPlace, type Box } from '../core/predictions/screen-box';
 import { drawCharacter, drawWireframe, mapAround, tintStyle, type CharacterStyle } from './character-painter';
 
 export interface DrawnMiniature {

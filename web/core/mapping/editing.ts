@@ -7,67 +7,18 @@
 // only read, never changed or stepped. So nothing launches or topples while a key pose is chosen,
 // a dragged part follows the pointer exactly, and closing leaves the performance as it was. What
 // the character would do with a key pose under physics is Try's (trial.ts), on a Sim of its own.
-import type { PhysicsSim } from '../physics-port';
 import type { ShownPose } from '../session';
 import { messageOf } from '../text';
 import type { MappingDraft } from './draft';
 import { BLANK, draftFrom } from './draft-source';
+import type { EditorHost, EditorSim, EditorView } from './editor-host';
 import { editorOverlay, type EditorOverlay } from './posing';
 import { PICK_PX, PosingSession } from './posing-session';
 import { PREVIEW_NAME, type EditorSpec } from './spec';
 import { Trying, type TrialSim, type TrialState } from './trial';
-import type { CustomMappings } from './store';
 
 export { BLANK, PICK_PX };
-export type { EditorOverlay, ShownPose, TrialSim, TrialState };
-
-/** What the editor reads of the live Sim (it never changes it). */
-export type EditorSim = Pick<PhysicsSim, 'mapping' | 'linkPoses' | 'com'>;
-
-export interface EditorHost {
-  /** the character being performed */
-  character(): string;
-  /** what the editor needs of a character (the catalog's `editor`) */
-  spec(name: string): EditorSpec;
-  /** the live Sim, only read: where the character stands, and the mapping it performs */
-  sim(): EditorSim;
-  store: CustomMappings;
-  /** canvas CSS px → world metres, null before the first frame has placed the camera */
-  canvasToWorld(px: number, py: number): readonly [number, number] | null;
-  /** a fresh Sim of the character for Try (the editor frees it); absent: no Try */
-  trialSim?(character: string): TrialSim;
-  /** simulated seconds per real second a try runs at: the performer's tempo; 1 when absent */
-  tempo?(): number;
-  /** after a save, once closed (after onClosed): select the mapping, refresh lists */
-  onSaved(name: string): void;
-  /**
-   * After every close (saved, cancelled or deleted). `storeChanged`: a save or a delete changed the
-   * stored mappings, which the live Sim holds, so it should be reinstalled; otherwise nothing of the
-   * performance changed while the editor was open.
-   */
-  onClosed?(saved: string | null, storeChanged: boolean): void;
-}
-
-/** What the panel shows: it renders this after every change. */
-export interface EditorView {
-  character: string;
-  spec: EditorSpec;
-  draft: MappingDraft;
-  /** the source the draft came from: BLANK, `b:name` (built in) or `c:name` (saved) */
-  source: string;
-  /** the saved mappings it may start from */
-  saved: readonly string[];
-  /** a saved mapping being changed (Delete applies to it), else null */
-  replacing: string | null;
-  /** Delete was pressed once: the next press deletes */
-  confirmDelete: boolean;
-  /** the selected key pose differs from how it was when picked: R (put back) would change it */
-  changedSincePicked: boolean;
-  /** Try is possible (the page gives it Sims) */
-  canTry: boolean;
-  /** a try on screen: how it went so far; null while posing */
-  trying: TrialState | null;
-}
+export type { EditorHost, EditorOverlay, EditorSim, EditorView, ShownPose, TrialSim, TrialState };
 
 export class EditorSession {
   private draftNow: MappingDraft | null = null;

@@ -34,14 +34,9 @@ import { inputToPoint, type Square } from '../input';
 import type { Point } from '../sampling';
 import { characterPpm, type StageLayout } from '../stage-layout';
 import type { Prediction } from './predictions';
+import { clearOf, grow, type Box } from './screen-box';
 
-/** An axis-aligned box on screen, CSS px. */
-export interface Box {
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-}
+export type { Box };
 
 /** Share of the spacing kept free between neighbouring cells. */
 export const CELL_GAP = 0.08;
@@ -217,6 +212,60 @@ interface Placed {
   extent: Extent;
 }
 
+/** How much a pose must shrink from `scale` to fit `slot` (1: it fits). */
+function sizeOf(q: Placed, slot: Slot, scale: number): number {
+  const w = (q.extent.maxX - q.extent.minX) * scale, h = (q.extent.maxY - q.extent.minY) * scale;
+  return Math.min(1, w > 0 ? slot.w / w : 1, h > 0 ? slot.h / h : 1);
+}
+
+/** Each placed pose of a set drawn in its `slot` of its input's cell, `setScale` px per metre. */
+function itemsIn(list: Placed[], plan: CellPlan, slot: Slot, setScale: number, preview: boolean, o: LayoutOptions): MiniatureItem[] {
+  return list.map((q) => {
+    const sc = q.prediction.failed ? setScale * sizeOf(q, slot, setScale) : setScale;
+    // side by side, each standing figure leans on the gap at its input: the pair hugs the point
+    const halfStanding = ((o.standingWidth ?? 0) * sc) / 2;
+    const home = plan.arrangement !== 'beside' ? slot.x + slot.w / 2 : preview ? slot.x + halfStanding : slot.x + slot.w - halfStanding;
+    const feet = { x: q.input.x + home, y: q.input.y + slot.y + slot.h };
+    const raw = boxAt(q.extent, o.mainRootX, feet, sc);
+    const dx = into(raw.x, raw.x + raw.w, q.input.x + slot.x, q.input.x + slot.x + slot.w);
+    const dy = into(raw.y, raw.y + raw.h, q.input.y + slot.y, q.input.y + slot.y + slot.h);
+    const box = { ...raw, x: raw.x + dx, y: raw.y + dy };
+    // the ordinary figure's ground runs through its input point; beside it, the preview's carries
+    // that line on, so the pair stands on one ground with the input between their feet
+    const through = !preview || plan.arrangement === 'beside';
+    const x0 = Math.min(box.x - 2, through ? q.input.x : Infinity), x1 = Math.max(box.x + box.w + 2, through ? q.input.x : -Infinity);
+    return {
+      prediction: q.prediction,
+      input: q.input,
+      at: { ...q.input },
+      anchor: { x: feet.x + dx, y: feet.y + dy },
+      ground: { x0, x1, y: feet.y },
+      box,
+      scale: sc,
+      look: q.look,
+    };
+  });
+}
+
+/** Moves every item by the pen's lift, then clear of the body; the move made. */
+function moveClear(all: MiniatureItem[], o: LayoutOptions): { dx: number; dy: number } {
+  // the pen's lift first, then clear of the body
+  let shift = { dx: o.offset.dx, dy: o.offset.dy };
+  if (o.keepOut) {
+    const moved = all.map((i) => ({ ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy }));
+    const away = clearOf(moved, grow(o.keepOut, BODY_MARGIN));
+    shift = { dx: shift.dx + away.dx, dy: shift.dy + away.dy };
+  }
+  if (shift.dx === 0 && shift.dy === 0) return shift;
+  for (const i of all) {
+    i.at = { x: i.input.x + shift.dx, y: i.input.y + shift.dy };
+    i.anchor = { x: i.anchor.x + shift.dx, y: i.anchor.y + shift.dy };
+    i.box = { ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy };
+    i.ground = { x0: i.ground.x0 + shift.dx, x1: i.ground.x1 + shift.dx, y: i.ground.y + shift.dy };
+  }
+  return shift;
+}
+
 export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOptions): MiniatureLayout {
   const alts = o.alternates ?? [];
   const paired = (o.paired ?? false) || alts.length > 0;
@@ -241,61 +290,17 @@ export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOp
 
   // one scale for the set: the biggest pose that did not fail fits its slot (a fallen one, drawn
   // faint, may lie far wider than anyone standing: it is shrunk on its own instead)
-  const sizeOf = (q: Placed, slot: Slot, scale: number) => {
-    const w = (q.extent.maxX - q.extent.minX) * scale, h = (q.extent.maxY - q.extent.minY) * scale;
-    return Math.min(1, w > 0 ? slot.w / w : 1, h > 0 ? slot.h / h : 1);
-  };
   let fit = 1;
   const altBase = plan.scale * PREVIEW_SHARE;
   for (const q of ordinary) if (!q.prediction.failed) fit = Math.min(fit, sizeOf(q, plan.ordinary, plan.scale));
   if (plan.preview) for (const q of previews) if (!q.prediction.failed) fit = Math.min(fit, sizeOf(q, plan.preview, altBase));
   const scale = plan.scale * fit, altScale = altBase * fit;
 
-  const build = (list: Placed[], slot: Slot, setScale: number, preview: boolean): MiniatureItem[] =>
-    list.map((q) => {
-      const sc = q.prediction.failed ? setScale * sizeOf(q, slot, setScale) : setScale;
-      // side by side, each standing figure leans on the gap at its input: the pair hugs the point
-      const halfStanding = ((o.standingWidth ?? 0) * sc) / 2;
-      const home = plan.arrangement !== 'beside' ? slot.x + slot.w / 2 : preview ? slot.x + halfStanding : slot.x + slot.w - halfStanding;
-      const feet = { x: q.input.x + home, y: q.input.y + slot.y + slot.h };
-      const raw = boxAt(q.extent, o.mainRootX, feet, sc);
-      const dx = into(raw.x, raw.x + raw.w, q.input.x + slot.x, q.input.x + slot.x + slot.w);
-      const dy = into(raw.y, raw.y + raw.h, q.input.y + slot.y, q.input.y + slot.y + slot.h);
-      const box = { ...raw, x: raw.x + dx, y: raw.y + dy };
-      // the ordinary figure's ground runs through its input point; beside it, the preview's carries
-      // that line on, so the pair stands on one ground with the input between their feet
-      const through = !preview || plan.arrangement === 'beside';
-      const x0 = Math.min(box.x - 2, through ? q.input.x : Infinity), x1 = Math.max(box.x + box.w + 2, through ? q.input.x : -Infinity);
-      return {
-        prediction: q.prediction,
-        input: q.input,
-        at: { ...q.input },
-        anchor: { x: feet.x + dx, y: feet.y + dy },
-        ground: { x0, x1, y: feet.y },
-        box,
-        scale: sc,
-        look: q.look,
-      };
-    });
-  const items = build(ordinary, plan.ordinary, scale, false);
-  const alternates = plan.preview ? build(previews, plan.preview, altScale, true) : [];
+  const items = itemsIn(ordinary, plan, plan.ordinary, scale, false, o);
+  const alternates = plan.preview ? itemsIn(previews, plan, plan.preview, altScale, true, o) : [];
 
-  // the pen's lift first, then clear of the body
-  let shift = { dx: o.offset.dx, dy: o.offset.dy };
   const all = [...items, ...alternates];
-  if (o.keepOut) {
-    const moved = all.map((i) => ({ ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy }));
-    const away = clearOf(moved, grow(o.keepOut, BODY_MARGIN));
-    shift = { dx: shift.dx + away.dx, dy: shift.dy + away.dy };
-  }
-  if (shift.dx !== 0 || shift.dy !== 0) {
-    for (const i of all) {
-      i.at = { x: i.input.x + shift.dx, y: i.input.y + shift.dy };
-      i.anchor = { x: i.anchor.x + shift.dx, y: i.anchor.y + shift.dy };
-      i.box = { ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy };
-      i.ground = { x0: i.ground.x0 + shift.dx, x1: i.ground.x1 + shift.dx, y: i.ground.y + shift.dy };
-    }
-  }
+  const shift = moveClear(all, o);
   const byLook = (a: MiniatureItem, b: MiniatureItem) => ORDER[a.look] - ORDER[b.look];
   items.sort(byLook);
   alternates.sort(byLook);
@@ -347,41 +352,6 @@ function footprintOf(all: readonly MiniatureItem[]): Box | null {
   return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
 }
 
-export function grow(b: Box, by: number): Box {
-  return { x: b.x - by, y: b.y - by, w: b.w + 2 * by, h: b.h + 2 * by };
-}
-
-/** Area two boxes share, px². */
-export function overlapArea(a: Box, b: Box): number {
-  const w = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x);
-  const h = Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y);
-  return w > 0 && h > 0 ? w * h : 0;
-}
-
-/**
- * The least move of all `boxes` together (along one axis) after which none overlaps `k`. Each box
- * that crosses k's band forbids the moves that would leave it over k; the answer is the smallest
- * move, either way along either axis, that no box forbids.
- */
-export function clearOf(boxes: readonly Box[], k: Box): { dx: number; dy: number } {
-  if (!boxes.some((b) => overlapArea(b, k) > 0)) return { dx: 0, dy: 0 };
-  const along = (lo: (b: Box) => number, size: (b: Box) => number, crossLo: (b: Box) => number, crossSize: (b: Box) => number, kLo: number, kSize: number, kCross: number, kCrossSize: number) => {
-    // moves t for which box b overlaps k: kLo - (lo + size) < t < kLo + kSize - lo
-    const forbidden = boxes
-      .filter((b) => crossLo(b) < kCross + kCrossSize && crossLo(b) + crossSize(b) > kCross)
-      .map((b) => [kLo - (lo(b) + size(b)), kLo + kSize - lo(b)] as const);
-    const free = (t: number) => forbidden.every(([a, z]) => t <= a || t >= z);
-    // the least free move each way is an end of some forbidden interval
-    const ends = forbidden.flatMap(([a, z]) => [a, z]);
-    const up = ends.filter((t) => t >= 0 && free(t)).reduce((m, t) => Math.min(m, t), Infinity);
-    const down = ends.filter((t) => t <= 0 && free(t)).reduce((m, t) => Math.max(m, t), -Infinity);
-    return Math.abs(down) < up ? down : up;
-  };
-  const dx = along((b) => b.x, (b) => b.w, (b) => b.y, (b) => b.h, k.x, k.w, k.y, k.h);
-  const dy = along((b) => b.y, (b) => b.h, (b) => b.x, (b) => b.w, k.y, k.h, k.x, k.w);
-  return Math.abs(dx) < Math.abs(dy) ? { dx, dy: 0 } : { dx: 0, dy };
-}
-
 /**
  * The character's body on the stage: its standing box at the scale and place the stage gives it
  * (core/stage-layout.ts), as wide as the room the stage keeps for it, so a centre of mass a little
@@ -392,22 +362,4 @@ export function bodyBox(stage: StageLayout, standing: Extent): Box {
   const half = 0.6 * (standing.maxX - standing.minX) * ppm;
   const top = stage.groundY - standing.maxY * ppm;
   return { x: stage.characterX - half, y: top, w: 2 * half, h: stage.groundY - Math.min(0, standing.minY) * ppm - top };
-}
-
-/**
- * Where a label of `size` goes for the set: centred under the footprint, else over it, inside
- * `bounds`, and never on any of the `avoid` discs (automatic control's dot).
- */
-export function labelPlace(footprint: Box, size: { w: number; h: number }, bounds: Box, avoid: readonly { x: number; y: number; r: number }[] = [], gap = 8): Box {
-  const cx = footprint.x + footprint.w / 2;
-  const x = Math.max(bounds.x + 2, Math.min(bounds.x + bounds.w - size.w - 2, cx - size.w / 2));
-  const below = { x, y: footprint.y + footprint.h + gap, ...size };
-  const over = { x, y: footprint.y - gap - size.h, ...size };
-  const hits = (b: Box) => avoid.some((d) => overlapArea(b, { x: d.x - d.r, y: d.y - d.r, w: 2 * d.r, h: 2 * d.r }) > 0);
-  const inside = (b: Box) => b.y >= bounds.y && b.y + b.h <= bounds.y + bounds.h;
-  for (const b of [below, over]) if (inside(b) && !hits(b)) return b;
-  // neither side is free of the dot: beside the footprint, to its right, at its middle
-  const side = { x: footprint.x + footprint.w + gap, y: footprint.y + footprint.h / 2 - size.h / 2, ...size };
-  if (!hits(side)) return side;
-  return inside(below) ? below : over;
 }

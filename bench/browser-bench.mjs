@@ -6,7 +6,8 @@
 // One JSON line per measurement. Set up like a performer would: keys for tempo, character and
 // pattern, the mouse wheel for the look-ahead. The mode-change previews (on by default; the biped's
 // squat has them, Luxo has nothing to switch to) are measured on and off, the fixed 9 × 9 grid at
-// 1 s with adaptive tempo on and off. Then the wall-clock figures the browser tests do not assert:
+// 1 s with adaptive tempo on and off, the biped's default with the fall warning (the verdict
+// horizon) off. Then the wall-clock figures the browser tests do not assert:
 // automatic control's squat on the real clock (how fast it runs, how often it waits), a crashed and
 // a hung worker's recovery, and what recording costs a frame in the page.
 // BENCH_ONLY=frames,control,workers,recording picks some of them.
@@ -60,12 +61,12 @@ const browser = await chromium.launch({
 });
 const browserVersion = browser.version();
 
-async function measure(character, { load, pattern, lookahead, fixedSize }, previews = true, adaptive = true) {
+async function measure(character, { load, pattern, lookahead, fixedSize }, previews = true, adaptive = true, warnWithin = undefined) {
   // the machine's 1-minute load when the run starts: other work on a 2-core machine shows in the figures
   const loadavg = round(os.loadavg()[0], 2);
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   // options as stored settings: clicking the panel would drag the pointer, and so the input, across the square
-  const stored = { adaptiveTempo: adaptive, predictions: { modePreviews: previews, ...(fixedSize ? { fixedSize } : {}) } };
+  const stored = { adaptiveTempo: adaptive, predictions: { modePreviews: previews, ...(fixedSize ? { fixedSize } : {}), ...(warnWithin !== undefined ? { warnWithin } : {}) } };
   await context.addInitScript((s) => localStorage.setItem('glimpse.settings.v1', JSON.stringify(s)), stored);
   const page = await context.newPage();
   const problems = [];
@@ -140,8 +141,9 @@ async function measure(character, { load, pattern, lookahead, fixedSize }, previ
   const trips = rec.answers.filter((a) => a.accepted).map((a) => a.answeredAt - a.issuedAt).sort((a, b) => a - b);
   const b = rec.end.budget;
   const K = 1 / 60;
-  // the workers' own time per generation (⌈n/W⌉ rollouts of l at the measured A) against the frame
-  const workerMs = b ? b.perWorker * b.A * b.l * 1000 : null;
+  // the workers' own time per generation (⌈n/W⌉ rollouts, each to the verdict horizon, at the
+  // measured A) against the frame
+  const workerMs = b ? b.perWorker * b.L * 1000 : null;
   return {
     bench: 'browser-frame',
     character,
@@ -149,6 +151,7 @@ async function measure(character, { load, pattern, lookahead, fixedSize }, previ
     pattern,
     n: rec.end.predictions.length,
     lookahead,
+    verdict_s: rec.end.verdictSeconds,
     tempo: rec.end.tempo,
     adaptive_tempo: adaptive,
     running_tempo_end: round(rec.end.runningTempo, 4),
@@ -315,6 +318,8 @@ try {
         if (character === 'biped') console.log(JSON.stringify(await measure(character, load, false)));
       }
     }
+    // what the verdict horizon costs: the biped's default with the fall warning off
+    console.log(JSON.stringify(await measure('biped', LOADS[0], true, true, 0)));
     // over budget: adaptive tempo on (the default) and off
     console.log(JSON.stringify(await measure('biped', FIXED81, true, true)));
     console.log(JSON.stringify(await measure('biped', FIXED81, true, false)));

@@ -7,7 +7,7 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../web/core/character';
 import { inputToPoint } from '../web/core/input';
 import {
-  bodyBox, CELL_GAP, layoutMiniatures, miniatureScale, planCell, type LayoutOptions, type MiniatureItem, type MiniatureLayout,
+  bodyBox, CELL_GAP, layoutMiniatures, miniatureScale, MOTION_CUE_MAX_SHARE, MOTION_CUE_S, planCell, type LayoutOptions, type MiniatureItem, type MiniatureLayout,
 } from '../web/core/predictions/miniature-layout';
 import { clearOf, labelPlace, overlapArea, type Box } from '../web/core/predictions/screen-box';
 import { alternateMode, mirroredMappings } from '../web/core/predictions/mode-previews';
@@ -29,13 +29,13 @@ function boxDrawing(w: number, h: number): CharacterDrawing {
 const square = { x: 100, y: 50, size: 400 };
 
 function result(final: number[]): RolloutResult {
-  return { stepsTaken: 1, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(final), seconds: 0.35, hash: 'h', ms: 1 };
+  return { stepsTaken: 1, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(final), seconds: 0.35, simulated: 0.35, fallsAt: null, motion: null, hash: 'h', ms: 1 };
 }
 
 /** A prediction at input (u, v) whose final pose puts the box's foot at world (x, y). */
 function prediction(u: number, v: number, verdict: Verdict, at: [number, number] = [0, 0]): Prediction {
   const failed = verdict === 'failed';
-  return { dx: 0, dy: 0, x: 0, y: 0, u, v, generation: 4, verdict, failed, highlighted: verdict === 'good', result: verdict === 'missing' ? null : result([at[0], at[1], 0]) };
+  return { dx: 0, dy: 0, x: 0, y: 0, u, v, generation: 4, verdict, failed, falling: verdict === 'falling', highlighted: verdict === 'good', result: verdict === 'missing' ? null : result([at[0], at[1], 0]) };
 }
 
 /** A tall, narrow character (0.2 × 1 m, like the biped) and a long, low one (0.6 × 0.3 m, like the cat). */
@@ -164,6 +164,45 @@ describe('miniature layout', () => {
     expect(layoutMiniatures(set, { ...base, showFailed: true }).items.map((i) => i.look)).toEqual(['failed', 'ordinary', 'good']);
     const alts = layoutMiniatures([], { ...base, alternates: set, showFailed: true }).alternates;
     expect(alts.map((i) => i.look)).toEqual(['failed', 'ordinary', 'good']);
+  });
+
+  test('a pose about to fall is drawn with its own look, over the ordinary ones and under the good', () => {
+    const set = [prediction(0.5, 0.5, 'good'), prediction(0.3, 0.5, 'falling'), prediction(0.7, 0.5, 'ordinary')];
+    expect(layoutMiniatures(set, base).items.map((i) => i.look)).toEqual(['ordinary', 'falling', 'good']);
+  });
+
+  test('a culled sample leaves a mark in its own cell, moved with the set; none when falls are drawn faint', () => {
+    const set = [prediction(0.5, 0.5, 'ordinary'), prediction(0.3, 0.5, 'failed'), prediction(0.7, 0.5, 'failed')];
+    const l = layoutMiniatures(set, base);
+    expect(l.culled.map((c) => [c.u, c.v])).toEqual([[0.3, 0.5], [0.7, 0.5]]);
+    for (const c of l.culled) {
+      const input = inputToPoint({ u: c.u, v: c.v }, square);
+      expect(within({ x: c.at.x, y: c.at.y, w: 0, h: 0 }, cell(input, 75))).toBe(true);
+      // above its point, where a figure standing there would be
+      expect(c.at.y).toBeLessThan(input.y);
+    }
+    const lifted = layoutMiniatures(set, { ...base, offset: { dx: 0, dy: -40 } });
+    expect(lifted.culled.map((c) => c.at.y)).toEqual(l.culled.map((c) => c.at.y - 40));
+    expect(layoutMiniatures(set, { ...base, showFailed: true }).culled).toEqual([]);
+  });
+
+  test('the motion cue runs from the pose\'s centre of mass along its velocity, 0.2 s of it, capped in its cell', () => {
+    const withMotion = (vx: number, vy: number): Prediction => {
+      const p = prediction(0.5, 0.5, 'ordinary');
+      return { ...p, result: { ...p.result!, motion: { com: [0, 0.5], velocity: [vx, vy] } } };
+    };
+    const slow = layoutMiniatures([withMotion(0.5, 0)], base).items[0]!;
+    const m = slow.motion!;
+    // the centre of mass, 0.5 m up, drawn at the item's scale above its anchor
+    expect(m.from.x).toBeCloseTo(slow.anchor.x, 9);
+    expect(m.from.y).toBeCloseTo(slow.anchor.y - 0.5 * slow.scale, 9);
+    expect(m.to.x - m.from.x).toBeCloseTo(0.5 * MOTION_CUE_S * slow.scale, 9);
+    expect(m.to.y).toBeCloseTo(m.from.y, 9);
+    // falling fast: down on screen, and no longer than its share of the spacing
+    const fast = layoutMiniatures([withMotion(0, -20)], base).items[0]!.motion!;
+    expect(fast.to.y).toBeGreaterThan(fast.from.y);
+    expect(Math.hypot(fast.to.x - fast.from.x, fast.to.y - fast.from.y)).toBeCloseTo(MOTION_CUE_MAX_SHARE * 75, 9);
+    expect(layoutMiniatures([prediction(0.5, 0.5, 'ordinary')], base).items[0]!.motion).toBeNull();
   });
 
   test('previews share their input\'s cell: beside a tall character, above a long one, on the same input', () => {
@@ -299,8 +338,8 @@ function predict(sim: Sim, snapshot: Uint8Array, mode: { mirror?: boolean; mappi
     if (mode?.mirror !== undefined) sim.setMirror(mode.mirror);
     if (mode?.mapping !== undefined) sim.setMapping(mode.mapping);
     const r = decodeRollout(sim.rollout(s.u, s.v, LOOKAHEAD_DEFAULT_S, 0));
-    const res: RolloutResult = { ...r, final: r.final.slice(), strobe: r.strobe.slice(), seconds: 0, hash: '', ms: 0 };
-    return { ...s, generation: 1, verdict: r.failed ? 'failed' : r.good ? 'good' : 'ordinary', failed: r.failed, highlighted: r.good, result: res };
+    const res: RolloutResult = { ...r, final: r.final.slice(), strobe: r.strobe.slice(), seconds: 0, simulated: 0, fallsAt: null, motion: null, hash: '', ms: 0 };
+    return { ...s, generation: 1, verdict: r.failed ? 'failed' : r.good ? 'good' : 'ordinary', failed: r.failed, falling: false, highlighted: r.good, result: res };
   });
 }
 

@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
 import { decodeRollout } from '../web/core/predictions/predictions';
-import { handleRequest } from '../web/workers/rollout';
+import { handleRequest, MOTION_STEPS } from '../web/workers/rollout';
 import type { ResultsReply, WireResult } from '../web/workers/protocol';
 import { rolloutHarness } from './support/rollout-harness';
 
@@ -13,9 +13,9 @@ const STEPS_PER_FRAME = 4;
 const { ctx, track } = rolloutHarness();
 
 let nextId = 10;
-async function predict(character: string, snapshot: Uint8Array, samples: [number, number][], seconds: number, strobeEvery = 12): Promise<WireResult[]> {
+async function predict(character: string, snapshot: Uint8Array, samples: [number, number][], seconds: number, strobeEvery = 12, verdictSeconds?: number): Promise<WireResult[]> {
   const out = await handleRequest(
-    { id: nextId++, type: 'rollout', generation: 7, character, snapshot, seconds, strobeEvery, samples: samples.map(([u, v], index) => ({ index, u, v })) },
+    { id: nextId++, type: 'rollout', generation: 7, character, snapshot, seconds, strobeEvery, samples: samples.map(([u, v], index) => ({ index, u, v })), ...(verdictSeconds !== undefined && { verdictSeconds }) },
     ctx(),
   );
   expect(out.reply.type).toBe('results');
@@ -151,5 +151,69 @@ describe('perfect oracle through handleRequest', () => {
     });
     expect(firstFailure).toBe(poses.stepsTaken);
     expect(main.stateHash()).toBe(r.hash);
+  });
+});
+
+describe('the verdict past the look-ahead is exact too', () => {
+  const LOOK = 0.35, VERDICT = 1;
+  /** Luxo standing still, and the inputs of a coarse grid over the square. */
+  const grid: [number, number][] = [];
+  for (let u = 0; u <= 1; u += 0.125) for (let v = 0; v <= 1; v += 0.25) grid.push([u, v]);
+
+  it('luxo from standing: an input upright at 0.35 s that falls by 1 s is marked, and holding it falls at that very step; one marked standing stands', async () => {
+    const { main, snapshot } = started('luxo', (s) => s.step(30));
+    const look = Math.round(LOOK / main.dt), verdict = Math.round(VERDICT / main.dt);
+    const results = (await predict('luxo', snapshot, grid, LOOK, 12, VERDICT)).map(ok);
+    const plain = (await predict('luxo', snapshot, grid, LOOK, 12)).map(ok);
+    const soon = results.findIndex((r) => !decodeRollout(r.raw).failed && r.beyond?.failed === true);
+    const stands = results.findIndex((r) => !decodeRollout(r.raw).failed && r.beyond?.failed === false);
+    expect(soon, 'some input of the grid topples Luxo between the look-ahead and the verdict').toBeGreaterThanOrEqual(0);
+    expect(stands, 'some input of the grid keeps Luxo up to the verdict').toBeGreaterThanOrEqual(0);
+    results.forEach((r, i) => {
+      // going on past the look-ahead changes nothing of the look-ahead's answer
+      expect(r.hash).toBe(plain[i]!.hash);
+      expect(Array.from(r.raw)).toEqual(Array.from(plain[i]!.raw));
+      const failedEarly = decodeRollout(r.raw).failed;
+      expect(r.beyond === undefined).toBe(failedEarly);
+      if (r.beyond && !r.beyond.failed) expect(decodeRollout(r.raw).stepsTaken + r.beyond.steps).toBe(verdict);
+    });
+
+    const r = results[soon]!;
+    const [u, v] = grid[soon]!;
+    const fallsAt = look + r.beyond!.steps;
+    expect(fallsAt).toBeGreaterThan(look);
+    expect(fallsAt).toBeLessThanOrEqual(verdict);
+    let firstFailure = -1;
+    holdOnMain(main, u, v, fallsAt, (n) => {
+      if (n === look) expect(main.stateHash()).toBe(r.hash);
+      if (firstFailure < 0 && main.failed()) firstFailure = n;
+    });
+    expect(firstFailure).toBe(fallsAt);
+
+    main.restore(snapshot);
+    const [su, sv] = grid[stands]!;
+    let fell = false;
+    holdOnMain(main, su, sv, verdict, () => (fell ||= main.failed()));
+    expect(fell).toBe(false);
+  });
+
+  it('the motion is the centre of mass at the look-ahead and its mean velocity over the next steps, as the main simulation moves', async () => {
+    // crouched, then a flick up: a tenth of a second later Luxo is rising
+    const { main, snapshot } = started('luxo', (s) => {
+      s.setInput(0.5, 0);
+      s.step(90);
+    });
+    const [r] = (await predict('luxo', snapshot, [[0.5, 1]], 0.1, 0, VERDICT)).map(ok);
+    const look = decodeRollout(r!.raw).stepsTaken;
+    holdOnMain(main, 0.5, 1, look);
+    const at = main.com();
+    holdOnMain(main, 0.5, 1, MOTION_STEPS);
+    const after = main.com();
+    expect(r!.beyond!.com).toEqual([at[0], at[1]]);
+    const span = MOTION_STEPS * main.dt;
+    expect(r!.beyond!.velocity[0]).toBeCloseTo((after[0]! - at[0]!) / span, 12);
+    expect(r!.beyond!.velocity[1]).toBeCloseTo((after[1]! - at[1]!) / span, 12);
+    // rising fast: the cue has something to show
+    expect(r!.beyond!.velocity[1]).toBeGreaterThan(0.1);
   });
 });

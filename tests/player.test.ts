@@ -349,7 +349,7 @@ describe('one pool for the live screen and the player (PoolLanes)', () => {
     const liveLane = lanes.lane(), playerLane = lanes.lane();
     const sim = new Sim('luxo');
     disposers.push(() => sim.free());
-    const job = (generation: number) => ({ generation, character: 'luxo', snapshot: sim.snapshot(), samples: [{ u: 0.3, v: 0.6 }], seconds: 0.2, strobeEvery: 0 });
+    const job = (generation: number) => ({ generation, character: 'luxo', snapshot: sim.snapshot(), samples: [{ u: 0.3, v: 0.6 }], seconds: 0.2, verdictSeconds: 0.2, strobeEvery: 0 });
     const liveFirst = liveLane.run(job(5));
     // the player's driver starts at 1: below the pool's last number, which the pool would refuse
     const playerFirst = playerLane.run(job(1));

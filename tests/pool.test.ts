@@ -81,7 +81,7 @@ beforeAll(async () => {
 
 const UV: [number, number][] = [[0.5, 0.5], [0.3, 0.5], [0.7, 0.5], [0.5, 0.7], [0.5, 0.3]];
 const job = (generation: number, snapshot: Uint8Array, uv = UV, seconds = 0.3): RolloutJob => ({
-  generation, character: 'luxo', snapshot, samples: uv.map(([u, v]) => ({ u, v })), seconds, strobeEvery: 12,
+  generation, character: 'luxo', snapshot, samples: uv.map(([u, v]) => ({ u, v })), seconds, verdictSeconds: seconds, strobeEvery: 12,
 });
 
 /** the final-state hash the main simulation would reach: the oracle, computed here directly */

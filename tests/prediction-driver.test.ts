@@ -6,7 +6,7 @@ import { PredictionDriver, type FrameQuestion, type PoolLike } from '../web/core
 import type { GenerationAnswer, RolloutJob, RolloutResult, SampleAnswer } from '../web/core/predictions/predictions';
 
 function result(over: Partial<RolloutResult> = {}): RolloutResult {
-  return { stepsTaken: 63, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(3), seconds: 0.35, hash: 'h', ms: 0.5, ...over };
+  return { stepsTaken: 63, failed: false, good: false, frames: 0, links: 1, strobe: new Float64Array(0), final: new Float64Array(3), seconds: 0.35, simulated: 0.35, fallsAt: null, motion: null, hash: 'h', ms: 0.5, ...over };
 }
 
 /** A pool that keeps every job until the test answers it. */

@@ -13,8 +13,8 @@ const memory = (): KeyValueStore & { data: Map<string, string> } => {
 };
 
 describe('prediction settings', () => {
-  test('defaults are the paper\'s: on, five-point cross, 75 px, 0.35 s; failed culled, no trails', () => {
-    expect(defaultPredictionSettings()).toEqual({ on: true, pattern: 'cross5', spacing: 75, lookahead: 0.35, fixedSize: 5, showFailed: false, trails: false, modePreviews: true });
+  test('defaults are the paper\'s: on, five-point cross, 75 px, 0.35 s; failed culled, no trails; falls warned of within 1 s, motion arrows on', () => {
+    expect(defaultPredictionSettings()).toEqual({ on: true, pattern: 'cross5', spacing: 75, lookahead: 0.35, fixedSize: 5, warnWithin: 1, showFailed: false, motionCue: true, trails: false, modePreviews: true });
     expect(defaultSettings().predictions).toEqual(defaultPredictionSettings());
   });
 
@@ -37,9 +37,12 @@ describe('prediction settings', () => {
   });
 
   test('stored values are read field by field; bad ones fall back', () => {
-    expect(sanitisePredictions({ on: false, pattern: 'grid9', spacing: 120, lookahead: 0.8, fixedSize: 7, showFailed: true, trails: true, modePreviews: false })).toEqual({
-      on: false, pattern: 'grid9', spacing: 120, lookahead: 0.8, fixedSize: 7, showFailed: true, trails: true, modePreviews: false,
+    expect(sanitisePredictions({ on: false, pattern: 'grid9', spacing: 120, lookahead: 0.8, fixedSize: 7, warnWithin: 1.5, showFailed: true, motionCue: false, trails: true, modePreviews: false })).toEqual({
+      on: false, pattern: 'grid9', spacing: 120, lookahead: 0.8, fixedSize: 7, warnWithin: 1.5, showFailed: true, motionCue: false, trails: true, modePreviews: false,
     });
+    // the verdict horizon is one of its choices or nothing: 0.9 s is not offered
+    expect(sanitisePredictions({ warnWithin: 0.9 }).warnWithin).toBe(1);
+    expect(sanitisePredictions({ warnWithin: 0 }).warnWithin).toBe(0);
     expect(sanitisePredictions({ on: 'yes', pattern: 'spiral', spacing: 9999, lookahead: -3, fixedSize: 40, trails: 1 })).toEqual({
       ...defaultPredictionSettings(), spacing: SPACING_MAX_PX, lookahead: 0.1, fixedSize: 9,
     });
@@ -72,7 +75,7 @@ describe('a session keeps its prediction choices', () => {
     expect(changes).toBe(6);
     first.dispose();
     const second = new Session(simPhysics, new Preferences(loadSettings(store)));
-    expect(second.settings.predictions).toEqual({ on: false, pattern: 'grid9', spacing: 85, lookahead: 0.45, fixedSize: 5, showFailed: true, trails: false, modePreviews: true });
+    expect(second.settings.predictions).toEqual({ on: false, pattern: 'grid9', spacing: 85, lookahead: 0.45, fixedSize: 5, warnWithin: 1, showFailed: true, motionCue: true, trails: false, modePreviews: true });
     second.preferences.stepLookahead(100);
     expect(second.settings.predictions.lookahead).toBe(1);
     second.preferences.stepLookahead(-100);

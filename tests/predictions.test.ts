@@ -12,7 +12,7 @@ const samples = samplesFor('line3h', { x: 200, y: 200 }, 75, area);
 
 function result(over: Partial<RolloutResult> = {}): RolloutResult {
   const final = new Float64Array(12);
-  return { stepsTaken: 84, failed: false, good: false, frames: 0, links: 4, strobe: new Float64Array(0), final, seconds: 0.35, hash: 'h', ms: 0.35, ...over };
+  return { stepsTaken: 84, failed: false, good: false, frames: 0, links: 4, strobe: new Float64Array(0), final, seconds: 0.35, simulated: 0.35, fallsAt: null, motion: null, hash: 'h', ms: 0.35, ...over };
 }
 const ok = (over?: Partial<RolloutResult>): SampleAnswer => ({ status: 'ok', result: result(over) });
 const answer = (generation: number, answers: SampleAnswer[], superseded = false): GenerationAnswer => ({ generation, answers, superseded, wallMs: 2 });
@@ -82,9 +82,25 @@ describe('PredictionScheduler', () => {
       ['missing', false, false, 'timed out'],
     ]);
     expect(s.stateEntries()).toEqual([
-      { u: samples[0]!.u, v: samples[0]!.v, generation: 1, failed: false, highlighted: true },
-      { u: samples[1]!.u, v: samples[1]!.v, generation: 1, failed: true, highlighted: false },
+      { u: samples[0]!.u, v: samples[0]!.v, generation: 1, failed: false, falling: false, fallsAt: null, highlighted: true },
+      { u: samples[1]!.u, v: samples[1]!.v, generation: 1, failed: true, falling: false, fallsAt: null, highlighted: false },
     ]);
+  });
+
+  it('asks for the verdict horizon (never less than the look-ahead); a pose falling before it is marked, never highlighted', () => {
+    const s = new PredictionScheduler();
+    s.tick();
+    expect(s.issue({ character: 'luxo', snapshot: new Uint8Array(4), samples, lookahead: 0.35, verdictSeconds: 1 }).verdictSeconds).toBe(1);
+    s.receive(answer(1, [ok({ good: true, fallsAt: 0.6, simulated: 0.6 }), ok({ good: true, simulated: 1 }), ok({ failed: true, simulated: 0.2 })]));
+    expect(s.view().predictions.map((p) => [p.verdict, p.falling, p.highlighted])).toEqual([
+      ['falling', true, false],
+      ['good', false, true],
+      ['failed', false, false],
+    ]);
+    expect(s.view().verdictSeconds).toBe(1);
+    expect(s.stateEntries()[0]).toMatchObject({ falling: true, fallsAt: 0.6, highlighted: false });
+    s.tick();
+    expect(s.issue({ character: 'luxo', snapshot: new Uint8Array(4), samples, lookahead: 0.5, verdictSeconds: 0.3 }).verdictSeconds).toBe(0.5);
   });
 
   it('measures A from the workers\' timing and the refresh interval from the snapshots\' frames', () => {

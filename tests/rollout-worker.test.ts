@@ -27,7 +27,7 @@ function counting(rollout?: (sim: RolloutSim, u: number, v: number, s: number, e
       calls.createSim.push(c);
       const sim = wasmPhysics.createSim(c);
       if (!rollout) return sim;
-      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), setMapping: (m) => sim.setMapping(m), setMirror: (on) => sim.setMirror(on), addMapping: (j) => sim.addMapping(j), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
+      return { restore: (b) => sim.restore(b), stateHash: () => sim.stateHash(), com: () => sim.com(), setMapping: (m) => sim.setMapping(m), setMirror: (on) => sim.setMirror(on), addMapping: (j) => sim.addMapping(j), free: () => sim.free(), get dt() { return sim.dt; }, rollout: (u, v, s, e) => rollout(sim, u, v, s, e) };
     },
   };
   return { physics, calls };
@@ -124,6 +124,10 @@ describe('protocol', () => {
     expect(parseRequest({ ...good, samples: [{ index: 0, u: NaN, v: 0 }] })).toMatch(/samples/);
     expect(parseRequest({ ...good, id: 1.5 })).toMatch(/integer id/);
     expect(parseRequest({ id: 1, type: 'init', module: 'x' })).toMatch(/module/);
+    expect(parseRequest({ ...good, verdictSeconds: 1 })).toStrictEqual({ ...good, verdictSeconds: 1 });
+    // the verdict horizon is never before the look-ahead
+    expect(parseRequest({ ...good, verdictSeconds: 0.1 })).toMatch(/verdictSeconds must be a finite number ≥ seconds/);
+    expect(parseRequest({ ...good, verdictSeconds: 'far' })).toMatch(/verdictSeconds/);
   });
 
   it('recognises only well-formed replies', () => {
@@ -137,6 +141,12 @@ describe('protocol', () => {
     expect(parseReply({ type: 'ready' })).toBeNull();
     expect(parseReply(null)).toBeNull();
     expect(parseReply({ id: 1, type: 'nonsense' })).toBeNull();
+    const beyond = { com: [0.1, 0.4], velocity: [-0.2, 1.5], steps: 117, failed: true };
+    const withBeyond = { ...results, results: [{ index: 0, raw, hash: 'ab', dt: 0.004, ms: 1, beyond }] };
+    expect(parseReply(withBeyond)).toStrictEqual(withBeyond);
+    for (const bad of [{ ...beyond, com: [0.1] }, { ...beyond, velocity: [NaN, 0] }, { ...beyond, steps: -1 }, { ...beyond, failed: 'yes' }, null]) {
+      expect(parseReply({ ...results, results: [{ index: 0, raw, hash: 'ab', dt: 0.004, ms: 1, beyond: bad }] })).toBeNull();
+    }
   });
 
   it('transfers the snapshot of a request and the results of a reply', () => {

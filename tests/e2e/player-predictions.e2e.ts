@@ -118,7 +118,9 @@ describe("the player's predictions", () => {
 
     // the toggle: off draws nothing, on again answers the same moment
     await a.page.click('#player-predictions');
-    const off = await until(a, (s) => s.playerPredictions?.on === false, 'predictions off');
+    await until(a, (s) => s.playerPredictions?.on === false, 'predictions off');
+    // what is on screen is what the next frame drew
+    const off = await frames(a, 2);
     expect(off.playerPredictions!.predictions).toEqual([]);
     expect(off.playerPredictions!.marker).toBeNull();
     await a.page.click('#player-predictions');

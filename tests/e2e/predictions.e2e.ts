@@ -247,9 +247,10 @@ describe('predictions', () => {
     const fx = sq.x + f.u * sq.size, fy = sq.y + (1 - f.v) * sq.size;
     // the box the miniature standing on the failed sample's point would cover: left of the point,
     // where the biped's Tab preview (right of it) leaves the ordinary one its half of the cell, and
-    // inside the square (not on its dashed edge)
+    // inside the square (not on its dashed edge), and clear of the ✕ the culled sample leaves
+    // at the middle of its cell (its own test is in verdict.e2e.ts)
     const top = Math.max(fy - 60, sq.y + 2);
-    const box = { x: fx - 32, y: top, w: 29, h: fy + 4 - top };
+    const box = { x: fx - 32, y: top, w: 23, h: fy + 4 - top };
     expect(await drawnPixels(a, box)).toBe(0);
 
     await (await panelControl(a, 'Show falls faintly')).click({ timeout: 5000 });

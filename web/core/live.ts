@@ -12,6 +12,7 @@ import { inputToPoint, type Square } from './input';
 import { ManualClock, type Advanced, type AdvanceRequest } from './manual-clock';
 import { alternateMode, mirroredMappings, type ModeSwitch } from './predictions/mode-previews';
 import type { DisplayedSet, FrameQuestion, PredictionDriver } from './predictions/prediction-driver';
+import { verdictSeconds } from './predictions/prediction-settings';
 import type { Point } from './sampling';
 import type { Session, SessionTick } from './session';
 import type { Hold } from './step-gate';
@@ -150,6 +151,7 @@ export class LiveLoop {
       pattern: p.pattern,
       spacing: p.spacing,
       lookahead: p.lookahead,
+      verdictSeconds: verdictSeconds(p),
       fixedSize: p.fixedSize,
       customMappings: session.customMappings,
     };

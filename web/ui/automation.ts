@@ -5,6 +5,7 @@
 // the app itself.
 import type { ClutchView } from '../core/clutch';
 import type { Budget } from '../core/predictions/budget';
+import { verdictSeconds } from '../core/predictions/prediction-settings';
 import type { Square } from '../core/input';
 import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
@@ -29,9 +30,17 @@ export interface PredictionState {
   v: number;
   generation: number;
   failed: boolean;
+  /** stands at the look-ahead, falls before the verdict horizon: drawn "about to fall" */
+  falling: boolean;
+  /** simulated s from the state it was predicted from at which a falling one falls */
+  fallsAt: number | null;
   highlighted: boolean;
   /** the miniature was drawn this frame (failed ones only with "show failed faint") */
   drawn: boolean;
+  /** the motion cue's arrow as drawn, CSS px; null when none was */
+  motion: { from: { x: number; y: number }; to: { x: number; y: number } } | null;
+  /** a culled sample's ✕ as drawn, CSS px; null for any other */
+  culledMark: { x: number; y: number } | null;
   /** where the miniature stands, CSS px; null when not drawn */
   at: { x: number; y: number } | null;
   /** the drawn figure's box, CSS px; null when not drawn */
@@ -50,6 +59,8 @@ export interface GlimpseState extends SessionState {
   spacing: number;
   /** simulated s */
   lookahead: number;
+  /** the verdict horizon the predictions are asked with, s: the look-ahead, or the "warn of falls within" time if longer */
+  verdictSeconds: number;
   /** the displayed set, one entry per answered sample (timed-out ones are left out) */
   predictions: PredictionState[];
   /** generation of the displayed set, null before one completes */
@@ -139,6 +150,8 @@ export interface PredictionDetail {
   generation: number;
   verdict: string;
   stepsTaken: number;
+  /** steps from the source state at which it falls past the look-ahead (a falling one), else null */
+  fallsAtSteps: number | null;
   /** stateHash() the rollout ended in */
   hash: string;
   /** final link poses, [x, y, angle] per link */
@@ -261,7 +274,7 @@ export interface AutomationParts {
 }
 
 /** Prediction `index` of a displayed set in full, for the oracle check. */
-function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail | null {
+function detailOf(shown: DisplayedSet | null, index: number, dt: number): PredictionDetail | null {
   const q = shown?.predictions[index];
   if (!shown || !q?.result) return null;
   return {
@@ -270,6 +283,7 @@ function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail |
     generation: q.generation,
     verdict: q.verdict,
     stepsTaken: q.result.stepsTaken,
+    fallsAtSteps: q.result.fallsAt === null ? null : Math.round(q.result.fallsAt / dt),
     hash: q.result.hash,
     final: Array.from(q.result.final),
     sourceHash: shown.source.stateHash,
@@ -296,6 +310,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     pattern: predictions.patternOverride ?? p.pattern,
     spacing: p.spacing,
     lookahead: p.lookahead,
+    verdictSeconds: verdictSeconds(p),
     predictions: stateEntries(view.onScreen),
     generation: shown?.generation ?? null,
     issuedGeneration: predictions.issuedGeneration,
@@ -340,9 +355,9 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
   return {
     killWorker: (index = 0, mode = 'crash') => a.workers.kill(index, mode),
     workers: () => ({ live: a.workers.count, poolSize: a.pool.size, ...a.pool.stats }),
-    prediction: (index) => detailOf(view.onScreen.shown, index),
-    alternate: (index) => detailOf(view.altOnScreen.shown, index),
-    playerPrediction: (index) => detailOf(a.player.drawnPredictions(), index),
+    prediction: (index) => detailOf(view.onScreen.shown, index, session.sim.dt),
+    alternate: (index) => detailOf(view.altOnScreen.shown, index, session.sim.dt),
+    playerPrediction: (index) => detailOf(a.player.drawnPredictions(), index, session.sim.dt),
     mainPoses: () => Array.from(session.poses().poses),
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => view.drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),

@@ -42,11 +42,25 @@ export class Help {
     const first = el('ol');
     for (const text of [
       'The square beside the character (under it on a phone) is your input: every place in it is a pose. Move the pointer onto the ring to take hold. Off the square the input holds still, so you can reach for the settings without moving the character. A click in the square jumps there. On a touch screen, touch anywhere and drag.',
-      'The small figures around the input are predictions. Each one stands where you could move to, and shows the pose the character reaches if you move there and hold for the look-ahead (the mouse wheel sets it). Green ones stay up; futures that fall are not shown. Move towards the future you want.',
+      'The small figures around the input are predictions. Each one stands where you could move to, and shows the pose the character reaches if you move there and hold for the look-ahead (the mouse wheel sets it). Move towards the future you want.',
       'Fallen? R starts again. Space pauses; the predictions keep answering, so you can look ahead from a still moment. [ and ] change the tempo. Without a keyboard, Settings has Pause and Reset.',
       'A turns on automatic control: it steers one direction of the square to keep the balance (the red dot) while you steer the other.',
     ])
       first.append(el('li', text));
+    const cues = el('dl');
+    cues.className = 'help-cues';
+    for (const [cue, what, means] of [
+      ['good', 'Green', 'stays up, and keeps standing well past the look-ahead: a safe move.'],
+      ['ok', 'Pale blue', 'another future that stays up.'],
+      ['falling', 'Amber, on a broken ground line', 'about to fall: upright at the look-ahead, but holding that input topples it soon after (within 1 s by default, "Warn of falls within" in Settings).'],
+      ['culled', 'Red ✕', 'that way falls within the look-ahead; its figure is not drawn.'],
+      ['motion', 'White arrow', 'where each figure is heading at that moment: from its centre of mass, longer when faster. An upright pose with a long arrow sideways or down is on its way over.'],
+      ['alt', 'Violet', 'what pressing Tab (or the next mapping) now would give.'],
+    ] as const) {
+      const dt = el('dt', what);
+      dt.className = `cue-${cue}`;
+      cues.append(dt, el('dd', means));
+    }
     this.character = el('div');
     const sharing = el('p', 'Everything since the last reset is recorded. S copies a link that replays the take exactly, from the in mark (I) to the out mark (O); the timeline goes back to any moment, and Space there re-takes from it. The panel saves takes as files, exports video and motion data, and opens the gallery of performances.');
     const keys = el('dl');
@@ -58,7 +72,7 @@ export class Help {
       host.coachAgain();
       this.close();
     });
-    body.append(el('h3', 'The first minute'), first, this.character, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
+    body.append(el('h3', 'The first minute'), first, el('h3', 'Reading the small figures'), cues, this.character, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
     root.append(head, body);
 
     this.backdrop = el('div');

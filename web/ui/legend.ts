@@ -5,7 +5,12 @@
 export interface LegendState {
   visible: boolean;
   predictions: boolean;
-  failed: boolean;
+  /** a miniature about to fall is drawn */
+  falling: boolean;
+  /** falls are shown: faint miniatures, or the culled samples' ✕ */
+  failed: 'faint' | 'marked' | null;
+  /** the motion cue is drawn */
+  motion: boolean;
   alternate: string | null;
   auto: boolean;
   /** the input is held: the ring, and what takes it back */
@@ -15,7 +20,9 @@ export interface LegendState {
 const ITEMS: { key: keyof LegendState | 'ok'; swatch: string; text: (s: LegendState) => string }[] = [
   { key: 'predictions', swatch: 'good', text: () => 'stays up' },
   { key: 'ok', swatch: 'ok', text: () => 'other futures' },
+  { key: 'falling', swatch: 'falling', text: () => 'about to fall' },
   { key: 'failed', swatch: 'fail', text: () => 'falls' },
+  { key: 'motion', swatch: 'motion', text: () => 'heading' },
   { key: 'alternate', swatch: 'alt', text: (s) => `after ${s.alternate ?? 'Tab'}` },
   { key: 'auto', swatch: 'auto', text: () => 'automatic control' },
   { key: 'held', swatch: 'held', text: (s) => (s.held === 'touch' ? 'input held: touch and drag' : 'input held: move onto the ring') },
@@ -37,7 +44,7 @@ export class Legend {
         const item = document.createElement('span');
         item.className = 'legend-item';
         const sw = document.createElement('span');
-        sw.className = `legend-swatch legend-${i.swatch}`;
+        sw.className = `legend-swatch legend-${i.key === 'failed' && s.failed === 'marked' ? 'culled' : i.swatch}`;
         sw.setAttribute('aria-hidden', 'true');
         item.append(sw, i.text(s));
         return item;

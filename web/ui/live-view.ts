@@ -8,7 +8,7 @@ import { characterExtent, type Extent } from '../core/character';
 import type { FrameData } from '../core/live';
 import { characterPpm, type StageLayout } from '../core/stage-layout';
 import { inputToPoint } from '../core/input';
-import { bodyBox, layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
+import { bodyBox, layoutMiniatures, type CulledMark, type MiniatureItem } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Prediction } from '../core/predictions/predictions';
 import type { Point } from '../core/sampling';
@@ -26,9 +26,11 @@ const DRAWN_LOG = 600;
 export interface OnScreen {
   shown: DisplayedSet | null;
   drawn: Map<Prediction, DrawnMiniature>;
+  /** the culled samples' marks as drawn */
+  culled: readonly CulledMark[];
 }
 
-const NOTHING: OnScreen = { shown: null, drawn: new Map() };
+const NOTHING: OnScreen = { shown: null, drawn: new Map(), culled: [] };
 
 /** A drawn set's entries as state() reports them. */
 export function stateEntries(on: OnScreen): PredictionState[] {
@@ -36,7 +38,12 @@ export function stateEntries(on: OnScreen): PredictionState[] {
     .filter((q) => q.verdict !== 'missing')
     .map((q) => {
       const d = on.drawn.get(q);
-      return { u: q.u, v: q.v, generation: q.generation, failed: q.failed, highlighted: q.highlighted, drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null, box: d ? { ...d.box } : null };
+      const mark = on.culled.find((c) => c.u === q.u && c.v === q.v);
+      return {
+        u: q.u, v: q.v, generation: q.generation, failed: q.failed, falling: q.falling, fallsAt: q.result?.fallsAt ?? null, highlighted: q.highlighted,
+        drawn: d !== undefined, at: d ? { x: d.x, y: d.y } : null, box: d ? { ...d.box } : null,
+        motion: d?.motion ?? null, culledMark: mark ? { ...mark.at } : null,
+      };
     });
 }
 
@@ -104,8 +111,8 @@ export class LiveView {
     const alt = f.alternates;
     const ordinary = f.shown && p.on ? f.shown : null;
     const previews = alt?.shown ?? null;
-    this.onScreen = { shown: f.shown, drawn: new Map() };
-    this.altOnScreen = { shown: previews, drawn: new Map() };
+    this.onScreen = { shown: f.shown, drawn: new Map(), culled: [] };
+    this.altOnScreen = { shown: previews, drawn: new Map(), culled: [] };
     const spacing = (ordinary ?? previews)?.source.spacing;
     if (spacing !== undefined) {
       // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
@@ -124,8 +131,9 @@ export class LiveView {
       });
       const drawnOf = (items: MiniatureItem[], drawn: DrawnMiniature[]) => new Map(items.map((item, k) => [item.prediction, drawn[k]!]));
       // the previews first, so the set the pointer drives now is drawn over them
-      this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l));
-      this.onScreen.drawn = drawnOf(l.items, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails }));
+      this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l, { motion: p.motionCue }));
+      this.onScreen.drawn = drawnOf(l.items, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails, motion: p.motionCue }));
+      this.onScreen.culled = l.culled;
       // the previews' one marker: which key makes the switch they show, clear of automatic control's dot
       const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
       if (alt && previews) drawAltLabel(surf.ctx, alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);

@@ -3,9 +3,12 @@
 // ground through its input point; optionally the rollout's strobe as fading wireframes; when the
 // set had to move off its inputs, a leader line from each input point to where its miniatures
 // stand. The mode-change previews are painted in violet in the same cells, and the set gets one
-// label saying which key makes them. Returns what it drew, for window.glimpse.
+// label saying which key makes them. A pose that falls before the verdict horizon is amber on a
+// dashed ground ("about to fall"); each miniature carries the motion cue, an arrow from its centre
+// of mass along its velocity; a culled sample leaves a small ✕ in its cell. Returns what it drew,
+// for window.glimpse.
 import type { CharacterDrawing } from '../core/character';
-import type { MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/predictions/miniature-layout';
+import type { CulledMark, MiniatureItem, MiniatureLayout, MiniatureLook } from '../core/predictions/miniature-layout';
 import { labelPlace, type Box } from '../core/predictions/screen-box';
 import { drawCharacter, drawWireframe, mapAround, tintStyle, type CharacterStyle } from './character-painter';
 
@@ -15,6 +18,9 @@ export interface DrawnMiniature {
   generation: number;
   failed: boolean;
   highlighted: boolean;
+  look: MiniatureLook;
+  /** the motion cue's arrow as drawn, CSS px; null when none was */
+  motion: { from: { x: number; y: number }; to: { x: number; y: number } } | null;
   /** where it stands: its input point, or where the set moved it to, CSS px */
   x: number;
   y: number;
@@ -23,16 +29,19 @@ export interface DrawnMiniature {
 }
 
 // a pale blue that reads on the dark sky and against the cream lamp; good ones a bright mint (§3.3
-// "shown using a brighter colour"); failed ones, when shown at all, a faint red
-const TINT: Record<MiniatureLook, { color: string; alpha: number }> = {
+// "shown using a brighter colour"); about to fall an amber that reads as a warning, not as failure;
+// failed ones, when shown at all, a faint red
+export const TINT: Record<MiniatureLook, { color: string; alpha: number }> = {
   ordinary: { color: '#a9bddb', alpha: 0.9 },
   good: { color: '#8cffb4', alpha: 1 },
+  falling: { color: '#ffb454', alpha: 0.95 },
   failed: { color: '#ff7b6e', alpha: 0.32 },
 };
 
 const STYLES: Record<MiniatureLook, CharacterStyle> = {
   ordinary: { ...tintStyle(TINT.ordinary.color, TINT.ordinary.alpha), outline: '#11151d', outlinePx: 1 },
   good: { ...tintStyle(TINT.good.color, TINT.good.alpha), outline: '#0d2a18', outlinePx: 1 },
+  falling: { ...tintStyle(TINT.falling.color, TINT.falling.alpha), outline: '#2e1c05', outlinePx: 1 },
   failed: { ...tintStyle(TINT.failed.color, TINT.failed.alpha), outline: 'rgba(0,0,0,0.4)', outlinePx: 1 },
 };
 
@@ -43,11 +52,13 @@ const HALO: CharacterStyle = { ...tintStyle('#0b0e14', 0.55), outline: '#0b0e14'
 const ALT_TINT: Record<MiniatureLook, { color: string; alpha: number }> = {
   ordinary: { color: '#b89cff', alpha: 0.72 },
   good: { color: '#e2b8ff', alpha: 0.9 },
+  falling: { color: '#ffb454', alpha: 0.7 },
   failed: { color: '#ff7b6e', alpha: 0.24 },
 };
 const ALT_STYLES: Record<MiniatureLook, CharacterStyle> = {
   ordinary: { ...tintStyle(ALT_TINT.ordinary.color, ALT_TINT.ordinary.alpha), outline: '#1a1330', outlinePx: 1 },
   good: { ...tintStyle(ALT_TINT.good.color, ALT_TINT.good.alpha), outline: '#1a1330', outlinePx: 1 },
+  falling: { ...tintStyle(ALT_TINT.falling.color, ALT_TINT.falling.alpha), outline: '#1a1330', outlinePx: 1 },
   failed: { ...tintStyle(ALT_TINT.failed.color, ALT_TINT.failed.alpha), outline: 'rgba(0,0,0,0.3)', outlinePx: 1 },
 };
 // the previews' rim is lighter than the ordinary set's: enough to read over the sky and the square
@@ -58,6 +69,60 @@ const ALT_COLOR = ALT_TINT.good.color;
 export interface MiniatureOptions {
   /** draw each rollout's strobe, older poses fainter */
   trails: boolean;
+  /** draw the motion cue on each miniature */
+  motion: boolean;
+}
+
+/** The motion cue's colour: a near-white that reads on every tint, with a dark rim under it. */
+export const MOTION_COLOR = '#fff6e0';
+/** The culled mark's colour: the failed tint, stronger. */
+export const CULLED_COLOR = '#ff7b6e';
+
+// an arrow from the centre of mass along its velocity; a pose at rest gets a dot: "still"
+function drawMotion(ctx: CanvasRenderingContext2D, m: NonNullable<MiniatureItem['motion']>): void {
+  const dx = m.to.x - m.from.x, dy = m.to.y - m.from.y, len = Math.hypot(dx, dy);
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
+  for (const [color, width] of [['rgba(11, 14, 20, 0.85)', 4], [MOTION_COLOR, 1.75]] as const) {
+    ctx.strokeStyle = color;
+    ctx.fillStyle = color;
+    ctx.lineWidth = width;
+    ctx.globalAlpha = 1;
+    ctx.beginPath();
+    if (len < 3) {
+      ctx.arc(m.from.x, m.from.y, width / 2 + 0.75, 0, Math.PI * 2);
+      ctx.fill();
+      continue;
+    }
+    const ux = dx / len, uy = dy / len, head = Math.min(5, 0.45 * len);
+    ctx.moveTo(m.from.x, m.from.y);
+    ctx.lineTo(m.to.x, m.to.y);
+    ctx.moveTo(m.to.x - head * (ux - 0.6 * uy), m.to.y - head * (uy + 0.6 * ux));
+    ctx.lineTo(m.to.x, m.to.y);
+    ctx.lineTo(m.to.x - head * (ux + 0.6 * uy), m.to.y - head * (uy - 0.6 * ux));
+    ctx.stroke();
+  }
+}
+
+/** A small ✕ where each culled sample's miniature would have stood. */
+export function drawCulled(ctx: CanvasRenderingContext2D, marks: readonly CulledMark[]): void {
+  const r = 4;
+  ctx.save();
+  ctx.lineCap = 'round';
+  for (const { at } of marks) {
+    for (const [color, width, alpha] of [['#0b0e14', 4, 0.6], [CULLED_COLOR, 1.75, 0.9]] as const) {
+      ctx.strokeStyle = color;
+      ctx.lineWidth = width;
+      ctx.globalAlpha = alpha;
+      ctx.beginPath();
+      ctx.moveTo(at.x - r, at.y - r);
+      ctx.lineTo(at.x + r, at.y + r);
+      ctx.moveTo(at.x + r, at.y - r);
+      ctx.lineTo(at.x - r, at.y + r);
+      ctx.stroke();
+    }
+  }
+  ctx.restore();
 }
 
 function drawTrail(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, item: MiniatureItem, layout: MiniatureLayout): void {
@@ -98,19 +163,23 @@ function drawInput(ctx: CanvasRenderingContext2D, item: MiniatureItem, lifted: b
 }
 
 function drawGround(ctx: CanvasRenderingContext2D, item: MiniatureItem, tint: { color: string; alpha: number }): void {
-  // its own bit of ground: an airborne prediction visibly floats above it
+  // its own bit of ground: an airborne prediction visibly floats above it; under a pose about to
+  // fall the ground breaks up, the warning in a second channel besides the colour
   ctx.globalAlpha = 0.6 * tint.alpha;
   ctx.strokeStyle = tint.color;
-  ctx.lineWidth = 1;
+  ctx.lineWidth = item.look === 'falling' ? 1.5 : 1;
+  ctx.setLineDash(item.look === 'falling' ? [3, 3] : []);
   ctx.beginPath();
   ctx.moveTo(item.ground.x0, Math.round(item.ground.y) + 0.5);
   ctx.lineTo(item.ground.x1, Math.round(item.ground.y) + 0.5);
   ctx.stroke();
+  ctx.setLineDash([]);
 }
 
-function record(item: MiniatureItem): DrawnMiniature {
+function record(item: MiniatureItem, motion: boolean): DrawnMiniature {
   const p = item.prediction;
-  return { u: p.u, v: p.v, generation: p.generation, failed: p.failed, highlighted: p.highlighted, x: item.at.x, y: item.at.y, box: { ...item.box } };
+  const m = motion && item.motion ? { from: { ...item.motion.from }, to: { ...item.motion.to } } : null;
+  return { u: p.u, v: p.v, generation: p.generation, failed: p.failed, highlighted: p.highlighted, look: item.look, motion: m, x: item.at.x, y: item.at.y, box: { ...item.box } };
 }
 
 /** The ordinary set of `layout`, in its drawing order; one entry per item. */
@@ -128,9 +197,11 @@ export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: Character
     // a dark rim first: the miniature stays readable over the sky, the ground and the main character
     if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, HALO);
     drawCharacter(ctx, drawing, final, map, STYLES[item.look]);
-    drawn.push(record(item));
+    if (o.motion && item.motion) drawMotion(ctx, item.motion);
+    drawn.push(record(item, o.motion));
   }
   ctx.restore();
+  drawCulled(ctx, layout.culled);
   return drawn;
 }
 
@@ -138,7 +209,7 @@ export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: Character
  * The mode-change previews of `layout`, in violet, each in its input's cell beside (or above) the
  * ordinary miniature; drawn before the ordinary set so that one stays on top. One entry per item.
  */
-export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, layout: MiniatureLayout): DrawnMiniature[] {
+export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, layout: MiniatureLayout, o: Pick<MiniatureOptions, 'motion'>): DrawnMiniature[] {
   const drawn: DrawnMiniature[] = [];
   ctx.save();
   // each input's pair on a faint backing of its own: two futures of one input, apart from the next
@@ -157,7 +228,8 @@ export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: Character
     const final = item.prediction.result!.final;
     if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, ALT_HALO);
     drawCharacter(ctx, drawing, final, map, ALT_STYLES[item.look]);
-    drawn.push(record(item));
+    if (o.motion && item.motion) drawMotion(ctx, item.motion);
+    drawn.push(record(item, o.motion));
   }
   ctx.restore();
   return drawn;

@@ -6,7 +6,7 @@
 import type { Session } from '../core/session';
 import type { DisplaySettings } from '../core/preferences';
 import { physicsLimits } from '../physics';
-import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, SPACING_STEP_PX } from '../core/predictions/prediction-settings';
+import { FIXED_SIZE_MAX, FIXED_SIZE_MIN, SPACING_MAX_PX, SPACING_MIN_PX, SPACING_STEP_PX, WARN_WITHIN_CHOICES } from '../core/predictions/prediction-settings';
 import { LOOKAHEAD_MAX_S, LOOKAHEAD_MIN_S, LOOKAHEAD_STEP_S, patternLabel, PATTERNS, type PatternName } from '../core/sampling';
 import { formatTempo, TEMPO_STOPS } from '../core/tempo';
 import { ControlKit, el, setOptions, type Tooltip } from './controls';
@@ -116,7 +116,9 @@ export class Panel {
     const pattern = kit.select(pred, 'Sample pattern', 'Where around the input the futures are tried: a cross of five by default. P steps through them.', (v: PatternName) => prefs.setPrediction('pattern', v), 'P', true);
     const spacing = kit.stops(pred, 'Spacing', 'How far apart the tried inputs are, in screen pixels. - and = change it.', range(SPACING_MIN_PX, SPACING_MAX_PX, SPACING_STEP_PX), (v) => `${v} px`, (v) => prefs.setPrediction('spacing', v), '- =');
     const fixedSize = kit.stops(pred, 'Fixed grid size', 'Points per side of the fixed grid pattern (it covers the whole square, whatever the pointer does).', range(FIXED_SIZE_MIN, FIXED_SIZE_MAX, 1), (v) => `${v} × ${v}`, (v) => prefs.setPrediction('fixedSize', v));
-    const showFailed = kit.check(pred, 'Show falls faintly', 'Futures in which the character falls are hidden; this draws them faint red instead.', (on) => prefs.setPrediction('showFailed', on));
+    const warnWithin = kit.stops(pred, 'Warn of falls within', 'Each future is also followed past the look-ahead to this time: a figure that falls by then is drawn amber, "about to fall". Off: only falls within the look-ahead count.', [...WARN_WITHIN_CHOICES], (v) => (v === 0 ? 'off' : `${v} s`), (v) => prefs.setPrediction('warnWithin', v));
+    const motionCue = kit.check(pred, 'Motion arrows', 'An arrow on each small figure from its centre of mass: where it is heading, and how fast, at the moment shown.', (on) => prefs.setPrediction('motionCue', on));
+    const showFailed = kit.check(pred, 'Show falls faintly', 'Futures in which the character falls within the look-ahead are hidden, a red ✕ left where they were; this draws them faint red instead.', (on) => prefs.setPrediction('showFailed', on));
     const trails = kit.check(pred, 'Trails', 'Each small figure also shows a few poses on its way there.', (on) => prefs.setPrediction('trails', on));
     const modePreviews = kit.check(pred, 'Mirror previews', 'Violet figures beside the others show what pressing Tab (or another mapping) now would give.', (on) => prefs.setPrediction('modePreviews', on));
 
@@ -164,7 +166,7 @@ export class Panel {
       details: toggle('details', 'Performance figures', 'Frame rate and what the predictions cost, in the status box.'),
       hash: toggle('hash', 'State hash', 'A fingerprint of the exact simulation state, to check that a replay matches.'),
     };
-    return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, showFailed, trails, modePreviews, takeName, ghost, stiffness, adaptive, checks };
+    return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, warnWithin, motionCue, showFailed, trails, modePreviews, takeName, ghost, stiffness, adaptive, checks };
   }
 
   /** Lists the gallery's pieces, each a button that opens it in the player. */
@@ -209,6 +211,8 @@ export class Panel {
     c.spacing.set(set.predictions.spacing);
     c.fixedSize.set(set.predictions.fixedSize);
     c.fixedSize.input.closest('.pn-row')!.toggleAttribute('hidden', set.predictions.pattern !== 'fixed');
+    c.warnWithin.set(set.predictions.warnWithin);
+    c.motionCue.checked = set.predictions.motionCue;
     c.showFailed.checked = set.predictions.showFailed;
     c.trails.checked = set.predictions.trails;
     c.modePreviews.checked = set.predictions.modePreviews;

@@ -54,7 +54,7 @@ export interface ReplayPredictionsState {
   predictions: PredictionState[];
 }
 
-const NOTHING: OnScreen = { shown: null, drawn: new Map() };
+const NOTHING: OnScreen = { shown: null, drawn: new Map(), culled: [] };
 
 export class PlayerMode {
   private current: Player | null = null;
@@ -317,6 +317,7 @@ export class PlayerMode {
       input: ReplayPredictions.inputOf(p),
       showFailed: s.showFailed,
       trails: s.trails,
+      motion: s.motionCue,
     });
     this.onScreen = drawn.onScreen;
     this.marker = drawn.marker;

@@ -21,6 +21,7 @@ export interface ReplayDrawOptions {
   input: Input;
   showFailed: boolean;
   trails: boolean;
+  motion: boolean;
 }
 
 /**
@@ -28,7 +29,7 @@ export interface ReplayDrawOptions {
  * screen; the marker is drawn last, over them, because it is the reference they are read from.
  */
 export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
-  const onScreen: OnScreen = { shown: set, drawn: new Map() };
+  const onScreen: OnScreen = { shown: set, drawn: new Map(), culled: [] };
   const { square } = o.stage;
   if (set) {
     const e = o.extent;
@@ -44,7 +45,8 @@ export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: Ch
       showFailed: o.showFailed,
       keepOut: bodyBox(o.stage, e),
     });
-    const drawn = drawMiniatures(ctx, drawing, layout, { trails: o.trails });
+    const drawn = drawMiniatures(ctx, drawing, layout, { trails: o.trails, motion: o.motion });
+    onScreen.culled = layout.culled;
     layout.items.forEach((item: MiniatureItem, k) => onScreen.drawn.set(item.prediction, drawn[k]!));
   }
   const marker = inputToPoint(o.input, square);

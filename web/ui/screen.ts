@@ -98,7 +98,9 @@ export class Screen {
     p.legend.update({
       visible: display.legend,
       predictions: drawn.length > 0,
-      failed: drawn.some((d) => d.failed),
+      falling: drawn.some((d) => d.look === 'falling'),
+      failed: drawn.some((d) => d.failed) ? 'faint' : p.view.onScreen.culled.length > 0 ? 'marked' : null,
+      motion: drawn.some((d) => d.motion !== null),
       alternate: p.view.altOnScreen.drawn.size > 0 ? (f.alternates?.modeSwitch.key ?? null) : null,
       auto: f.auto !== null,
       held: p.held() === null ? null : p.coach.touch() ? 'touch' : 'pickup',
@@ -169,7 +171,7 @@ export class Screen {
       p.view.clear();
     }
     const display = p.session.settings.display;
-    p.legend.update({ visible: false, predictions: false, failed: false, alternate: null, auto: false, held: null });
+    p.legend.update({ visible: false, predictions: false, falling: false, failed: null, motion: false, alternate: null, auto: false, held: null });
     p.coach.card.show(null);
     p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display);
     this.meter.add(realSeconds, performance.now() - began);

@@ -221,6 +221,7 @@ export class RolloutPool {
         // one copy per worker, transferred: the caller's snapshot stays usable
         snapshot: job.snapshot.slice(),
         seconds: job.seconds,
+        ...(job.verdictSeconds > job.seconds ? { verdictSeconds: job.verdictSeconds } : {}),
         strobeEvery: job.strobeEvery,
         samples: batch.indices.map((index) => ({ index, u: job.samples[index]!.u, v: job.samples[index]!.v })),
         ...(job.customMappings?.length ? { customMappings: [...job.customMappings] } : {}),
@@ -237,7 +238,8 @@ export class RolloutPool {
 
   private deadline(batch: Batch): number {
     const A = this.cost.A ?? this.opts.initialA;
-    const expectedMs = batch.indices.length * batch.run.job.seconds * A * 1000;
+    // each rollout runs to its verdict horizon, plus the motion cue's few steps (well under 0.1 s)
+    const expectedMs = batch.indices.length * (Math.max(batch.run.job.seconds, batch.run.job.verdictSeconds) + 0.1) * A * 1000;
     return Math.max(this.opts.minTimeoutMs, this.opts.timeoutFactor * expectedMs);
   }
 
@@ -286,8 +288,12 @@ export class RolloutPool {
       try {
         const poses = decodeRollout(r.raw);
         const seconds = poses.stepsTaken * r.dt;
-        this.cost.record(r.ms, seconds);
-        out.set(r.index, { status: 'ok', result: { ...poses, seconds, hash: r.hash, ms: r.ms } });
+        const b = r.beyond;
+        const simulated = (poses.stepsTaken + (b?.steps ?? 0)) * r.dt;
+        this.cost.record(r.ms, simulated);
+        const fallsAt = b?.failed ? simulated : null;
+        const motion = b ? { com: b.com, velocity: b.velocity } : null;
+        out.set(r.index, { status: 'ok', result: { ...poses, seconds, simulated, fallsAt, motion, hash: r.hash, ms: r.ms } });
       } catch {
         return null;
       }

@@ -35,6 +35,11 @@ export interface RolloutRequest {
   character: string;
   snapshot: Uint8Array;
   seconds: number;
+  /**
+   * the verdict horizon, simulated s ≥ seconds: each rollout that stands at the look-ahead goes on
+   * (input held) to here, to see whether it falls soon after; absent, only the motion is measured
+   */
+  verdictSeconds?: number;
   strobeEvery: number;
   samples: WireSample[];
   /** custom mappings the main Sim was given, in order (its snapshots need the same model) */
@@ -68,8 +73,22 @@ export type WireResult =
       dt: number;
       /** wall ms of restore + rollout */
       ms: number;
+      /** past the look-ahead, when it stood there: how it moves on and whether it falls by the verdict horizon */
+      beyond?: Beyond;
     }
   | { index: number; error: string };
+
+/**
+ * What a rollout did after its look-ahead, input still held: the centre of mass at the look-ahead
+ * and its mean velocity over the next MOTION_STEPS steps (the motion cue), and the steps it went
+ * on for up to the verdict horizon, stopping where it failed.
+ */
+export interface Beyond {
+  com: [number, number];
+  velocity: [number, number];
+  steps: number;
+  failed: boolean;
+}
 
 export interface ResultsReply {
   id: number;
@@ -127,6 +146,8 @@ export function parseRequest(msg: unknown): Request | string {
       if (typeof msg.character !== 'string') return `rollout: character must be a string, got ${describe(msg.character)}`;
       if (!(msg.snapshot instanceof Uint8Array)) return `rollout: snapshot must be a Uint8Array, got ${describe(msg.snapshot)}`;
       if (!isNum(msg.seconds)) return `rollout: seconds must be a finite number, got ${describe(msg.seconds)}`;
+      const verdict = msg.verdictSeconds;
+      if (verdict !== undefined && !(isNum(verdict) && verdict >= msg.seconds)) return `rollout: verdictSeconds must be a finite number ≥ seconds, got ${describe(verdict)}`;
       if (!isId(msg.strobeEvery) || msg.strobeEvery < 0) return `rollout: strobeEvery must be an integer ≥ 0, got ${describe(msg.strobeEvery)}`;
       const samples = Array.isArray(msg.samples) ? msg.samples.map(wireSample) : [null];
       if (!samples.every((s) => s !== null)) return 'rollout: samples must be an array of {index, u, v} with finite numbers';
@@ -143,6 +164,7 @@ export function parseRequest(msg: unknown): Request | string {
         id: msg.id, type: MessageType.Rollout, generation: msg.generation, character: msg.character, snapshot: msg.snapshot,
         seconds: msg.seconds, strobeEvery: msg.strobeEvery, samples: samples as WireSample[],
       };
+      if (verdict !== undefined) request.verdictSeconds = verdict;
       if (custom !== undefined) request.customMappings = custom as string[];
       if (mode !== undefined) request.mode = { ...(mode.mirror !== undefined && { mirror: mode.mirror as boolean }), ...(mode.mapping !== undefined && { mapping: mode.mapping as string }) };
       return request;
@@ -177,8 +199,18 @@ function wireSample(s: unknown): WireSample | null {
 function wireResult(r: unknown): WireResult | null {
   if (!isObj(r) || !isId(r.index)) return null;
   if (typeof r.error === 'string') return { index: r.index, error: r.error };
-  if (r.raw instanceof Float64Array && typeof r.hash === 'string' && isNum(r.dt) && isNum(r.ms)) return { index: r.index, raw: r.raw, hash: r.hash, dt: r.dt, ms: r.ms };
-  return null;
+  if (!(r.raw instanceof Float64Array && typeof r.hash === 'string' && isNum(r.dt) && isNum(r.ms))) return null;
+  const out: WireResult = { index: r.index, raw: r.raw, hash: r.hash, dt: r.dt, ms: r.ms };
+  if (r.beyond === undefined) return out;
+  const beyond = wireBeyond(r.beyond);
+  return beyond ? { ...out, beyond } : null;
+}
+
+const isPair = (x: unknown): x is [number, number] => Array.isArray(x) && x.length === 2 && isNum(x[0]) && isNum(x[1]);
+
+function wireBeyond(b: unknown): Beyond | null {
+  if (!isObj(b) || !isPair(b.com) || !isPair(b.velocity) || !isId(b.steps) || b.steps < 0 || typeof b.failed !== 'boolean') return null;
+  return { com: [b.com[0], b.com[1]], velocity: [b.velocity[0], b.velocity[1]], steps: b.steps, failed: b.failed };
 }
 
 function describe(x: unknown): string {

@@ -2,11 +2,14 @@
 // run exactly what the worker runs. rollout.worker.ts only adapts it to self.onmessage.
 import { Sim, initPhysics } from '../physics';
 import type { PhysicsSim } from '../core/physics-port';
-import { MessageType, idOf, parseRequest, transfersOf, type Reply, type RolloutRequest, type WireResult } from './protocol';
+import { MessageType, idOf, parseRequest, transfersOf, type Beyond, type Reply, type RolloutRequest, type WireResult } from './protocol';
 import { messageOf } from '../core/text';
 
 /** The part of `Sim` a rollout needs. */
-export type RolloutSim = Pick<PhysicsSim, 'restore' | 'rollout' | 'stateHash' | 'setMapping' | 'setMirror' | 'addMapping' | 'dt' | 'free'>;
+export type RolloutSim = Pick<PhysicsSim, 'restore' | 'rollout' | 'stateHash' | 'com' | 'setMapping' | 'setMirror' | 'addMapping' | 'dt' | 'free'>;
+
+/** Steps after the look-ahead over which the motion cue's velocity is measured: 1/20 s at 180 Hz. */
+export const MOTION_STEPS = 9;
 
 /** The physics as a worker starts it: instantiated once from the posted module, then Sims. */
 export interface RolloutPhysics {
@@ -86,7 +89,10 @@ function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
     if (req.mode?.mirror !== undefined) sim.setMirror(req.mode.mirror);
     try {
       const raw = sim.rollout(s.u, s.v, req.seconds, req.strobeEvery);
-      results.push({ index: s.index, raw, hash: sim.stateHash(), dt: sim.dt, ms: performance.now() - t0 });
+      // the hash is the look-ahead's: what the main simulation reaches holding this input that long
+      const hash = sim.stateHash();
+      const beyond = raw[1] === 1 ? undefined : goOn(sim, s.u, s.v, Math.round(req.seconds / sim.dt), req.verdictSeconds);
+      results.push({ index: s.index, raw, hash, dt: sim.dt, ms: performance.now() - t0, ...(beyond && { beyond }) });
     } catch (e) {
       if (e instanceof WebAssembly.RuntimeError) throw e;
       // a blow-up in one rollout says nothing about the others
@@ -94,6 +100,29 @@ function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
     }
   }
   return { id: req.id, type: MessageType.Results, generation: req.generation, results };
+}
+
+/**
+ * From a rollout that stood at its look-ahead (`done` steps), the same input held on: a rollout
+ * continues exactly where the last one stopped (each sets the input and re-evaluates the mapping
+ * every step), so these are the steps one longer rollout would take, and the look-ahead's result
+ * stays what it was.
+ */
+function goOn(sim: RolloutSim, u: number, v: number, done: number, verdictSeconds: number | undefined): Beyond {
+  const dt = sim.dt;
+  const at = sim.com();
+  const probe = sim.rollout(u, v, MOTION_STEPS * dt, 0);
+  const after = sim.com();
+  const probed = probe[0]!;
+  const span = Math.max(1, probed) * dt;
+  const beyond: Beyond = { com: [at[0]!, at[1]!], velocity: [(after[0]! - at[0]!) / span, (after[1]! - at[1]!) / span], steps: probed, failed: probe[1] === 1 };
+  const rest = verdictSeconds === undefined ? 0 : Math.round(verdictSeconds / dt) - done - probed;
+  if (!beyond.failed && rest > 0) {
+    const more = sim.rollout(u, v, rest * dt, 0);
+    beyond.steps += more[0]!;
+    beyond.failed = more[1] === 1;
+  }
+  return beyond;
 }
 
 function out(reply: Reply): Outgoing {

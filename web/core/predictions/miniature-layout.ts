@@ -55,7 +55,7 @@ export const BODY_MARGIN = 4;
  */
 export type Arrangement = 'alone' | 'beside' | 'above';
 
-export type MiniatureLook = 'ordinary' | 'good' | 'failed';
+export type MiniatureLook = 'ordinary' | 'good' | 'falling' | 'failed';
 
 export interface MiniatureItem {
   prediction: Prediction;
@@ -72,6 +72,19 @@ export interface MiniatureItem {
   /** px per metre: the set's, or less for a failed one too big for its slot */
   scale: number;
   look: MiniatureLook;
+  /**
+   * the motion cue: from the pose's centre of mass to where it would be MOTION_CUE_S later at the
+   * velocity it has at the look-ahead (capped); null without a measured motion
+   */
+  motion: { from: Point; to: Point } | null;
+}
+
+/** A culled prediction's mark: where its miniature would have stood, so the performer sees which way falls. */
+export interface CulledMark {
+  u: number;
+  v: number;
+  /** the mark's centre, CSS px */
+  at: Point;
 }
 
 export interface MiniatureLayout {
@@ -96,6 +109,8 @@ export interface MiniatureLayout {
   groups: Box[];
   /** the box around everything drawn and every input point; null when nothing is */
   footprint: Box | null;
+  /** the ordinary set's culled samples (not drawn as faint miniatures), each marked in its cell */
+  culled: CulledMark[];
 }
 
 export interface LayoutOptions {
@@ -125,7 +140,14 @@ export interface LayoutOptions {
   keepOut?: Box | null;
 }
 
-const ORDER: Record<MiniatureLook, number> = { failed: 0, ordinary: 1, good: 2 };
+const ORDER: Record<MiniatureLook, number> = { failed: 0, ordinary: 1, falling: 2, good: 3 };
+
+/** The motion cue's arrow reaches where the centre of mass would be this much later, s. */
+export const MOTION_CUE_S = 0.2;
+/** The arrow is at most this share of the spacing long: a pose flying off still points, within its cell. */
+export const MOTION_CUE_MAX_SHARE = 0.45;
+/** A culled mark stands this share of the spacing above its input point: in the middle of its cell's figure. */
+export const CULLED_MARK_RISE = 0.4;
 
 /** A slot of a cell, relative to the cell's input point (y down, the point at 0, 0). */
 interface Slot {
@@ -243,6 +265,7 @@ function itemsIn(list: Placed[], plan: CellPlan, slot: Slot, setScale: number, p
       box,
       scale: sc,
       look: q.look,
+      motion: motionArrow(q.prediction, { x: feet.x + dx, y: feet.y + dy }, o.mainRootX, sc, o.spacing),
     };
   });
 }
@@ -262,8 +285,31 @@ function moveClear(all: MiniatureItem[], o: LayoutOptions): { dx: number; dy: nu
     i.anchor = { x: i.anchor.x + shift.dx, y: i.anchor.y + shift.dy };
     i.box = { ...i.box, x: i.box.x + shift.dx, y: i.box.y + shift.dy };
     i.ground = { x0: i.ground.x0 + shift.dx, x1: i.ground.x1 + shift.dx, y: i.ground.y + shift.dy };
+    const m = i.motion;
+    if (m) i.motion = { from: { x: m.from.x + shift.dx, y: m.from.y + shift.dy }, to: { x: m.to.x + shift.dx, y: m.to.y + shift.dy } };
   }
   return shift;
+}
+
+function motionArrow(p: Prediction, anchor: Point, originX: number, scale: number, spacing: number): MiniatureItem['motion'] {
+  const m = p.result?.motion;
+  if (!m) return null;
+  const from = { x: anchor.x + (m.com[0] - originX) * scale, y: anchor.y - m.com[1] * scale };
+  let dx = m.velocity[0] * MOTION_CUE_S * scale, dy = -m.velocity[1] * MOTION_CUE_S * scale;
+  const len = Math.hypot(dx, dy), most = MOTION_CUE_MAX_SHARE * spacing;
+  if (len > most) (dx *= most / len), (dy *= most / len);
+  return { from, to: { x: from.x + dx, y: from.y + dy } };
+}
+
+/** Marks for the culled samples of the ordinary set that are not drawn, in their cells, moved with the set. */
+function culledMarks(predictions: readonly Prediction[], o: LayoutOptions, shift: { dx: number; dy: number }): CulledMark[] {
+  if (o.showFailed) return [];
+  return predictions
+    .filter((p) => p.failed)
+    .map((p) => {
+      const at = inputToPoint({ u: p.u, v: p.v }, o.square);
+      return { u: p.u, v: p.v, at: { x: at.x + shift.dx, y: at.y + shift.dy - CULLED_MARK_RISE * o.spacing } };
+    });
 }
 
 export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOptions): MiniatureLayout {
@@ -277,7 +323,7 @@ export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOp
       // a timed-out sample has nothing to draw; a failed one only if asked to (culling, §3.3)
       if (p.verdict === 'missing' || !p.result) continue;
       if (p.failed && !o.showFailed) continue;
-      const look: MiniatureLook = p.failed ? 'failed' : p.highlighted ? 'good' : 'ordinary';
+      const look: MiniatureLook = p.failed ? 'failed' : p.falling ? 'falling' : p.highlighted ? 'good' : 'ordinary';
       // measured around the main character's root, so a pose keeps where it went
       const e = o.drawing ? characterExtent(o.drawing, p.result.final) : { ...standing, minX: standing.minX + o.mainRootX, maxX: standing.maxX + o.mainRootX };
       // through the current square, so a resize keeps every miniature on its input
@@ -315,6 +361,7 @@ export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOp
     alternates,
     groups: alternates.length > 0 ? groupsOf(all, o.spacing) : [],
     footprint: footprintOf(all),
+    culled: culledMarks(predictions, o, shift),
   };
 }
 

@@ -50,6 +50,8 @@ export interface FrameQuestion {
   spacing: number;
   /** simulated s */
   lookahead: number;
+  /** the verdict horizon, simulated s: each rollout goes on to here to see whether it falls soon after the look-ahead; the look-ahead when absent */
+  verdictSeconds?: number;
   /** points per side of the 'fixed' grid */
   fixedSize?: number;
   /** custom mappings the main Sim holds, in order: the workers need them to restore its snapshots */
@@ -134,8 +136,8 @@ const OVER_BUDGET_FRAMES = 1.5;
 
 const fmt = (x: number) => x.toPrecision(17);
 
-function questionKey(character: string, stateHash: string, pattern: PatternName, samples: readonly Sample[], lookahead: number): string {
-  return [character, stateHash, pattern, fmt(lookahead), ...samples.map((s) => `${fmt(s.u)},${fmt(s.v)}`)].join('|');
+function questionKey(q: FrameQuestion, pattern: PatternName, samples: readonly Sample[]): string {
+  return [q.character, q.stateHash, pattern, fmt(q.lookahead), fmt(q.verdictSeconds ?? q.lookahead), ...samples.map((s) => `${fmt(s.u)},${fmt(s.v)}`)].join('|');
 }
 
 export class PredictionDriver {
@@ -258,13 +260,13 @@ export class PredictionDriver {
     const samples = samplesFor(pattern, q.cursor, q.spacing, { x: q.square.x, y: q.square.y, width: q.square.size, height: q.square.size }, { fixedSize }).map(
       (s): Sample => ({ ...s, u: quantise(s.u), v: quantise(s.v) }),
     );
-    const key = `${questionKey(q.character, q.stateHash, pattern, samples, q.lookahead)}|${JSON.stringify(q.mode ?? null)}|${q.customMappings?.length ?? 0}`;
+    const key = `${questionKey(q, pattern, samples)}|${JSON.stringify(q.mode ?? null)}|${q.customMappings?.length ?? 0}`;
     return { pattern, samples, key, fixedSize };
   }
 
   private issue(q: FrameQuestion, asked: ReturnType<PredictionDriver['prepare']>, nowMs: number, replace: boolean): void {
     const { pattern, samples, key, fixedSize } = asked;
-    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, customMappings: q.customMappings, mode: q.mode }, replace);
+    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, verdictSeconds: q.verdictSeconds, customMappings: q.customMappings, mode: q.mode }, replace);
     const spacing = pattern === 'fixed' ? q.square.size / (fixedSize - 1) : q.spacing;
     const source: GenerationSource = { generation: job.generation, pattern, spacing, stateHash: q.stateHash, steps: q.steps, issuedAt: nowMs, key, exact: false };
     this.sources.set(job.generation, source);
@@ -336,7 +338,8 @@ export class PredictionDriver {
     const A = this.scheduler.cost.A;
     const n = this.frameSamples.length;
     const view = this.scheduler.view();
-    const l = view.lookahead;
+    // what one rollout costs is its whole run: to the verdict horizon
+    const l = view.verdictSeconds;
     if (A === null || l === null || n === 0 || !(frameSeconds > 0)) return null;
     const workers = Math.max(1, this.pool.size);
     const perWorker = Math.ceil(n / workers);

@@ -12,8 +12,15 @@ export interface PredictionSettings {
   lookahead: number;
   /** points per side of the 'fixed' baseline grid (5 → 25 samples, the paper's objection: many samples) */
   fixedSize: number;
+  /**
+   * the verdict horizon, simulated s (0: none): each rollout goes on past the look-ahead to here,
+   * and a miniature whose future falls by then is marked "about to fall"; never less than the look-ahead
+   */
+  warnWithin: number;
   /** failed predictions drawn faint instead of culled */
   showFailed: boolean;
+  /** an arrow on each miniature: where its centre of mass is heading at the look-ahead */
+  motionCue: boolean;
   /** each rollout's strobe drawn behind its miniature, older poses fainter */
   trails: boolean;
   /**
@@ -28,12 +35,26 @@ export const SPACING_MIN_PX = 30;
 export const SPACING_MAX_PX = 200;
 /** px per `-` / `=` press */
 export const SPACING_STEP_PX = 5;
+/**
+ * The verdict horizon's choices, s (0: no verdict past the look-ahead). The default 1 s: from
+ * standing, holding an input topples Luxo 0.35–0.9 s later and the biped 0.7–3 s later (most by
+ * 1.5 s), so at the default look-ahead of 0.35 s almost none of those falls shows yet; 1 s catches
+ * all but two of Luxo's 62 and about half the biped's, at under three times the rollout work.
+ */
+export const WARN_WITHIN_CHOICES = [0, 0.75, 1, 1.5, 2] as const;
+export const WARN_WITHIN_DEFAULT_S = 1;
+
+/** The verdict horizon a generation asks for: the look-ahead when none is chosen or it is shorter. */
+export function verdictSeconds(p: Pick<PredictionSettings, 'lookahead' | 'warnWithin'>): number {
+  return Math.max(p.lookahead, p.warnWithin);
+}
+
 /** the fixed grid: 3 × 3 … 9 × 9 points */
 export const FIXED_SIZE_MIN = 3;
 export const FIXED_SIZE_MAX = 9;
 
 export function defaultPredictionSettings(): PredictionSettings {
-  return { on: true, pattern: DEFAULT_PATTERN, spacing: DEFAULT_SPACING_PX, lookahead: LOOKAHEAD_DEFAULT_S, fixedSize: DEFAULT_FIXED_SIZE, showFailed: false, trails: false, modePreviews: true };
+  return { on: true, pattern: DEFAULT_PATTERN, spacing: DEFAULT_SPACING_PX, lookahead: LOOKAHEAD_DEFAULT_S, fixedSize: DEFAULT_FIXED_SIZE, warnWithin: WARN_WITHIN_DEFAULT_S, showFailed: false, motionCue: true, trails: false, modePreviews: true };
 }
 
 export function clampFixedSize(n: number): number {
@@ -71,6 +92,8 @@ export function normalisePrediction<K extends keyof PredictionSettings>(key: K, 
       return (typeof value === 'number' ? clampLookahead(value) : current) as PredictionSettings[K];
     case 'fixedSize':
       return (typeof value === 'number' ? clampFixedSize(value) : current) as PredictionSettings[K];
+    case 'warnWithin':
+      return (typeof value === 'number' && (WARN_WITHIN_CHOICES as readonly number[]).includes(value) ? value : current) as PredictionSettings[K];
     default:
       return (typeof value === 'boolean' ? value : current) as PredictionSettings[K];
   }

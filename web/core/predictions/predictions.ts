@@ -20,6 +20,8 @@ export interface RolloutJob {
   samples: readonly { u: number; v: number }[];
   /** look-ahead, simulated s */
   seconds: number;
+  /** the verdict horizon, simulated s ≥ seconds: how far each rollout goes on to see whether it falls */
+  verdictSeconds: number;
   /** a strobe pose every this many steps (0: none) */
   strobeEvery: number;
   /** custom mappings the main Sim holds, in the order it was given them */
@@ -42,9 +44,21 @@ export interface RolloutPoses {
   final: Float64Array;
 }
 
+/** How a pose that stood at the look-ahead moves on: its centre of mass there and its velocity, world m and m/s. */
+export interface Motion {
+  com: readonly [number, number];
+  velocity: readonly [number, number];
+}
+
 export interface RolloutResult extends RolloutPoses {
-  /** simulated seconds covered, stepsTaken · dt */
+  /** simulated seconds of the look-ahead covered, stepsTaken · dt */
   seconds: number;
+  /** simulated seconds the rollout ran in all, the steps past the look-ahead included: what it cost */
+  simulated: number;
+  /** simulated s from the state at which it fell past the look-ahead (by the verdict horizon); null if it did not */
+  fallsAt: number | null;
+  /** null when it failed within the look-ahead */
+  motion: Motion | null;
   /** `stateHash()` of the rollout's final state: what the main simulation will reach */
   hash: string;
   /** wall ms the worker spent on this rollout (restore included) */
@@ -95,13 +109,19 @@ export function decodeRollout(raw: Float64Array): RolloutPoses {
   };
 }
 
-/** culled, drawn, drawn brighter (§3.3); 'missing' has nothing to draw (timed out) */
-export type Verdict = 'failed' | 'ordinary' | 'good' | 'missing';
+/**
+ * culled, drawn, drawn brighter (§3.3); 'falling': standing at the look-ahead but falling before
+ * the verdict horizon, drawn with a warning and never highlighted; 'missing' has nothing to draw
+ * (timed out)
+ */
+export type Verdict = 'failed' | 'falling' | 'ordinary' | 'good' | 'missing';
 
 export interface Prediction extends Sample {
   generation: number;
   verdict: Verdict;
   failed: boolean;
+  /** stands at the look-ahead, falls before the verdict horizon */
+  falling: boolean;
   highlighted: boolean;
   /** null unless the rollout answered */
   result: RolloutResult | null;
@@ -115,6 +135,9 @@ export interface PredictionEntry {
   v: number;
   generation: number;
   failed: boolean;
+  falling: boolean;
+  /** simulated s from the state at which a falling one falls */
+  fallsAt: number | null;
   highlighted: boolean;
 }
 
@@ -129,6 +152,8 @@ export interface PredictionView {
   inFlight: boolean;
   /** look-ahead of the displayed set, s */
   lookahead: number | null;
+  /** verdict horizon of the displayed set, s: what each of its rollouts ran for at most */
+  verdictSeconds: number | null;
   /** frames between the snapshots of the last displayed sets, averaged */
   refreshFrames: number | null;
   /** wall ms from issue to completion of a generation, averaged; minus the rollouts, the overhead */
@@ -148,10 +173,23 @@ interface Issued {
   frame: number;
   samples: readonly Sample[];
   lookahead: number;
+  verdictSeconds: number;
 }
 
 interface Displayed extends Issued {
   predictions: Prediction[];
+}
+
+/** What a generation is asked from. */
+export interface IssueFrom {
+  character: string;
+  snapshot: Uint8Array;
+  samples: readonly Sample[];
+  lookahead: number;
+  /** the verdict horizon, s; the look-ahead (no verdict beyond it) when absent or shorter */
+  verdictSeconds?: number;
+  customMappings?: readonly string[];
+  mode?: RolloutJob['mode'];
 }
 
 export class PredictionScheduler {
@@ -193,9 +231,10 @@ export class PredictionScheduler {
    * unless `replace`: then the one in flight is given up (the pool supersedes it) and this one is
    * the question that matters (automatic control's, which the simulation waits for).
    */
-  issue(from: { character: string; snapshot: Uint8Array; samples: readonly Sample[]; lookahead: number; customMappings?: readonly string[]; mode?: RolloutJob['mode'] }, replace = false): RolloutJob {
+  issue(from: IssueFrom, replace = false): RolloutJob {
     if (!this.canIssue && !replace) throw new Error(`issue: generation ${this.inFlight?.generation} is still in flight; check canIssue first`);
-    const issued: Issued = { generation: this.nextGeneration++, frame: this.frameNo, samples: from.samples.slice(), lookahead: from.lookahead };
+    const verdictSeconds = Math.max(from.lookahead, from.verdictSeconds ?? from.lookahead);
+    const issued: Issued = { generation: this.nextGeneration++, frame: this.frameNo, samples: from.samples.slice(), lookahead: from.lookahead, verdictSeconds };
     this.inFlight = issued;
     this.outstanding.set(issued.generation, issued);
     return {
@@ -204,6 +243,7 @@ export class PredictionScheduler {
       snapshot: from.snapshot,
       samples: issued.samples.map(({ u, v }) => ({ u, v })),
       seconds: from.lookahead,
+      verdictSeconds,
       strobeEvery: this.strobeEvery,
       ...(from.customMappings?.length ? { customMappings: from.customMappings } : {}),
       ...(from.mode ? { mode: from.mode } : {}),
@@ -221,7 +261,7 @@ export class PredictionScheduler {
     if (answer.answers.length !== issued.samples.length) {
       throw new Error(`receive: generation ${answer.generation} has ${answer.answers.length} answers for ${issued.samples.length} samples`);
     }
-    for (const a of answer.answers) if (a.status === 'ok') this.cost.record(a.result.ms, a.result.seconds);
+    for (const a of answer.answers) if (a.status === 'ok') this.cost.record(a.result.ms, a.result.simulated);
     this.roundTrip.add(answer.wallMs);
     // anything older than what is now displayed would only be dropped later: forget it now
     for (const g of this.outstanding.keys()) if (g < answer.generation) this.outstanding.delete(g);
@@ -245,6 +285,7 @@ export class PredictionScheduler {
       age: d ? this.frameNo - d.frame : null,
       inFlight: this.inFlight !== null,
       lookahead: d?.lookahead ?? null,
+      verdictSeconds: d?.verdictSeconds ?? null,
       refreshFrames: this.refresh.value,
       roundTripMs: this.roundTrip.value,
       predictions: d?.predictions ?? [],
@@ -254,7 +295,7 @@ export class PredictionScheduler {
   stateEntries(): PredictionEntry[] {
     return (this.displayed?.predictions ?? [])
       .filter((p) => p.verdict !== 'missing')
-      .map(({ u, v, generation, failed, highlighted }) => ({ u, v, generation, failed, highlighted }));
+      .map(({ u, v, generation, failed, falling, highlighted, result }) => ({ u, v, generation, failed, falling, fallsAt: result?.fallsAt ?? null, highlighted }));
   }
 }
 
@@ -263,13 +304,15 @@ function predictionOf(s: Sample, generation: number, a: SampleAnswer): Predictio
   switch (a.status) {
     case 'ok': {
       const r = a.result;
-      const verdict: Verdict = r.failed ? 'failed' : r.good ? 'good' : 'ordinary';
-      return { ...base, verdict, failed: r.failed, highlighted: verdict === 'good', result: r };
+      // a highlight is a promise: never on a pose that falls right after the look-ahead
+      const falling = !r.failed && r.fallsAt !== null;
+      const verdict: Verdict = r.failed ? 'failed' : falling ? 'falling' : r.good ? 'good' : 'ordinary';
+      return { ...base, verdict, failed: r.failed, falling, highlighted: verdict === 'good', result: r };
     }
     // a rollout that errored (a blow-up, a rejected snapshot) has no future worth drawing: culled
     case 'error':
-      return { ...base, verdict: 'failed', failed: true, highlighted: false, result: null, message: a.message };
+      return { ...base, verdict: 'failed', failed: true, falling: false, highlighted: false, result: null, message: a.message };
     case 'timeout':
-      return { ...base, verdict: 'missing', failed: false, highlighted: false, result: null, message: 'timed out' };
+      return { ...base, verdict: 'missing', failed: false, falling: false, highlighted: false, result: null, message: 'timed out' };
   }
 }

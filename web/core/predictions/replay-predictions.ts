@@ -10,12 +10,12 @@
 // the hash: docs/recording-format.md), so a replay's predictions use the viewer's settings now.
 // No DOM.
 import { inputToPoint, type Input, type Square } from '../input';
-import type { PredictionSettings } from './prediction-settings';
+import { verdictSeconds, type PredictionSettings } from './prediction-settings';
 import type { DisplayedSet, FrameQuestion, PredictionDriver } from './prediction-driver';
 import type { Player } from '../player';
 
 /** What a replay's question takes from the viewer's prediction settings. */
-export type ReplaySettings = Pick<PredictionSettings, 'pattern' | 'spacing' | 'lookahead' | 'fixedSize'>;
+export type ReplaySettings = Pick<PredictionSettings, 'pattern' | 'spacing' | 'lookahead' | 'warnWithin' | 'fixedSize'>;
 
 /** The player as the predictions read it. */
 export type ReplaySource = Pick<Player, 'recording' | 'sim' | 'step' | 'jumps' | 'customMappings'>;
@@ -61,6 +61,7 @@ export class ReplayPredictions {
       pattern: s.pattern,
       spacing: s.spacing,
       lookahead: s.lookahead,
+      verdictSeconds: verdictSeconds(s),
       fixedSize: s.fixedSize,
       customMappings: p.customMappings,
     };

@@ -1,12 +1,15 @@
 // npm run bench: the physics core in wasm under Node, one JSON line per measurement.
 // Step cost, rollout throughput (restore, then 0.5 s with targets recomputed every step,
-// repeated ≥ 3 s), snapshot and restore cost and size, for every character.
+// repeated ≥ 3 s), snapshot and restore cost and size, for every character. The rollout line also
+// gives throughput per second of this process's own CPU time, which a machine shared with other
+// jobs disturbs far less than wall time. GLIMPSE_WASM=path benches another build of the same crate
+// (the wasm before wasm-opt, say).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import os from 'node:os';
 import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
 
-const wasm = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
+const wasm = readFileSync(process.env.GLIMPSE_WASM || fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
 await init({ module_or_path: wasm });
 
 const machine = `${os.cpus()[0]?.model ?? 'cpu'} ×${os.cpus().length}, node ${process.version}`;
@@ -44,6 +47,7 @@ for (const name of Sim.characters()) {
   const from = sim.snapshot();
   const rolloutSteps = Math.round(0.5 / sim.dt);
   let k = 0;
+  const cpu0 = process.cpuUsage();
   const [rollouts, rolloutWall] = timed(() => {
     sim.restore(from);
     const u = (k % 5) / 4, v = ((k >> 2) % 5) / 4;
@@ -51,7 +55,9 @@ for (const name of Sim.characters()) {
     // the worker's path: rollout() re-evaluates the mapping every step, strobe every 12 steps
     sim.rollout(u, v, 0.5, 12);
   }, 3);
-  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (rollouts * 0.5) / rolloutWall });
+  const cpu = process.cpuUsage(cpu0);
+  const cpuSeconds = (cpu.user + cpu.system) / 1e6;
+  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (rollouts * 0.5) / rolloutWall, sim_seconds_per_cpu_second: (rollouts * 0.5) / cpuSeconds });
 
   let snap;
   const [snaps, snapWall] = timed(() => { snap = sim.snapshot(); }, 1);

@@ -966,7 +966,7 @@ describe('while the editor is open the body holds still and nothing is recorded'
     // what the keys reach: the session and the editor, stand-ins for the rest
     const targets = {
       session: s,
-      player: { active: false, toggle() {}, seek() {}, close() {}, inStep: () => 0 },
+      player: { active: false, toggle() {}, seek() {}, close() {}, inStep: () => 0, togglePredictions() {} },
       editor,
       help: { open: false, toggle() {}, close() {} },
       shareBox: { open: false, hide() {} },
@@ -975,6 +975,7 @@ describe('while the editor is open the body holds still and nothing is recorded'
       toggleEditor: () => (editor.isOpen ? editor.close() : openEditor(s, editor)),
       toggleGhost() {},
       toggleAuto() {},
+      embed: false,
     };
     const run = commands(targets);
     return { s, store, editor, frames, performance, run };

@@ -11,12 +11,15 @@ import { NO_GHOST } from './core/takes/ghost';
 import { TakeArchive } from './core/takes/take-archive';
 import { benchRecording } from './debug/recording-bench';
 import { compilePhysics, Sim } from './physics';
+import { isEmbed } from './core/embed';
 import { autoDotLayer } from './ui/auto-dot';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
 import { surface } from './ui/canvas';
 import { commands } from './ui/commands';
 import { CursorLabel } from './ui/cursor-label';
+import { embedChrome } from './ui/embed';
 import { firstMinute } from './ui/first-minute';
+import { GamepadInput } from './ui/gamepad';
 import { wireGallery } from './ui/gallery';
 import { Hud } from './ui/hud';
 import { bindKeys } from './ui/keys';
@@ -34,8 +37,10 @@ import { RecordingDesk } from './ui/recording-desk';
 import { runFrames, Screen } from './ui/screen';
 import { ShareBox } from './ui/share-box';
 import { TimelineBar } from './ui/timeline-bar';
+import { offlineAndUpdates } from './ui/updates';
 import { yieldToEvents } from './ui/yield';
 import './ui/style.css';
+import './ui/ship.css';
 
 async function start(): Promise<void> {
   const compiled = await compilePhysics();
@@ -44,10 +49,15 @@ async function start(): Promise<void> {
   const autopilot = new AutoPilot((name) => catalog.get(name).json);
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
+  offlineAndUpdates(byId('update'), (m) => notice.show('error', m));
+  // ?embed: only the player, in someone else's page (ui/embed.ts)
+  const embed = isEmbed(location.search);
+  const app = byId('app');
+  if (embed) embedChrome(app, byId<HTMLAnchorElement>('open-in-glimpse'), (m) => notice.show('error', m));
   const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => new Sim(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
 
   const canvas = byId<HTMLCanvasElement>('stage');
-  const { guide, card: coachCard, help, again, keyPoses } = firstMinute(session, catalog, preferences);
+  const { guide, card: coachCard, help, again, keyPoses } = firstMinute(session, catalog, preferences, () => pad.state().id);
   const label = new CursorLabel(byId('cursor-label'));
   const shareBox = new ShareBox(byId('share'));
   const timeline = new TimelineBar(byId('timeline'), { scrubTo: (s) => session.scrubTo(s), backToNow: () => session.endScrub(), switchTake: (id) => session.switchTake(id) });
@@ -79,24 +89,36 @@ async function start(): Promise<void> {
   player.followLinks();
   wireGallery(panel, async (fragment, title) => void (await player.openFragment(fragment, title)), (m) => notice.show('error', m));
 
-  // the editor holds the input at the key pose being edited; the player's stage is not the live take's
-  const pointer = stagePointer(canvas, { session, live, label, held: () => editor.isOpen || player.active });
+  // the editor holds the input at the key pose being edited; the player's stage is not the live take's;
+  // while the gamepad's stick holds the input the mouse only looks
+  const held = () => editor.isOpen || player.active || embed;
+  const pointer = stagePointer(canvas, { session, live, label, held: () => held() || pad.state().holding });
   const screen = new Screen({
     canvas, surf: view.surface, session, live, view, player, timeline, predictions, autopilot,
     hud: new Hud(byId('hud'), byId('banner')),
     archive: new TakeArchive(store, (m) => notice.show('error', m)),
     workers: () => pool.size,
     legend: new Legend(byId('legend')),
-    coach: { guide, card: coachCard, active: () => !help.open && !editor.isOpen && !player.active, touch: () => pointer.touch() },
+    coach: { guide, card: coachCard, active: () => !help.open && !editor.isOpen && !player.active && !embed, touch: () => pointer.touch() },
     pointer: () => pointer.now(),
     held: () => pointer.heldAt(),
     // a link opened while editing: the editor cancels (it edits the live Sim, not a replay)
     onPlayer: () => editor.isOpen && editor.close(),
-    playerChanged: () => panel.sync(),
+    playerChanged: () => (panel.sync(), (app.dataset.mode = player.active ? 'player' : 'live')),
   });
 
   const toggleAuto = () => (autopilot.toggle(session.character), live.gate.reset(), panel.sync());
-  bindKeys(window, commands({ session, player, editor, help, shareBox, dock, share: () => desk.share(), toggleEditor, toggleGhost, toggleAuto }));
+  const run = commands({ session, player, editor, help, shareBox, dock, share: () => desk.share(), toggleEditor, toggleGhost, toggleAuto, embed });
+  bindKeys(window, run);
+  const pad = new GamepadInput({
+    input: () => session.stepper.performerInput(),
+    setInput: (u, v) => session.setInput(u, v),
+    generation: () => session.generation,
+    held,
+    act: run,
+    took: () => pointer.clutch.leave(false),
+    changed: () => help.padChanged(),
+  });
 
   const parts = {
     session, live, view, screen, predictions, player, notice, shareBox, help, editor, workers, pool,
@@ -104,6 +126,7 @@ async function start(): Promise<void> {
     lookaheadLabel: () => label.text,
     pointerType: () => pointer.type,
     clutch: () => pointer.view(),
+    gamepad: () => pad.state(),
     coach: () => coachCard.shown,
     dock,
     editorOverlay: () => onStage.drawn(),

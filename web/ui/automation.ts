@@ -22,6 +22,7 @@ import type { Session } from '../core/session';
 import { stateEntries, type LiveView } from './live-view';
 import type { PlayerMode, ReplayPredictionsState } from './player-mode';
 import type { Screen } from './screen';
+import type { PadState } from './gamepad';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {
@@ -82,6 +83,8 @@ export interface GlimpseState extends SessionState {
   panel: { open: boolean; drawer: boolean };
   /** the clutch: whether the pointer has the input ('pointer', 'drag' for a finger) or it is held (null), and where it is on screen */
   clutch: ClutchView;
+  /** the gamepad performing (its id, null while none is connected) and whether its stick holds the input */
+  gamepad: PadState;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
   /**
@@ -250,6 +253,7 @@ export interface AutomationParts {
   lookaheadLabel(): string | null;
   pointerType(): string | null;
   clutch(): ClutchView;
+  gamepad(): PadState;
   coach(): string | null;
   dock: { readonly open: boolean; readonly drawer: boolean };
   editor: Pick<EditorSession, 'isOpen'>;
@@ -307,6 +311,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     lookaheadLabel: a.lookaheadLabel(),
     pointerType: a.pointerType(),
     clutch: a.clutch(),
+    gamepad: a.gamepad(),
     characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,
     coach: (({ text }) => (text === null ? null : { text }))({ text: a.coach() }),
     panel: { open: a.dock.open, drawer: a.dock.drawer },

@@ -9,7 +9,8 @@ import { Help } from './help';
 import { keyPoseLayer } from './key-poses';
 import { byId } from './page';
 
-export function firstMinute(session: Session, catalog: CharacterCatalog, preferences: Preferences) {
+/** `pad`: the gamepad connected, for the help (null while none is). */
+export function firstMinute(session: Session, catalog: CharacterCatalog, preferences: Preferences, pad: () => string | null) {
   const guide = new Coach({
     character: () => session.character,
     mapping: () => session.sim.mapping(),
@@ -24,7 +25,7 @@ export function firstMinute(session: Session, catalog: CharacterCatalog, prefere
     const perform = catalog.get(session.character).perform;
     return { who: perform?.who ?? session.character, mapping: session.sim.mapping(), m: perform?.mappings[session.sim.mapping()] ?? null };
   };
-  const help = new Help(byId('help'), { words, coachAgain: again });
+  const help = new Help(byId('help'), { words, coachAgain: again, pad });
   byId('help-button').addEventListener('click', (e) => (help.toggle(), (e.currentTarget as HTMLElement).blur()));
   const keyPoses = keyPoseLayer(session, () => preferences.settings.display.keyPoses || card.shown !== null);
   return { guide, card, help, again, keyPoses };

@@ -1,7 +1,9 @@
 // The help: how to perform first (the first minute, then this character's square), then sharing,
 // then every key. Opaque, always inside the window, its body scrolls (a finger's swipe too);
-// closed with ?, Esc, its button or a click outside it.
+// closed with ?, Esc, its button or a click outside it. While a gamepad is connected it also says
+// what the pad's stick and buttons do.
 import type { MappingWords } from '../core/coach';
+import { DEAD_ZONE, PAD_BUTTONS } from '../core/gamepad';
 import { SHORTCUTS } from './keys';
 
 export interface HelpHost {
@@ -9,6 +11,8 @@ export interface HelpHost {
   words(): { who: string; mapping: string; m: MappingWords | null };
   /** show the first-minute guide again */
   coachAgain(): void;
+  /** the gamepad connected (its name), null while none is */
+  pad(): string | null;
 }
 
 const el = <K extends keyof HTMLElementTagNameMap>(tag: K, text?: string): HTMLElementTagNameMap[K] => {
@@ -20,6 +24,7 @@ const el = <K extends keyof HTMLElementTagNameMap>(tag: K, text?: string): HTMLE
 export class Help {
   private readonly root: HTMLElement;
   private readonly character: HTMLElement;
+  private readonly padPart: HTMLElement;
   private readonly backdrop: HTMLElement;
   private readonly body: HTMLElement;
 
@@ -48,6 +53,8 @@ export class Help {
     ])
       first.append(el('li', text));
     this.character = el('div');
+    this.padPart = el('div');
+    this.padPart.className = 'help-pad';
     const sharing = el('p', 'Everything since the last reset is recorded. S copies a link that replays the take exactly, from the in mark (I) to the out mark (O); the timeline goes back to any moment, and Space there re-takes from it. The panel saves takes as files, exports video and motion data, and opens the gallery of performances.');
     const keys = el('dl');
     for (const s of SHORTCUTS) keys.append(el('dt', s.keys), el('dd', s.does));
@@ -58,7 +65,7 @@ export class Help {
       host.coachAgain();
       this.close();
     });
-    body.append(el('h3', 'The first minute'), first, this.character, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
+    body.append(el('h3', 'The first minute'), first, this.character, this.padPart, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
     root.append(head, body);
 
     this.backdrop = el('div');
@@ -82,7 +89,22 @@ export class Help {
     this.backdrop.hidden = true;
   }
 
+  /** A gamepad came or went: the open help says so at once. */
+  padChanged(): void {
+    this.fillPad();
+  }
+
+  private fillPad(): void {
+    const id = this.host.pad();
+    if (id === null) return this.padPart.replaceChildren();
+    const keys = el('dl');
+    keys.append(el('dt', 'left stick'), el('dd', `the input: the stick's position is the place in the square (the middle at rest). Push it past the small dead zone (${Math.round(DEAD_ZONE * 100)} % tilt) to take hold; the input glides to the stick, then follows it. Let go and the input stays where it was.`));
+    for (const b of PAD_BUTTONS) keys.append(el('dt', b.name), el('dd', b.does));
+    this.padPart.replaceChildren(el('h3', 'With the gamepad'), el('p', `Connected: ${id}.`), keys);
+  }
+
   private show(): void {
+    this.fillPad();
     const { who, mapping, m } = this.host.words();
     const parts: HTMLElement[] = [el('h3', `With ${who} (${mapping})`)];
     if (m) {

@@ -22,7 +22,9 @@ export type Action =
   | { type: 'editor' }
   | { type: 'ghost' }
   | { type: 'help' }
-  | { type: 'escape' };
+  | { type: 'escape' }
+  /** no key: a gamepad's button (core/gamepad.ts) */
+  | { type: 'predictions' };
 
 /** For the help overlay: what to press, what it does. */
 export const SHORTCUTS: readonly { keys: string; does: string }[] = [

@@ -117,6 +117,11 @@ export class PlayerMode {
     if (this.replays) this.replays.predictions.on = on;
   }
 
+  /** The predictions on or off the other way (a gamepad's button; the bar's toggle follows). */
+  togglePredictions(): void {
+    if (this.replays) this.setPredictions(!this.replays.predictions.on);
+  }
+
   /** What the player's predictions show, as last drawn; null when none plays or it has no predictions. */
   predictionsState(): ReplayPredictionsState | null {
     const p = this.current;

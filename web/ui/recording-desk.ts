@@ -2,6 +2,7 @@
 // export it as video or motion data. It acts on the recording in front of the performer: the one
 // the player shows, else the live take (cut at its out mark). Every failure is said in the notice.
 import { characterExtent, parseCharacterDrawing } from '../core/character';
+import { fullAppUrl } from '../core/embed';
 import { bodyNames, motionCsv, motionData, motionJson } from '../core/motion-export';
 import { encode, toFragment, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
@@ -45,7 +46,8 @@ export class RecordingDesk implements RecordingActions {
 
   /** The link to the current recording: this page's address with #r=… */
   async shareUrl(): Promise<string> {
-    const base = location.href.split('#')[0]!;
+    // from the embeddable player too, the link is to Glimpse itself
+    const base = fullAppUrl(location.href).split('#')[0]!;
     return base + (await toFragment(this.current()));
   }
 

@@ -1,0 +1,1 @@
+export function siteBase(env: string | undefined): string;

@@ -5,6 +5,7 @@
 import { loadSession, startWorkers } from './boot';
 import { AutoPilot } from './core/control/auto-pilot';
 import { LiveLoop } from './core/live';
+import type { Session } from './core/session';
 import { keptMessage, type CustomMappings } from './core/mapping/store';
 import { simPhysics } from './core/sim-physics';
 import { NO_GHOST } from './core/takes/ghost';
@@ -19,7 +20,7 @@ import { commands } from './ui/commands';
 import { CursorLabel } from './ui/cursor-label';
 import { embedChrome } from './ui/embed';
 import { firstMinute } from './ui/first-minute';
-import { GamepadInput } from './ui/gamepad';
+import { GamepadInput, type PadOptions } from './ui/gamepad';
 import { wireGallery } from './ui/gallery';
 import { Hud } from './ui/hud';
 import { bindKeys } from './ui/keys';
@@ -49,11 +50,7 @@ async function start(): Promise<void> {
   const autopilot = new AutoPilot((name) => catalog.get(name).json);
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
-  offlineAndUpdates(byId('update'), (m) => notice.show('error', m));
-  // ?embed: only the player, in someone else's page (ui/embed.ts)
-  const embed = isEmbed(location.search);
-  const app = byId('app');
-  if (embed) embedChrome(app, byId<HTMLAnchorElement>('open-in-glimpse'), (m) => notice.show('error', m));
+  const { embed, app } = siteShell(notice);
   const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => new Sim(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
 
   const canvas = byId<HTMLCanvasElement>('stage');
@@ -71,7 +68,7 @@ async function start(): Promise<void> {
   const { editor, toggle: toggleEditor } = onStage;
   const toggleGhost = () => (live.ghost.toggle() ? notice.withdraw(NO_GHOST) : notice.show('info', NO_GHOST), panel.sync());
   const tips = new Tooltip(byId('tip'));
-  const dock = new PanelDock(byId('app'), byId<HTMLButtonElement>('panel-button'), byId('panel'), tips);
+  const dock = new PanelDock(app, byId<HTMLButtonElement>('panel-button'), byId('panel'), tips);
   const panel = new Panel(
     session,
     {
@@ -89,8 +86,7 @@ async function start(): Promise<void> {
   player.followLinks();
   wireGallery(panel, async (fragment, title) => void (await player.openFragment(fragment, title)), (m) => notice.show('error', m));
 
-  // the editor holds the input at the key pose being edited; the player's stage is not the live take's;
-  // while the gamepad's stick holds the input the mouse only looks
+  // the editor holds the input at the key pose edited; the player's stage is not the live take's; a stick holding it leaves the mouse only looking
   const held = () => editor.isOpen || player.active || embed;
   const pointer = stagePointer(canvas, { session, live, label, held: () => held() || pad.state().holding });
   const screen = new Screen({
@@ -110,15 +106,7 @@ async function start(): Promise<void> {
   const toggleAuto = () => (autopilot.toggle(session.character), live.gate.reset(), panel.sync());
   const run = commands({ session, player, editor, help, shareBox, dock, share: () => desk.share(), toggleEditor, toggleGhost, toggleAuto, embed });
   bindKeys(window, run);
-  const pad = new GamepadInput({
-    input: () => session.stepper.performerInput(),
-    setInput: (u, v) => session.setInput(u, v),
-    generation: () => session.generation,
-    held,
-    act: run,
-    took: () => pointer.clutch.leave(false),
-    changed: () => help.padChanged(),
-  });
+  const pad = gamepad(session, { held, act: run, took: () => pointer.clutch.leave(false), changed: () => help.padChanged() });
 
   const parts = {
     session, live, view, screen, predictions, player, notice, shareBox, help, editor, workers, pool,
@@ -134,6 +122,21 @@ async function start(): Promise<void> {
   };
   installHandle(() => glimpseState(parts), () => desk.shareUrl(), debugHooks(parts));
   runFrames(screen, showFatal);
+}
+
+/** What the shipped site adds around the app: the offline worker, and on ?embed the embeddable player's chrome (ui/embed.ts). */
+function siteShell(notice: Notice) {
+  const problem = (m: string) => notice.show('error', m);
+  offlineAndUpdates(byId('update'), problem);
+  const embed = isEmbed(location.search);
+  const app = byId('app');
+  if (embed) embedChrome(app, byId<HTMLAnchorElement>('open-in-glimpse'), problem);
+  return { embed, app };
+}
+
+/** The gamepad performs on the session's input, like the pointer. */
+function gamepad(session: Session, o: Pick<PadOptions, 'held' | 'act' | 'took' | 'changed'>): GamepadInput {
+  return new GamepadInput({ input: () => session.stepper.performerInput(), setInput: (u, v) => session.setInput(u, v), generation: () => session.generation, ...o });
 }
 
 /** "Keep its mappings" in the player: the recording's custom mappings become the performer's own, said in a notice. */

@@ -1,12 +1,13 @@
-// The service worker on the page: registered in the production build (the dev server has none),
-// and a new version announced in #update with a Reload button; core/updates.ts says why it never
-// reloads by itself.
+// The service worker on the page: registered in the built site (the dev server has none: the build
+// is what links the web manifest, vite.config.ts, so that link is the sign), and a new version
+// announced in #update with a Reload button; core/updates.ts says why it never reloads by itself.
 import { watchUpdates, type ContainerLike } from '../core/updates';
 import { messageOf } from '../core/text';
 
 /** Registers the offline worker; `problem` hears why it could not be (the app works on without it). */
 export function offlineAndUpdates(root: HTMLElement, problem: (message: string) => void): void {
-  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
+  // not import.meta.env.PROD: a build made under vitest (the browser tests') has NODE_ENV=test
+  if (!document.querySelector('link[rel="manifest"]') || !('serviceWorker' in navigator)) return;
   const text = document.createElement('span');
   text.textContent = 'A new version is ready — ';
   const reload = document.createElement('button');

@@ -60,6 +60,8 @@ function offline(): Plugin[] {
       clientsClaim: false,
       // the runtime inside sw.js rather than a second file imported at install time
       inlineWorkboxRuntime: true,
+      // Workbox follows NODE_ENV otherwise, and a build under vitest (the browser tests') would ship its debug build
+      mode: 'production',
       sourcemap: false,
     },
   });

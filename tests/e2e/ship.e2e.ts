@@ -1,10 +1,14 @@
 // The shipped site: built for a sub-path (GLIMPSE_BASE=/glimpse/, as on GitHub Pages) it performs,
 // predicts and shares from there; after one visit its service worker has precached it, so with
 // the network off a reload still performs and predicts.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, test } from 'vitest';
 import { advance, browserSuite, manualClock, moveToInput, open, playToEnd, reveal, until, type App } from './browser';
-import { E2E_BASE } from './global-setup';
+import { CSP, E2E_BASE } from './global-setup';
+
+const DIST = (file: string) => fileURLToPath(new URL(`../../${process.env.GLIMPSE_DIST ?? 'dist'}/${file}`, import.meta.url));
 
 const suite = browserSuite();
 
@@ -90,6 +94,16 @@ describe('the site under a sub-path', () => {
 });
 
 describe('offline', () => {
+  test('the service worker keeps to the policy: one file of the site’s own, no eval, no script imported', () => {
+    const sw = readFileSync(DIST('sw.js'), 'utf8');
+    expect(sw).not.toMatch(/\beval\(|new Function\(/);
+    // the Workbox runtime is inlined: no second script imported, from anywhere
+    expect(sw).not.toMatch(/importScripts\(/);
+    // it waits for the performer's Reload rather than taking over
+    expect(sw).toContain('SKIP_WAITING');
+    expect(sw).not.toMatch(/self\.skipWaiting\(\)\s*[;,]\s*self\.clients|clients\.claim\(\)/);
+  });
+
   test('after one visit, with the network off, a reload still performs and predicts', async () => {
     // a context of the test's own, so the reload keeps the worker; the suite closes its page after
     const context = await suite.browser().newContext({ viewport: { width: 1280, height: 720 } });
@@ -118,6 +132,8 @@ describe('offline', () => {
       expect(await a.page.evaluate(() => navigator.onLine)).toBe(false);
       expect(await a.page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
       expect(fromNetwork.filter((u) => u.startsWith('http'))).toEqual([]);
+      // the page the worker served is the built one, policy and all
+      expect(await a.page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content')).toBe(CSP);
       // the returning performer's input is held where the character is: take it and perform
       await predicts(a);
       await performSome(a);

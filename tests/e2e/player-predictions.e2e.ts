@@ -119,9 +119,8 @@ describe("the player's predictions", () => {
     // the toggle: off draws nothing, on again answers the same moment
     await a.page.click('#player-predictions');
     await until(a, (s) => s.playerPredictions?.on === false, 'predictions off');
-    // the toggle flips at the click, the stage at the next frame drawn
+    // what is on screen is what the next frame drew
     const off = await frames(a, 2);
-    expect(off.playerPredictions!.on).toBe(false);
     expect(off.playerPredictions!.predictions).toEqual([]);
     expect(off.playerPredictions!.marker).toBeNull();
     await a.page.click('#player-predictions');

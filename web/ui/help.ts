@@ -65,7 +65,7 @@ export class Help {
       host.coachAgain();
       this.close();
     });
-    body.append(el('h3', 'The first minute'), first, this.character, this.padPart, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
+    body.append(el('h3', 'The first minute'), first, this.character, el('h3', 'Takes and sharing'), sharing, el('h3', 'Keys'), keys, el('p'), again);
     root.append(head, body);
 
     this.backdrop = el('div');
@@ -95,6 +95,8 @@ export class Help {
   }
 
   private fillPad(): void {
+    // under this character's words, wherever the body puts those
+    if (!this.padPart.isConnected) this.character.after(this.padPart);
     const id = this.host.pad();
     if (id === null) return this.padPart.replaceChildren();
     const keys = el('dl');

@@ -1,4 +1,5 @@
-// Embeds every characters/*.json at build time, so adding a character is adding its file.
+// Embeds every characters/*.json and challenges/*.json at build time, so adding a character or a
+// challenge is adding its file.
 // Also writes tests/characters/*.json into a second file that only the integration tests include
 // (`TEST_CHARACTERS`): characters the tests run over but the crate never ships.
 use std::{env, fs, path::Path};
@@ -29,6 +30,8 @@ fn main() {
     let out = Path::new(&env::var("OUT_DIR").expect("cargo sets OUT_DIR")).to_path_buf();
     let shipped = embed(&root.join("characters"), "CHARACTERS", "(name, JSON) of every embedded character, sorted by name");
     fs::write(out.join("characters.rs"), shipped).expect("write characters.rs");
+    let challenges = embed(&root.join("challenges"), "CHALLENGES", "(id, JSON) of every embedded challenge, sorted by id");
+    fs::write(out.join("challenges.rs"), challenges).expect("write challenges.rs");
     let tests = embed(&root.join("tests/characters"), "TEST_CHARACTERS", "(name, JSON) of every test-only character (tests/characters/*.json), sorted by name; never shipped");
     fs::write(out.join("test_characters.rs"), tests).expect("write test_characters.rs");
 }

@@ -6,34 +6,13 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Sim } from '../web/physics';
-import { Recorder } from '../web/core/recording/recorder';
 import { fromFragment, toFragment } from '../web/core/recording/link';
 import { Replayer } from '../web/core/recording/replay';
 import type { Recording } from '../web/core/recording/model';
-import { parseControlBody, patternFor, solve } from '../web/core/control/autocontrol';
-import { decodeRollout } from '../web/core/predictions/predictions';
-import { inputToPx, samplesFor, type Rect } from '../web/core/sampling';
 import { loadWasm } from './support/wasm';
+import { perform, type Hold, type Piece } from './support/performer';
 
 const DIR = fileURLToPath(new URL('../public/gallery/', import.meta.url));
-const AREA: Rect = { x: 0, y: 0, width: 450, height: 450 };
-
-/** (u, v, seconds, ramp): move the cursor there over `ramp` seconds (smoothly, as a hand does;
- * 0 jumps), and hold it for the rest of `seconds` */
-type Hold = [number, number, number, number?];
-interface Piece {
-  file: string;
-  title: string;
-  character: string;
-  mapping?: string;
-  balance: boolean;
-  /** the automatic-control objective (an id in the character's control.objectives); 'balance' if not given */
-  objective?: string;
-  /** the objective while mirrored (Tab), for a piece whose support leg swaps with the mirror */
-  mirroredObjective?: string;
-  /** holds; a 'tab' entry toggles the mirror */
-  script: (Hold | 'tab')[];
-}
 
 /** One Cossack kick: sink onto the support leg while the other tucks and kicks out, hold the
  * deepest squat with the leg out, rise, stand a moment. */
@@ -59,60 +38,6 @@ const PIECES: Piece[] = [
     objective: 'balanceLeft', mirroredObjective: 'balanceRight',
     script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
 ];
-
-/** Performs a piece at one step per frame (tempo ⅓ at 60 Hz); returns its recording. */
-function perform(piece: Piece): Recording {
-  const sim = new Sim(piece.character);
-  const scout = new Sim(piece.character);
-  try {
-    if (piece.mapping) sim.setMapping(piece.mapping);
-    const rec = new Recorder(sim);
-    const body = parseControlBody(Sim.characterSpec(piece.character));
-    const objective = (mirrored: boolean) => {
-      const id = (mirrored && piece.mirroredObjective) || piece.objective || 'balance';
-      const found = body.objectives.find((o) => o.id === id);
-      if (!found) throw new Error(`${piece.character} has no objective "${id}"`);
-      return found;
-    };
-    let auto: { u: number; v: number } | null = null;
-    let from = { u: sim.input()[0]!, v: sim.input()[1]! };
-    for (const part of piece.script) {
-      if (part === 'tab') {
-        rec.mirror(!sim.mirror());
-        continue;
-      }
-      const [tu, tv, seconds, ramp = 0] = part;
-      const start = from;
-      from = { u: tu, v: tv };
-      for (let i = 0, n = Math.round(seconds / sim.dt); i < n; i++) {
-        const a = ramp > 0 ? Math.min(1, (i * sim.dt) / ramp) : 1;
-        const k = a * a * (3 - 2 * a);
-        const u = start.u + k * (tu - start.u);
-        const v = start.v + k * (tv - start.v);
-        if (piece.balance) {
-          // last frame's predictions along the ankle axis, around the cursor
-          if (auto) rec.input(auto.u, auto.v, true);
-          else rec.input(u, v);
-          const snapshot = sim.snapshot();
-          const balance = objective(sim.mirror());
-          const samples = samplesFor(patternFor(balance), inputToPx(u, v, AREA), 75, AREA).map((s) => {
-            scout.restore(snapshot);
-            const r = decodeRollout(scout.rollout(s.u, s.v, 0.35, 0));
-            return { u: s.u, v: s.v, failed: r.failed, pose: r.final };
-          });
-          auto = solve(balance, body, samples, { u, v });
-        } else {
-          rec.input(u, v);
-        }
-        sim.step(1);
-      }
-    }
-    return rec.take({ name: piece.title });
-  } finally {
-    sim.free();
-    scout.free();
-  }
-}
 
 interface Watch {
   failed: boolean;

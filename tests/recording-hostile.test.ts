@@ -390,7 +390,8 @@ for (const [what, g] of [
 ] as const) {
   H(`gain scale ${what}`, { gain: g }, /gain scale is .*outside \[0.1, 4\]/);
 }
-H('flags 2', { flags: 2 }, /flags byte is 2/);
+H('flags 4', { flags: 4 }, /flags byte is 4/);
+H('flags 2 without a challenge id after it', { flags: 2 }, /challenge/);
 H('flags 255', { flags: 255 }, /flags byte is 255/);
 H('no mappings', { mappings: mappings([]) }, /lists no mappings/);
 H('17 mappings', { mappings: mappings([['hop', 0]], 17) }, /number of mappings is 17, more than the largest allowed, 16/);

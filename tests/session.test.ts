@@ -200,6 +200,7 @@ describe('Session when the simulation throws', () => {
         jointAngles: () => new Float64Array(3),
         com: () => new Float64Array([0, 0.1]),
         failed: () => false,
+        good: () => false,
         stateHash: () => steps.toString(16).padStart(16, '0'),
         snapshot: () => new Uint8Array(8),
         free() {},

@@ -3,6 +3,7 @@
 // side) and ui/screen.ts (the page around it); what a key does is ui/commands.ts; window.glimpse
 // is ui/automation.ts.
 import { loadSession, startWorkers } from './boot';
+import { LiveChallenge } from './core/challenges/live-challenge';
 import { AutoPilot } from './core/control/auto-pilot';
 import { LiveLoop } from './core/live';
 import type { Session } from './core/session';
@@ -14,6 +15,7 @@ import { benchRecording } from './debug/recording-bench';
 import { compilePhysics, Sim } from './physics';
 import { isEmbed } from './core/embed';
 import { autoDotLayer } from './ui/auto-dot';
+import { finishLine } from './ui/challenge-view';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
 import { surface } from './ui/canvas';
 import { commands } from './ui/commands';
@@ -48,6 +50,7 @@ async function start(): Promise<void> {
   const { store, catalog, mappings, kept, preferences, session } = await loadSession(compiled);
   const { workers, pool, predictions, alternates, replays } = startWorkers(compiled);
   const autopilot = new AutoPilot((name) => catalog.get(name).json);
+  const challenge = new LiveChallenge(session, store);
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
   const { embed, app } = siteShell(notice);
@@ -62,7 +65,7 @@ async function start(): Promise<void> {
   const desk = new RecordingDesk({ session, physics: simPhysics, player, share: shareBox, notice, wireframe: () => session.settings.display.wireframe });
 
   // layers over the scene and the miniatures: automatic control's dot, the mapping editor; under the miniatures, the key poses
-  const view = new LiveView(surface(canvas), session, [autoDotLayer(() => live.autoNow), (ctx, f) => onStage.layer(ctx, f)], [keyPoses]);
+  const view = new LiveView(surface(canvas), session, [autoDotLayer(() => live.autoNow), (ctx, f) => onStage.layer(ctx, f)], [keyPoses, finishLine(() => challenge.state())]);
   // the mapping editor (paper §3.5): while it is open the Sim stands still and the stage shows the key pose being edited
   const onStage = editorOnStage({ container: byId('mapping-editor'), canvas, session, mappings, camera: () => view.camera, square: () => live.square });
   const { editor, toggle: toggleEditor } = onStage;
@@ -78,6 +81,7 @@ async function start(): Promise<void> {
       ghost: { takes: () => live.ghost.takes(), current: () => live.ghost.current, choose: (id) => (live.ghost.choose(id), id !== null && notice.withdraw(NO_GHOST), panel.sync()) },
       auto: { objectives: () => autopilot.objectives(session.character), current: () => autopilot.objective(session.character)?.id ?? null, choose: (id) => (autopilot.choose(id), panel.sync()), pattern: () => autopilot.pattern(session.character) },
       recording: desk,
+      challenge: { list: () => challenge.list(), current: () => challenge.current?.id ?? null, choose: (id) => (challenge.choose(id), panel.sync()), best: (id) => challenge.bestOf(id) },
       player: { get active() { return player.active; }, close: () => player.close(), share: () => desk.share(), download: () => desk.download() },
     },
     byId('panel'),
@@ -95,6 +99,7 @@ async function start(): Promise<void> {
     archive: new TakeArchive(store, (m) => notice.show('error', m)),
     workers: () => pool.size,
     legend: new Legend(byId('legend')),
+    challenge: () => challenge.state(),
     coach: { guide, card: coachCard, active: () => !help.open && !editor.isOpen && !player.active && !embed, touch: () => pointer.touch() },
     pointer: () => pointer.now(),
     held: () => pointer.heldAt(),
@@ -115,6 +120,7 @@ async function start(): Promise<void> {
     pointerType: () => pointer.type,
     clutch: () => pointer.view(),
     gamepad: () => pad.state(),
+    challenge: () => challenge.state(),
     coach: () => coachCard.shown,
     dock,
     editorOverlay: () => onStage.drawn(),

@@ -1,8 +1,8 @@
 // The only importer of physics-wasm/pkg. One compiled WebAssembly.Module serves the main thread and
 // every worker (workers receive it by postMessage); Node tests pass the .wasm bytes instead.
-import init, { Sim, type SimLimits } from '../physics-wasm/pkg/physics_wasm.js';
+import init, { Judge, Sim, type SimLimits } from '../physics-wasm/pkg/physics_wasm.js';
 
-export { Sim, type SimLimits };
+export { Judge, Sim, type SimLimits };
 
 let limits: SimLimits | null = null;
 

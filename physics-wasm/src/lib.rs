@@ -5,6 +5,7 @@
 //! arrays and one plain object of numbers (`limits`) cross.
 #![deny(clippy::unwrap_used)]
 
+pub mod challenge;
 pub mod contact;
 pub mod dynamics;
 pub mod forces;
@@ -273,5 +274,58 @@ impl Sim {
     /// kinetic + gravitational energy, J
     pub fn energy(&mut self) -> Result<f64, JsError> {
         self.0.energy().map_err(js)
+    }
+}
+
+/// One attempt at a challenge (challenges/*.json). It reads what a Sim reports after each step
+/// (link poses, centre of mass, failed, good) and gives a verdict from those alone, so a replay
+/// anywhere gives the verdict the performance got.
+#[wasm_bindgen]
+pub struct Judge(challenge::Judge);
+
+#[wasm_bindgen]
+impl Judge {
+    /// The embedded challenges' ids, sorted.
+    pub fn challenges() -> Vec<String> {
+        challenge::challenge_ids()
+    }
+
+    /// A challenge's JSON, as embedded; an unknown id throws naming the choices.
+    #[wasm_bindgen(js_name = challengeSpec)]
+    pub fn challenge_spec(id: &str) -> Result<String, JsError> {
+        challenge::challenge_json(id).map(str::to_string).map_err(js)
+    }
+
+    /// A judge of challenge `id` for its character; throws for an unknown id or a bad test.
+    #[wasm_bindgen(constructor)]
+    pub fn new(id: &str) -> Result<Judge, JsError> {
+        let spec = challenge::challenge_json(id).and_then(challenge::parse_spec).map_err(js)?;
+        let sim = sim::Sim::new(&spec.character).map_err(js)?;
+        challenge::Judge::new(spec, &sim).map(Judge).map_err(js)
+    }
+
+    /// The attempt starts from the state with these link poses and centre of mass.
+    pub fn begin(&mut self, poses: &[f64], com: &[f64]) -> Result<(), JsError> {
+        let c = two(com)?;
+        self.0.begin(poses, c).map_err(js)
+    }
+
+    /// After each step, the Sim's reading: 0 running, 1 done, 2 fell, 3 time up. Once given, a
+    /// verdict stays.
+    pub fn observe(&mut self, poses: &[f64], com: &[f64], failed: bool, good: bool) -> Result<u8, JsError> {
+        let c = two(com)?;
+        self.0.observe(&challenge::Reading { poses, com: c, failed, good }).map(challenge::Verdict::code).map_err(js)
+    }
+
+    /// JSON: {id, verdict, steps, seconds, limit, stage, stages, progress: {done, of, unit}, turn}.
+    pub fn status(&self) -> String {
+        self.0.status_json()
+    }
+}
+
+fn two(xs: &[f64]) -> Result<[f64; 2], JsError> {
+    match xs {
+        [x, y] => Ok([*x, *y]),
+        _ => Err(JsError::new(&format!("a centre of mass is two numbers, got {}", xs.len()))),
     }
 }

@@ -63,9 +63,11 @@ describe('mode-change previews', () => {
       expect(after.steps).toBe(d.sourceSteps + d.stepsTaken);
       const poses = await a.page.evaluate(() => window.glimpse!.debug.mainPoses());
       poses.forEach((x, j) => expect(Math.abs(x - d.final[j]!)).toBeLessThanOrEqual(1e-12));
-      // and from there, the other way round: Tab now puts the legs back
-      s = await bothSettled(a, (x) => x.hash === after.hash);
+      // and from there, the other way round: Tab now puts the legs back (under load the first
+      // frames after the switch may still show the set asked before it; it must come, not stay)
+      s = await bothSettled(a, (x) => x.hash === after.hash && x.alternates?.mode.mirror === !after.mirror);
       expect(s.alternates).toMatchObject({ key: 'Tab', mode: { mirror: !after.mirror } });
+      expect(s.alternates!.predictions.map((p) => [p.u, p.v])).toEqual(s.predictions.map((p) => [p.u, p.v]));
     }
   });
 

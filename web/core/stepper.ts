@@ -12,7 +12,7 @@ import { controlPeriod, type Hold, type StepGate } from './step-gate';
 import type { LiveTake } from './takes/live-take';
 
 /** What a session uses of its Sim: the replay's part (a take is replayed into it), and what it shows. */
-export type SessionSim = SimLike & Pick<PhysicsSim, 'dt' | 'time' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed' | 'free'>;
+export type SessionSim = SimLike & Pick<PhysicsSim, 'dt' | 'time' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed' | 'good' | 'free'>;
 
 /** What one frame of the session took. */
 export interface SessionTick {
@@ -46,6 +46,8 @@ export interface StepperHost {
 export class Stepper {
   /** what may hold the simulation back, and chooses automatic inputs; null: nothing */
   gate: StepGate | null = null;
+  /** shown the Sim after every single step (a challenge's judge); null: the steps go in batches */
+  watch: ((sim: SessionSim) => void) | null = null;
   private loop = new FixedStepLoop({ dt: 1 / 180 });
   /** the performer's input (the pointer), and whether it changed since it was last applied */
   private performer: Input = { u: 0.5, v: 0.5 };
@@ -270,7 +272,16 @@ export class Stepper {
       host.stopped(`This take has reached the ${Math.round((LIMITS.steps * host.sim().dt) / 60)}-minute limit of a recording. Share it, scrub back to re-take, or press R for a new take.`);
       return;
     }
-    host.guard(() => host.sim().step(Math.min(n, room)));
+    const watch = this.watch;
+    host.guard(() => {
+      const sim = host.sim();
+      if (!watch) return sim.step(Math.min(n, room));
+      // one step at a time, each shown to the watcher: n single steps are the same steps as one call of n
+      for (let k = Math.min(n, room); k > 0; k--) {
+        sim.step(1);
+        watch(sim);
+      }
+    });
     host.timeline.stepped();
   }
 }

@@ -24,6 +24,7 @@ import { stateEntries, type LiveView } from './live-view';
 import type { PlayerMode, ReplayPredictionsState } from './player-mode';
 import type { Screen } from './screen';
 import type { PadState } from './gamepad';
+import type { ChallengeState } from '../core/challenges/live-challenge';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {
@@ -96,6 +97,10 @@ export interface GlimpseState extends SessionState {
   clutch: ClutchView;
   /** the gamepad performing (its id, null while none is connected) and whether its stick holds the input */
   gamepad: PadState;
+  /** the world the character stands in: one flat ground for every character */
+  world: 'flat';
+  /** the challenge taken up on the live screen (its attempt, clock, verdict, best time), null for a free performance */
+  challenge: ChallengeState | null;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
   /**
@@ -114,6 +119,8 @@ export interface GlimpseState extends SessionState {
   mode: 'live' | 'player';
   /** the player: position, speed, loop, and the verdict once the end was reached; null when live */
   player: PlayerState | null;
+  /** the open recording's challenge, judged again from its replay: null when it names none */
+  playerChallenge: ReturnType<PlayerMode['challenge']>;
   /**
    * the player's predictions: recomputed from the replay at its step, centred on the recorded
    * input (the marker), as last drawn; null when live
@@ -267,6 +274,7 @@ export interface AutomationParts {
   pointerType(): string | null;
   clutch(): ClutchView;
   gamepad(): PadState;
+  challenge(): ChallengeState | null;
   coach(): string | null;
   dock: { readonly open: boolean; readonly drawer: boolean };
   editor: Pick<EditorSession, 'isOpen'>;
@@ -327,6 +335,8 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     pointerType: a.pointerType(),
     clutch: a.clutch(),
     gamepad: a.gamepad(),
+    world: 'flat',
+    challenge: a.challenge(),
     characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,
     coach: (({ text }) => (text === null ? null : { text }))({ text: a.coach() }),
     panel: { open: a.dock.open, drawer: a.dock.drawer },
@@ -336,6 +346,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     clock: (a.player.active ? a.player.manual.on : live.manual.on) ? 'manual' : 'real',
     mode: a.player.active ? 'player' : 'live',
     player: a.player.state(),
+    playerChallenge: a.player.challenge(),
     playerPredictions: a.player.predictionsState(),
     notice: a.notice.shown,
     share: a.shareBox.url === null ? null : { url: a.shareBox.url, outcome: a.shareBox.outcome, open: a.shareBox.open },

@@ -57,6 +57,8 @@ export interface HudInfo {
   replay: ReplayHud | null;
   /** the live take: recording on, its time, marks; null hides the line */
   take: string | null;
+  /** the challenge being attempted: its line (core/challenges/live-challenge.ts challengeLine); null hides it */
+  challenge: { text: string; kind: 'run' | 'done' | 'fail' } | null;
 }
 
 export interface ReplayHud {
@@ -109,7 +111,7 @@ const WARM_UP_MS = 2500;
 export class Hud {
   private readonly root: HTMLElement;
   private readonly banner: HTMLElement;
-  private readonly lines: Record<'title' | 'time' | 'auto' | 'take' | 'hash' | 'figures', HTMLElement>;
+  private readonly lines: Record<'title' | 'challenge' | 'time' | 'auto' | 'take' | 'hash' | 'figures', HTMLElement>;
   private lastAt = -Infinity;
   private lastKey = '';
   private startedAt: number | null = null;
@@ -123,7 +125,7 @@ export class Hud {
       root.append(el);
       return el;
     };
-    this.lines = { title: line('title'), time: line('time'), auto: line('auto'), take: line('take'), hash: line('hash'), figures: line('figures') };
+    this.lines = { title: line('title'), challenge: line('challenge'), time: line('time'), auto: line('auto'), take: line('take'), hash: line('hash'), figures: line('figures') };
   }
 
   update(info: HudInfo, nowMs: number): void {
@@ -132,7 +134,7 @@ export class Hud {
     // what the performer just changed shows this frame; the running numbers only a few times a second
     const a = info.auto;
     const r = info.replay;
-    const key = [info.visible, info.details, info.tempo, info.runningTempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed, info.take].join('|');
+    const key = [info.visible, info.details, info.tempo, info.runningTempo, info.character, info.mapping, info.mirror, info.hash !== null, info.paused, info.failed, info.error, p.on, p.pattern, p.n, p.l, a?.objective, a?.saturated, a?.u === null, r?.name, r?.playing, r?.speed, info.take, info.challenge?.kind].join('|');
     if (key === this.lastKey && nowMs - this.lastAt < REFRESH_MS) return;
     this.lastKey = key;
     this.lastAt = nowMs;
@@ -146,6 +148,10 @@ export class Hud {
     title.textContent = `${info.character} · ${info.mapping}${info.mirror ? ' · mirrored' : ''}`;
     time.textContent = `${tempoText(info)} · look-ahead ${p.on ? `${p.l.toFixed(2)} s` : 'off'}`;
     this.showAuto(info.auto);
+    const ch = this.lines.challenge;
+    ch.hidden = info.challenge === null;
+    ch.textContent = info.challenge?.text ?? '';
+    ch.className = `hud-challenge hud-challenge-${info.challenge?.kind ?? 'run'}`;
     this.lines.take.hidden = info.take === null;
     this.lines.take.textContent = info.take ?? '';
     this.lines.take.className = info.take?.startsWith('●') ? 'hud-take hud-rec' : 'hud-take';
@@ -173,8 +179,8 @@ export class Hud {
 
   // a replay: what is playing and where; the live screen's lines and banner are not about it
   private showReplay(info: HudInfo, r: ReplayHud): void {
-    const { title, time, auto, take, figures } = this.lines;
-    auto.hidden = take.hidden = true;
+    const { title, time, auto, take, figures, challenge } = this.lines;
+    auto.hidden = take.hidden = challenge.hidden = true;
     title.textContent = `replay · ${r.name || 'untitled'} · ${r.character}`;
     time.textContent = `t ${r.time.toFixed(2)} / ${r.duration.toFixed(2)} s · ${r.playing ? 'playing' : 'paused'} at ${r.speed}×`;
     if (info.details) figures.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;

@@ -47,6 +47,16 @@ export interface GhostChoice {
   choose(id: number | null): void;
 }
 
+/** The challenges (core/challenges/live-challenge.ts owns them). */
+export interface ChallengeChoice {
+  list(): readonly { id: string; title: string; character: string; goal: string }[];
+  /** the challenge taken up, or null */
+  current(): string | null;
+  choose(id: string | null): void;
+  /** the best time kept for it, s */
+  best(id: string): number | null;
+}
+
 export interface PanelActions {
   help(): void;
   /** opens or closes the mapping editor */
@@ -56,6 +66,7 @@ export interface PanelActions {
   auto: AutoChoice;
   recording: RecordingActions;
   ghost: GhostChoice;
+  challenge: ChallengeChoice;
   /** the player is showing a recording: the panel shows what applies to it */
   player: { readonly active: boolean; close(): void; share(): void; download(): void };
 }
@@ -73,6 +84,7 @@ export class Panel {
   private readonly live: HTMLElement;
   private readonly playing: HTMLElement;
   private readonly c: ReturnType<Panel['build']>;
+  private readonly ch: ReturnType<Panel['buildChallenges']>;
   private readonly gallery: HTMLElement;
 
   constructor(session: Session, actions: PanelActions, private readonly root: HTMLElement, tips: Tooltip) {
@@ -84,6 +96,7 @@ export class Panel {
     this.live = el('div', 'pn-part');
     const shared = el('div', 'pn-part');
     root.append(this.playing, this.live, shared);
+    this.ch = this.buildChallenges();
     this.c = this.build(shared);
     this.gallery = this.kit.section(shared, 'Gallery of performances');
     session.onChange(() => this.sync());
@@ -169,6 +182,29 @@ export class Panel {
     return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, warnWithin, motionCue, showFailed, trails, modePreviews, takeName, ghost, stiffness, adaptive, checks };
   }
 
+  // goals to beat: a challenge is chosen here; R is another attempt
+  private buildChallenges() {
+    const { kit, actions } = this;
+    const section = kit.section(this.live, 'Challenges');
+    const pick = kit.select(section, 'Challenge', 'A goal to beat with one of the characters, against the clock. Choosing one starts an attempt; R starts the next. A link to a completed attempt proves it: whoever opens it sees the replay judged again.', (v) => actions.challenge.choose(v === OFF ? null : v), 'R again', true);
+    const goal = el('p', 'pn-note');
+    section.append(goal);
+    return { section, pick, goal };
+  }
+
+  private syncChallenges(): void {
+    const { pick, goal } = this.ch;
+    const ch = this.actions.challenge;
+    const current = ch.current();
+    const best = (id: string) => {
+      const b = ch.best(id);
+      return b === null ? '' : ` · best ${b.toFixed(2)} s`;
+    };
+    setOptions(pick, [{ value: OFF, label: 'none: free performance' }, ...ch.list().map((c) => ({ value: c.id, label: `${c.title} (${c.character})${best(c.id)}` }))], current ?? OFF);
+    const info = ch.list().find((c) => c.id === current);
+    goal.textContent = info ? info.goal : 'Eight goals across the three characters, each judged from the simulation itself.';
+  }
+
   /** Lists the gallery's pieces, each a button that opens it in the player. */
   setGallery(entries: readonly { title: string; character: string }[], open: (index: number) => void): void {
     this.gallery.replaceChildren();
@@ -222,5 +258,6 @@ export class Panel {
     c.adaptive.checked = set.adaptiveTempo;
     for (const [key, box] of Object.entries(c.checks)) box.checked = set.display[key as keyof DisplaySettings];
     c.checks.details.disabled = !set.display.hud;
+    this.syncChallenges();
   }
 }

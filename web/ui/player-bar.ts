@@ -25,6 +25,8 @@ const release = (e: Event) => (e.currentTarget as HTMLElement).blur();
 export class PlayerBar {
   private readonly root: HTMLElement;
   private readonly title: HTMLElement;
+  /** a challenge attempt's verdict, judged again from the replay */
+  private readonly challenge: HTMLElement;
   private readonly play: HTMLButtonElement;
   private readonly speed: HTMLSelectElement;
   private readonly scrub: HTMLInputElement;
@@ -45,6 +47,8 @@ export class PlayerBar {
       return e;
     };
     this.title = el('span', 'player-title');
+    this.challenge = el('span', 'player-challenge');
+    this.challenge.hidden = true;
     this.play = el('button', 'player-play');
     this.play.type = 'button';
     this.play.addEventListener('click', (e) => {
@@ -109,7 +113,7 @@ export class PlayerBar {
       release(e);
       controls.close();
     });
-    root.append(this.title, this.play, this.speed, this.scrub, this.time, loopLabel, this.predictionsLabel, this.verdict, this.keep, close);
+    root.append(this.title, this.challenge, this.play, this.speed, this.scrub, this.time, loopLabel, this.predictionsLabel, this.verdict, this.keep, close);
     root.hidden = true;
   }
 
@@ -117,13 +121,13 @@ export class PlayerBar {
    * Shows the bar for a state, or hides it (null); `custom` names the recording's own mappings;
    * `predictions` is the toggle's state (null: this player shows none, and the toggle is hidden).
    */
-  update(s: PlayerState | null, custom: readonly string[] = [], predictions: boolean | null = null): void {
+  update(s: PlayerState | null, custom: readonly string[] = [], predictions: boolean | null = null, challenge: { text: string; verified: boolean } | null = null): void {
     if (!s) {
       this.root.hidden = true;
       this.shown = '';
       return;
     }
-    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error, custom.join(','), predictions].join('|');
+    const key = [s.name, s.character, s.step, s.endStep, s.playing, s.speed, s.loop, s.verdict, s.error, custom.join(','), predictions, challenge?.text].join('|');
     if (key === this.shown) return;
     this.shown = key;
     this.root.hidden = false;
@@ -152,6 +156,9 @@ export class PlayerBar {
     }
     this.verdict.textContent = verdict;
     this.verdict.dataset.kind = kind;
+    this.challenge.hidden = challenge === null;
+    this.challenge.textContent = challenge?.text ?? '';
+    this.challenge.dataset.kind = challenge?.verified ? 'verified' : 'refused';
     this.keep.hidden = custom.length === 0;
     this.keep.textContent = custom.length === 1 ? `Keep its mapping “${custom[0]}”` : 'Keep its mappings';
   }

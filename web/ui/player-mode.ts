@@ -4,6 +4,7 @@
 // says why (the RecordingError's message, as text). While it plays, the predictions the performer
 // saw are recomputed from the replay's exact state and drawn as the live screen draws them
 // (core/predictions/replay-predictions.ts, ui/replay-view.ts), unless the bar's toggle is off.
+import { judgeRecording, verdictText, type Judged } from '../core/challenges/challenge';
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../core/character';
 import type { Input, Square } from '../core/input';
 import { ManualClock, type Advanced, type AdvanceRequest } from '../core/manual-clock';
@@ -74,6 +75,8 @@ export class PlayerMode {
   private square: Square | null = null;
   private onScreen: OnScreen = NOTHING;
   private marker: Point | null = null;
+  /** the recording's challenge, judged again from its replay when it was opened; null for none */
+  private judged: Judged | null = null;
 
   /**
    * `keep` saves a recording's custom mappings as the viewer's own (main.ts, through the mapping
@@ -106,6 +109,15 @@ export class PlayerMode {
 
   get player(): Player | null {
     return this.current;
+  }
+
+  /** The open recording's challenge as its replay was judged: the verdict line, or null for none. */
+  challenge(): { id: string | null; verdict: string; seconds: number | null; text: string; verified: boolean } | null {
+    const j = this.judged;
+    if (!this.current || !j) return null;
+    const { text, ok } = verdictText(j);
+    if ('error' in j) return { id: this.current.recording.challenge ?? null, verdict: 'error', seconds: null, text, verified: false };
+    return { id: j.info.id, verdict: j.status.verdict, seconds: j.status.seconds, text, verified: ok };
   }
 
   state(): PlayerState | null {
@@ -248,6 +260,7 @@ export class PlayerMode {
     this.custom = this.canKeep ? rec.mappings.filter((m) => m.custom !== undefined).map((m) => m.name) : [];
     this.onScreen = NOTHING;
     this.marker = null;
+    this.judged = judgeRecording(rec);
     // a recording opens playing in real time, whatever clock a test gave the one before
     this.setClock('real');
     this.painter.cut();
@@ -294,7 +307,7 @@ export class PlayerMode {
     const { square } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
     this.square = square;
     this.drawPredictions(ctx, p, width, height);
-    this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null);
+    this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null, this.challenge());
   }
 
   // the frame's question, after its steps: from the replay's state, around the recorded input

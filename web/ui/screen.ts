@@ -1,6 +1,7 @@
 // The page's frame, one call per animation frame: the canvas fitted to the window, then either the
 // player (a recording on the stage; the live take waits where it was) or the live frame (core/
 // live.ts, drawn by LiveView), and around them the HUD, the timeline and the kept takes.
+import { challengeLine, type ChallengeState } from '../core/challenges/live-challenge';
 import type { AutoPilot } from '../core/control/auto-pilot';
 import { stageLayout, type StageLayout } from '../core/stage-layout';
 import type { FrameData, LiveLoop } from '../core/live';
@@ -18,6 +19,8 @@ import type { PlayerMode } from './player-mode';
 import type { TimelineBar } from './timeline-bar';
 
 export interface ScreenParts {
+  /** the challenge taken up on the live screen, null for a free performance */
+  challenge: () => ChallengeState | null;
   canvas: HTMLCanvasElement;
   surf: Surface;
   session: Session;
@@ -93,7 +96,8 @@ export class Screen {
     p.view.draw(f, this.stage, { type: p.pointer().type, held: p.held() }, began);
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
-    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud() });
+    const ch = p.challenge();
+    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch) : null });
     const drawn = [...p.view.onScreen.drawn.values()];
     p.legend.update({
       visible: display.legend,
@@ -177,11 +181,11 @@ export class Screen {
     this.meter.add(realSeconds, performance.now() - began);
     const s = p.player.state();
     const replay = s ? { name: s.name, character: s.character, time: s.time, duration: s.duration, speed: s.speed, playing: s.playing } : null;
-    this.showHud(now, { hash: display.hash && p.player.player ? p.player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay, take: null });
+    this.showHud(now, { hash: display.hash && p.player.player ? p.player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay, take: null, challenge: null });
   }
 
   // the HUD's lines; the player and the live frame differ only in what `own` says
-  private showHud(now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take'>): void {
+  private showHud(now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take' | 'challenge'>): void {
     const { session, player, live } = this.p;
     this.p.hud.update(
       {

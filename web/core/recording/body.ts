@@ -7,6 +7,7 @@ import {
   INPUT_SCALE,
   LIMITS,
   RecordingError,
+  challengeIdProblem,
   characterProblem,
   checkRecording,
   customMappingProblem,
@@ -33,6 +34,7 @@ const LAST_CODE = Code.Gain;
 
 // UTF-8 byte caps that follow from the character caps (≤ 4 bytes a code point)
 const NAME_BYTES = LIMITS.nameChars * 4;
+const CHALLENGE_BYTES = 40;
 const MAPPING_NAME_BYTES = LIMITS.mappingNameChars * 4;
 
 /**
@@ -97,7 +99,9 @@ export function writeBody(rec: Recording): Uint8Array {
   w.string(rec.character);
   w.string(rec.name);
   w.f64(rec.gainScale);
-  w.u8(rec.startMirror ? 1 : 0);
+  // bit 0: the start mirror; bit 1: a challenge id follows
+  w.u8((rec.startMirror ? 1 : 0) | (rec.challenge !== undefined ? 2 : 0));
+  if (rec.challenge !== undefined) w.string(rec.challenge);
   w.varint(rec.mappings.length);
   for (const m of rec.mappings) {
     w.string(m.name);
@@ -165,7 +169,7 @@ function bad(message: string, code: 'field' | 'character' | 'mapping' = 'field')
 /** A Recording from an uncompressed body; every field is range-checked as it is read. */
 export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recording {
   const r = new Reader(body);
-  const { character, name, gainScale, flags } = readHead(r, options);
+  const { character, name, gainScale, flags, challenge } = readHead(r, options);
   const mappings = readMappings(r);
   const start = readStart(r, mappings.length);
   const events = readEvents(r, start, mappings.length);
@@ -177,19 +181,20 @@ export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recordi
     gainScale,
     mappings,
     startMapping: start.mapping,
-    startMirror: flags === 1,
+    startMirror: (flags & 1) === 1,
     startInput: { u: start.su / INPUT_SCALE, v: start.sv / INPUT_SCALE },
     events,
     endStep: start.endStep,
     marks: { in: start.markIn, out: start.markOut },
     finalHash: start.finalHash,
+    ...(challenge !== undefined && { challenge }),
   };
   // the same rules the encoder applies, so whatever decodes re-encodes
   checkRecording(rec, 'field', options.characters);
   return rec;
 }
 
-function readHead(r: Reader, options: DecodeOptions): { character: string; name: string; gainScale: number; flags: number } {
+function readHead(r: Reader, options: DecodeOptions): { character: string; name: string; gainScale: number; flags: number; challenge?: string } {
   const character = r.string(LIMITS.characterChars, 'the character name');
   const cp = characterProblem(character);
   if (cp) bad(cp);
@@ -202,8 +207,12 @@ function readHead(r: Reader, options: DecodeOptions): { character: string; name:
     bad(`the gain scale is ${gainScale}, outside [${LIMITS.gainMin}, ${LIMITS.gainMax}]`);
   }
   const flags = r.u8('the flags');
-  if (flags > 1) bad(`the flags byte is ${flags}; format 1 uses only the lowest bit`);
-  return { character, name, gainScale, flags };
+  if (flags > 3) bad(`the flags byte is ${flags}; format 1 uses only the lowest two bits`);
+  if ((flags & 2) === 0) return { character, name, gainScale, flags };
+  const challenge = r.string(CHALLENGE_BYTES, 'the challenge');
+  const chp = challengeIdProblem(challenge);
+  if (chp) bad(chp);
+  return { character, name, gainScale, flags, challenge };
 }
 
 function readMappings(r: Reader): MappingRef[] {

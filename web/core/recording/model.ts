@@ -114,6 +114,19 @@ export interface Recording {
   readonly marks: { readonly in: number; readonly out: number };
   /** Sim.stateHash() at endStep: 16 lowercase hex digits */
   readonly finalHash: string;
+  /**
+   * the challenge the take was an attempt at (an id of Judge.challenges()), from its step 0: a
+   * player re-judges the replay and shows the verdict it gets
+   */
+  readonly challenge?: string;
+}
+
+/** A challenge id: lowercase letters, digits and dashes, 1 to 40 of them. */
+const CHALLENGE_ID = /^[a-z0-9][a-z0-9-]{0,39}$/;
+
+/** Why `id` cannot be a recording's challenge, or null. */
+export function challengeIdProblem(id: unknown): string | null {
+  return typeof id === 'string' && CHALLENGE_ID.test(id) ? null : `the challenge ${JSON.stringify(id)} is not an id (lowercase letters, digits and dashes, at most 40)`;
 }
 
 /** Rounds x ∈ [0, 1] (clamped) to the input grid, as an integer k ∈ [0, 65535]. */
@@ -273,6 +286,10 @@ export function checkRecording(rec: Recording, code: RecordingErrorCode = 'inval
   }
   checkIndex(rec.startMapping, rec.mappings.length, 'the start mapping', fail);
   if (typeof rec.startMirror !== 'boolean') fail('the start mirror switch is not true or false');
+  if (rec.challenge !== undefined) {
+    const chp = challengeIdProblem(rec.challenge);
+    if (chp) fail(chp);
+  }
   if (inputIndex(rec.startInput.u) < 0 || inputIndex(rec.startInput.v) < 0) {
     fail(`the start input (${rec.startInput.u}, ${rec.startInput.v}) is not quantised (k / 65535)`);
   }

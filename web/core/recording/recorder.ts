@@ -27,6 +27,8 @@ export interface TakeOptions {
   readonly name?: string;
   /** defaults to the whole recording, 0 … the current step */
   readonly marks?: { readonly in: number; readonly out: number };
+  /** the challenge the take is an attempt at */
+  readonly challenge?: string;
 }
 
 export class Recorder {
@@ -158,6 +160,7 @@ export class Recorder {
       endStep,
       marks: options.marks ? { in: options.marks.in, out: options.marks.out } : { in: 0, out: endStep },
       finalHash: this.sim.stateHash(),
+      ...(options.challenge !== undefined && { challenge: options.challenge }),
     };
     checkRecording(rec);
     return rec;

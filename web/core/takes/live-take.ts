@@ -70,6 +70,11 @@ export function keyframeEvery(dt: number): number {
 }
 
 export class LiveTake {
+  /**
+   * The challenge this take is an attempt at (from its step 0), carried by its recording; null for
+   * a free performance. A new take starts with none.
+   */
+  challenge: string | null = null;
   readonly takes: Takes;
   private sim!: TakeSim;
   private recorder!: Recorder;
@@ -98,8 +103,9 @@ export class LiveTake {
     const recorder = startRecording(sim, customs);
     const keyframes = new Keyframes({ every: keyframeEvery(sim.dt) });
     keyframes.offer(0, () => sim.snapshot());
-    // the take before ends here
+    // the take before ends here, an attempt at whatever challenge it was; the new one is none yet
     if (this.recorder) this.takes.finishLive(this.recordingOrNull());
+    this.challenge = null;
     this.takes.startLive(sim.character);
     this.adopt(sim, recorder, keyframes);
   }
@@ -247,7 +253,8 @@ export class LiveTake {
       throw new RecordingError('size', `This take is ${Math.round(this.headStep * this.sim.dt)} s long; a recording holds at most ${Math.round(LIMITS.steps * this.sim.dt)} s. Press R to start a new take.`);
     }
     const base = this.head ? this.head.take : this.recorder.take();
-    return this.withMarks(base, this.takes.name, this.takes.marks);
+    const rec = this.withMarks(base, this.takes.name, this.takes.marks);
+    return this.challenge === null ? rec : { ...rec, challenge: this.challenge };
   }
 
   /** Take `id` (the live one or a finished one) as a Recording with its name and marks. */

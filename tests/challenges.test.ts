@@ -1,0 +1,81 @@
+// The challenges (physics-wasm/challenges): each ships with a recording that completes it
+// (public/challenges/<id>.link), made by the scripted performer with the app's own Recorder. The
+// judge, run again over the replay as a player does, must say done for it and not done for a
+// performance that stands still, and every recording must replay to its hash. Regenerate
+// deliberately with UPDATE_CHALLENGES=1 after a physics change.
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { challenges, judgeRecording, verdictText } from '../web/core/challenges/challenge';
+import { fromFragment, toFragment } from '../web/core/recording/link';
+import type { Recording } from '../web/core/recording/model';
+import { perform, type Hold, type Piece } from './support/performer';
+import { loadWasm } from './support/wasm';
+
+const DIR = fileURLToPath(new URL('../public/challenges/', import.meta.url));
+// the tests are listed before the wasm loads: from the files the crate embeds
+const IDS = readdirSync(fileURLToPath(new URL('../physics-wasm/challenges/', import.meta.url))).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();
+
+/** Circles of the input around the square's middle, clockwise (+1) or not, `hz` turns a second. */
+function circles(seconds: number, hz: number, r = 0.42, clockwise = true): Hold[] {
+  const per = 16;
+  const n = Math.round(seconds * hz * per);
+  return Array.from({ length: n }, (_, k): Hold => {
+    const a = (clockwise ? -1 : 1) * (2 * Math.PI * k) / per;
+    return [0.5 + r * Math.cos(a), 0.5 + r * Math.sin(a), 1 / (hz * per), 1 / (hz * per)];
+  });
+}
+
+const repeat = <T,>(times: number, parts: T[]): T[] => Array.from({ length: times }, () => parts).flat();
+
+/** A Cossack kick (as the gallery's): sink onto the support leg, the other kicks out, rise. */
+const KICK: Hold[] = [[0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 0.4], [0.5, 1.0, 1.0, 1.0], [0.5, 1.0, 0.4]];
+
+export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character' | 'mapping' | 'challenge'>> = {
+  'luxo-hop-forward': { balance: false, script: [[0.5, 0.5, 0.5], ...repeat(8, [[0.62, 0.0, 0.5, 0.2], [0.62, 1.0, 0.15], [0.62, 0.0, 0.45]] as Hold[])] },
+  'luxo-high-hop': { balance: false, script: [[0.5, 0.5, 0.5], [0.5, 0.0, 0.6], [0.5, 1.0, 0.15], [0.5, 0.0, 0.5], [0.5, 0.5, 2.0]] },
+  'luxo-backflip': { balance: false, script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.18], [0.75, 0.0, 0.9], [0.5, 0.5, 1.5]] },
+  'biped-five-squats': { balance: true, script: [[0.5, 1.0, 0.8], ...repeat(5, [[0.5, 0.0, 1.4, 1.2], [0.5, 1.0, 1.4, 1.2]] as Hold[]), [0.5, 1.0, 1.0]] },
+  'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
+  'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },
+  'cat-bound': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(11, 1.2)] },
+  'cat-trot': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(14, 1.2)] },
+};
+
+function attempt(id: string, stand = false): Recording {
+  const info = challenges().find((c) => c.id === id)!;
+  const how = ATTEMPTS[id]!;
+  return perform({ file: id, title: info.title, character: info.character, mapping: info.mapping, challenge: id, ...how, script: stand ? [[0.5, 0.5, Math.min(info.seconds, 3)]] : how.script });
+}
+
+beforeAll(loadWasm);
+
+describe('challenges', () => {
+  it('there are eight, across the three characters, each with an attempt that completes it', () => {
+    const list = challenges();
+    expect(list).toHaveLength(8);
+    expect(new Set(list.map((c) => c.character))).toEqual(new Set(['luxo', 'biped', 'cat']));
+    expect(Object.keys(ATTEMPTS).sort()).toEqual(list.map((c) => c.id).sort());
+    expect(list.map((c) => c.id)).toEqual(IDS);
+  });
+
+  for (const id of IDS) {
+    it(`${id}: its recording replays to its hash, and the judge says done; standing still is not done`, async () => {
+      const info = challenges().find((c) => c.id === id)!;
+      const file = `${DIR}${info.id}.link`;
+      if (process.env.UPDATE_CHALLENGES || !existsSync(file)) {
+        const rec = attempt(info.id);
+        const j = judgeRecording(rec)!;
+        expect(j, verdictText(j).text).toMatchObject({ status: { verdict: 'done' } });
+        writeFileSync(file, `${await toFragment(rec)}\n`);
+      }
+      const rec = await fromFragment(readFileSync(file, 'utf8').trim());
+      expect(rec.challenge).toBe(info.id);
+      const j = judgeRecording(rec)!;
+      expect('error' in j ? j.error : j.status.verdict, verdictText(j).text).toBe('done');
+      if (!('error' in j)) expect(j.status.seconds).toBeLessThanOrEqual(info.seconds);
+      const still = judgeRecording(attempt(info.id, true))!;
+      expect('status' in still && still.status.verdict).not.toBe('done');
+    });
+  }
+});

@@ -1,0 +1,123 @@
+// Challenges in the real page: chosen in the panel, performed under the manual clock by a scripted
+// performer, judged live after every step; the best time kept across a reload; a completed attempt's
+// link judged again by the page that opens it ("✓ verified"), a tampered one refused; a
+// screenshot of every challenge.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, test } from 'vitest';
+import { fromFragment } from '../../web/core/recording/link';
+import type { Recording } from '../../web/core/recording/model';
+import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App } from './browser';
+
+const suite = browserSuite();
+const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
+const IDS = ['biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound', 'cat-trot', 'luxo-backflip', 'luxo-high-hop', 'luxo-hop-forward'];
+
+async function choose(a: App, id: string | null): Promise<void> {
+  await (await panelControl(a, 'Challenge')).selectOption(id ?? 'off');
+  await until(a, (s) => (s.challenge?.id ?? null) === id, `the challenge ${id}`);
+}
+
+/** The recording's inputs as a scripted performer: at each control point, the input in force at that step. */
+async function perform(a: App, rec: Recording, dt: number): Promise<void> {
+  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
+  await a.page.evaluate(
+    ([inputs, start, dt]) => {
+      window.glimpse!.debug.perform((t) => {
+        const step = Math.round(t / dt);
+        let now = start;
+        for (const e of inputs) if (e.step <= step) now = e;
+        return { u: now.u, v: now.v };
+      });
+    },
+    [inputs, rec.startInput, dt] as const,
+  );
+}
+
+describe('challenges', () => {
+  test('choose one, perform it, and it is done at the step the judge says; the best time stays; its link is verified where it is opened', async () => {
+    const a = await suite.open();
+    await manualClock(a);
+    await choose(a, 'luxo-high-hop');
+    let s = await a.state();
+    expect(s.world).toBe('flat');
+    expect(s).toMatchObject({ character: 'luxo', mapping: 'hop', steps: 0, challenge: { id: 'luxo-high-hop', attempt: 1, verdict: 'running', best: null } });
+    await shows(a, '#hud', 'Clear 8 cm · attempt 1');
+
+    // the shipped attempt's inputs all change on control points: performed live, it is the same performance
+    const rec = await fromFragment(readFileSync(`${DIR}luxo-high-hop.link`, 'utf8').trim());
+    // the product's fixed step, 1/180 s
+    await perform(a, rec, 1 / 180);
+    s = await advance(a, { steps: rec.endStep });
+    expect(s.challenge!.verdict).toBe('done');
+    expect(s.challenge!.elapsed).toBeGreaterThan(0.5);
+    expect(s.challenge!.best).toBe(s.challenge!.elapsed);
+    expect(s.hash).toBe(rec.finalHash);
+    await shows(a, '#hud', '✓ Clear 8 cm in');
+    await frames(a, 2);
+    await a.page.screenshot({ path: screenshotPath('glimpse-challenge-done.png') });
+
+    // the take is an attempt: its link says so, and the page that opens it judges the replay again
+    const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    const b = await suite.open({ hash: new URL(url).hash });
+    const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
+    expect(opened.playerChallenge).toMatchObject({ id: 'luxo-high-hop', verdict: 'done', verified: true });
+    expect(opened.playerChallenge!.seconds).toBeCloseTo(s.challenge!.elapsed, 9);
+    expect(await b.page.textContent('#player-challenge')).toBe(`✓ verified: Clear 8 cm in ${s.challenge!.elapsed.toFixed(2)} s`);
+    await b.page.screenshot({ path: screenshotPath('glimpse-challenge-verified.png') });
+
+    // R is the next attempt; the best time is still there after a reload
+    await a.page.keyboard.press('r');
+    s = await until(a, (x) => x.challenge?.attempt === 2 && x.steps === 0, 'the second attempt');
+    expect(s.challenge!.verdict).toBe('running');
+    await a.page.reload();
+    await a.page.waitForFunction(() => window.glimpse !== undefined);
+    await choose(a, 'luxo-high-hop');
+    expect((await a.state()).challenge!.best).toBe(opened.playerChallenge!.seconds);
+  });
+
+  test('a link whose replay does not complete its challenge says so; a tampered one is refused', async () => {
+    const a = await suite.open();
+    await manualClock(a);
+    await choose(a, 'luxo-hop-forward');
+    await advance(a, { seconds: 1 });
+    const url = await a.page.evaluate(() => window.glimpse!.shareUrl());
+    const b = await suite.open({ hash: new URL(url).hash });
+    const j = (await until(b, (x) => x.playerChallenge !== null, 'the judged link')).playerChallenge!;
+    expect(j).toMatchObject({ id: 'luxo-hop-forward', verified: false });
+    expect(j.text).toMatch(/^✗ Hop a metre not completed/);
+
+    // one character of a verified link changed: the link's own checks refuse it before any judging
+    const good = readFileSync(`${DIR}luxo-backflip.link`, 'utf8').trim();
+    const k = Math.floor(good.length * 0.6);
+    const tampered = good.slice(0, k) + (good[k] === 'A' ? 'B' : 'A') + good.slice(k + 1);
+    const c = await suite.open({ hash: tampered });
+    const refused = await until(c, (x) => x.notice !== null, 'the refusal');
+    expect(refused.player).toBeNull();
+    expect(refused.playerChallenge).toBeNull();
+  });
+
+  test('every challenge: its character in its mapping, the goal in the HUD, and a screenshot', async () => {
+    const a = await suite.open();
+    for (const id of IDS) {
+      await choose(a, id);
+      const s = await frames(a, 3);
+      expect(s.challenge).toMatchObject({ id, attempt: 1, verdict: 'running' });
+      expect(s.character).toBe(id.split('-')[0] === 'luxo' ? 'luxo' : id.split('-')[0]);
+      await shows(a, '#hud', `${s.challenge!.title} · attempt 1`);
+      expect(await (await panelControl(a, 'Challenge')).evaluate((el) => el.closest('details')!.textContent)).toContain(s.challenge!.goal);
+      await a.page.screenshot({ path: screenshotPath(`glimpse-challenge-${id}.png`) });
+    }
+    await choose(a, null);
+    expect((await a.state()).challenge).toBeNull();
+  });
+
+  test('on a phone, a distance challenge shows its finish line and its line in the HUD', async () => {
+    const a = await suite.open({ width: 390, height: 844, touch: true });
+    await choose(a, 'cat-bound');
+    const s = await frames(a, 3);
+    expect(s.challenge!.finishX).not.toBeNull();
+    await shows(a, '#hud', 'Bound a metre · attempt 1');
+    await a.page.screenshot({ path: screenshotPath('glimpse-challenge-cat-bound-390x844.png') });
+  });
+});

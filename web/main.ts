@@ -6,32 +6,29 @@ import { loadSession, startWorkers } from './boot';
 import { LiveChallenge } from './core/challenges/live-challenge';
 import { AutoPilot } from './core/control/auto-pilot';
 import { LiveLoop } from './core/live';
-import type { Session } from './core/session';
-import { keptMessage, type CustomMappings } from './core/mapping/store';
 import { simPhysics } from './core/sim-physics';
 import { NO_GHOST } from './core/takes/ghost';
 import { TakeArchive } from './core/takes/take-archive';
 import { benchRecording } from './debug/recording-bench';
 import { compilePhysics, Sim } from './physics';
-import { isEmbed } from './core/embed';
 import { autoDotLayer } from './ui/auto-dot';
 import { finishLine } from './ui/challenge-view';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
 import { surface } from './ui/canvas';
 import { commands } from './ui/commands';
 import { CursorLabel } from './ui/cursor-label';
-import { embedChrome } from './ui/embed';
 import { firstMinute } from './ui/first-minute';
-import { GamepadInput, type PadOptions } from './ui/gamepad';
 import { wireGallery } from './ui/gallery';
 import { Hud } from './ui/hud';
 import { bindKeys } from './ui/keys';
 import { LiveView } from './ui/live-view';
 import { editorOnStage } from './ui/mapping-editor/stage';
 import { Notice } from './ui/notice';
+import { gamepad, keeper, siteShell } from './ui/site-shell';
+import { studyMode } from './ui/study-host';
 import { Tooltip } from './ui/controls';
 import { Legend } from './ui/legend';
-import { Panel } from './ui/panel';
+import { settingsPanel } from './ui/panel-wiring';
 import { PanelDock } from './ui/panel-dock';
 import { forgetLink, PlayerMode } from './ui/player-mode';
 import { stagePointer } from './ui/pointer';
@@ -40,7 +37,6 @@ import { RecordingDesk } from './ui/recording-desk';
 import { runFrames, Screen } from './ui/screen';
 import { ShareBox } from './ui/share-box';
 import { TimelineBar } from './ui/timeline-bar';
-import { offlineAndUpdates } from './ui/updates';
 import { yieldToEvents } from './ui/yield';
 import './ui/style.css';
 import './ui/ship.css';
@@ -72,21 +68,7 @@ async function start(): Promise<void> {
   const toggleGhost = () => (live.ghost.toggle() ? notice.withdraw(NO_GHOST) : notice.show('info', NO_GHOST), panel.sync());
   const tips = new Tooltip(byId('tip'));
   const dock = new PanelDock(app, byId<HTMLButtonElement>('panel-button'), byId('panel'), tips);
-  const panel = new Panel(
-    session,
-    {
-      help: () => help.toggle(),
-      editor: toggleEditor,
-      coach: again,
-      ghost: { takes: () => live.ghost.takes(), current: () => live.ghost.current, choose: (id) => (live.ghost.choose(id), id !== null && notice.withdraw(NO_GHOST), panel.sync()) },
-      auto: { objectives: () => autopilot.objectives(session.character), current: () => autopilot.objective(session.character)?.id ?? null, choose: (id) => (autopilot.choose(id), panel.sync()), pattern: () => autopilot.pattern(session.character) },
-      recording: desk,
-      challenge: { list: () => challenge.list(), current: () => challenge.current?.id ?? null, choose: (id) => (challenge.choose(id), panel.sync()), best: (id) => challenge.bestOf(id) },
-      player: { get active() { return player.active; }, close: () => player.close(), share: () => desk.share(), download: () => desk.download() },
-    },
-    byId('panel'),
-    tips,
-  );
+  const panel = settingsPanel({ session, help, toggleEditor, again, live, notice, autopilot, desk, challenge, player, tips, study: () => study });
   player.followLinks();
   wireGallery(panel, async (fragment, title) => void (await player.openFragment(fragment, title)), (m) => notice.show('error', m));
 
@@ -109,6 +91,8 @@ async function start(): Promise<void> {
   });
 
   const toggleAuto = () => (autopilot.toggle(session.character), live.gate.reset(), panel.sync());
+  // before the page's keys: during a study only the keys a participant needs act
+  const study = studyMode({ root: byId('study'), app, session, challenge, autopilot, shareUrl: () => desk.shareUrl(), problem: (m) => notice.show('error', m), changed: () => panel.sync() });
   const run = commands({ session, player, editor, help, shareBox, dock, share: () => desk.share(), toggleEditor, toggleGhost, toggleAuto, embed });
   bindKeys(window, run);
   const pad = gamepad(session, { held, act: run, took: () => pointer.clutch.leave(false), changed: () => help.padChanged() });
@@ -121,6 +105,7 @@ async function start(): Promise<void> {
     clutch: () => pointer.view(),
     gamepad: () => pad.state(),
     challenge: () => challenge.state(),
+    study: () => study.state(),
     coach: () => coachCard.shown,
     dock,
     editorOverlay: () => onStage.drawn(),
@@ -128,30 +113,6 @@ async function start(): Promise<void> {
   };
   installHandle(() => glimpseState(parts), () => desk.shareUrl(), debugHooks(parts));
   runFrames(screen, showFatal);
-}
-
-/** What the shipped site adds around the app: the offline worker, and on ?embed the embeddable player's chrome (ui/embed.ts). */
-function siteShell(notice: Notice) {
-  const problem = (m: string) => notice.show('error', m);
-  offlineAndUpdates(byId('update'), problem);
-  const embed = isEmbed(location.search);
-  const app = byId('app');
-  if (embed) embedChrome(app, byId<HTMLAnchorElement>('open-in-glimpse'), problem);
-  return { embed, app };
-}
-
-/** The gamepad performs on the session's input, like the pointer. */
-function gamepad(session: Session, o: Pick<PadOptions, 'held' | 'act' | 'took' | 'changed'>): GamepadInput {
-  return new GamepadInput({ input: () => session.stepper.performerInput(), setInput: (u, v) => session.setInput(u, v), generation: () => session.generation, ...o });
-}
-
-/** "Keep its mappings" in the player: the recording's custom mappings become the performer's own, said in a notice. */
-function keeper(mappings: CustomMappings, notice: Notice, sync: () => void) {
-  return (rec: { character: string; mappings: readonly { name: string; custom?: string }[] }) => {
-    const m = keptMessage(mappings.keepFrom(rec), rec.character);
-    notice.show(m.kind, m.text);
-    sync();
-  };
 }
 
 start().catch(showFatal);

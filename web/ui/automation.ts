@@ -25,6 +25,7 @@ import type { PlayerMode, ReplayPredictionsState } from './player-mode';
 import type { Screen } from './screen';
 import type { PadState } from './gamepad';
 import type { ChallengeState } from '../core/challenges/live-challenge';
+import type { StudyView } from './study';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {
@@ -101,6 +102,8 @@ export interface GlimpseState extends SessionState {
   world: 'flat';
   /** the challenge taken up on the live screen (its attempt, clock, verdict, best time), null for a free performance */
   challenge: ChallengeState | null;
+  /** a study being run: its screen, the participant, the attempt on screen and the rows so far; null without one */
+  study: ReturnType<StudyView['state']>;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
   /**
@@ -275,6 +278,7 @@ export interface AutomationParts {
   clutch(): ClutchView;
   gamepad(): PadState;
   challenge(): ChallengeState | null;
+  study(): ReturnType<StudyView['state']>;
   coach(): string | null;
   dock: { readonly open: boolean; readonly drawer: boolean };
   editor: Pick<EditorSession, 'isOpen'>;
@@ -337,6 +341,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     gamepad: a.gamepad(),
     world: 'flat',
     challenge: a.challenge(),
+    study: a.study(),
     characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,
     coach: (({ text }) => (text === null ? null : { text }))({ text: a.coach() }),
     panel: { open: a.dock.open, drawer: a.dock.drawer },

@@ -67,6 +67,8 @@ export interface PanelActions {
   recording: RecordingActions;
   ghost: GhostChoice;
   challenge: ChallengeChoice;
+  /** the study designer: make a study, run it, see results */
+  study(): void;
   /** the player is showing a recording: the panel shows what applies to it */
   player: { readonly active: boolean; close(): void; share(): void; download(): void };
 }
@@ -159,6 +161,7 @@ export class Panel {
     kit.button(moreButtons, 'Step', 'One step of 1/60 s while paused.', () => session.stepOnce(), '.');
     kit.button(moreButtons, 'Mapping editor', 'Make your own mapping: pose the character at each corner of the square.', () => actions.editor(), 'E');
     kit.button(moreButtons, 'Guide again', 'Show the first-minute guide again.', () => actions.coach());
+    kit.button(moreButtons, 'Study…', 'Run a user study: choose challenges and conditions (predictions off and on, say), share the design as a link, collect every attempt and plot the results. Nothing leaves the browser unless you download it.', () => actions.study());
 
     const playerPart = el('div', 'pn-essentials');
     this.playing.append(playerPart);

@@ -4,7 +4,7 @@
 // itself, the phone layout keeps the character in view, and the small things a user trips over.
 // Simulated time runs under the manual clock: what happens depends on the steps, not the machine.
 import { describe, expect, test } from 'vitest';
-import { advance, browserSuite, frames, manualClock, moveToInput, open, panelButton, panelControl, screenshotPath, takeHold, touchDrag, touchPath, until, type App } from './browser';
+import { advance, browserSuite, frames, manualClock, moveToInput, open, panelButton, panelControl, screenshotPath, shows, takeHold, touchDrag, touchPath, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -141,7 +141,8 @@ describe('the first minute', () => {
     expect(hud).toMatch(/look-ahead 0\.35 s/);
     expect(hud).not.toMatch(/fps|gen |A 0|K \d|refresh|age /);
     expect(await a.page.locator('#hud .hud-warn:visible').count()).toBe(0);
-    expect(await a.page.textContent('#legend')).toMatch(/stays up/);
+    // the colours are explained once the first predictions are drawn (a loaded machine may take a few frames)
+    await shows(a, '#legend', 'stays up');
     await a.page.screenshot({ path: screenshotPath(`first-minute-1-${name}.png`) });
     const sq = s.inputSquare;
     const at = (u: number, v: number) => ({ x: sq.x + u * sq.size, y: sq.y + (1 - v) * sq.size });

@@ -10,7 +10,8 @@ export default defineConfig({
     globalSetup: ['tests/e2e/global-setup.ts'],
     // one browser at a time: the machine has two cores and the tests measure motion over real time
     fileParallelism: false,
-    testTimeout: 30_000,
+    // a hang still fails; a loaded 2-core machine meets this with a wide margin
+    testTimeout: 120_000,
     hookTimeout: 90_000,
     reporters: ['verbose'],
   },

@@ -35,8 +35,14 @@ export interface Advanced {
   waits: number;
 }
 
-/** Waits (yields) at most this many times in a row for one frame's predictions before giving up. */
-const MAX_YIELDS = 20_000;
+/**
+ * Waits at most this long (wall ms) for one frame's predictions before giving up. Not a speed
+ * requirement: a worker that fails is timed out, replaced and asked again by the pool, and
+ * automatic control stops with its own message after a few failures, so this only catches a
+ * page that has stopped answering at all. A yield is a fraction of a millisecond, so a count of
+ * them would be a wall-clock bound a loaded machine can miss.
+ */
+const MAX_WAIT_MS = 120_000;
 
 export class ManualClock {
   on = false;
@@ -65,6 +71,7 @@ export class ManualClock {
         let k = Math.min(Math.floor(this.owed / dt + 1e-9), limit - done.steps);
         this.owed -= k * dt;
         let held: Hold | null = null;
+        const since = performance.now();
         for (let tries = 0; k > 0; tries++) {
           const r = host.stepBy(k);
           k -= r.taken;
@@ -72,7 +79,7 @@ export class ManualClock {
           held = r.held;
           if (k === 0 || held === null) break;
           if (tries === 0) done.waits++;
-          if (tries >= MAX_YIELDS) throw new Error(`advance: the predictions for step ${done.steps} never came back`);
+          if (performance.now() - since > MAX_WAIT_MS) throw new Error(`advance: the predictions for step ${done.steps} never came back (${MAX_WAIT_MS / 1000} s)`);
           await host.yield();
         }
         if (k > 0 && held === null && host.blocked()) throw new Error(`advance: stopped after ${done.steps} steps: ${host.blocked()}`);

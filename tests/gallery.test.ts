@@ -43,7 +43,7 @@ const PIECES: Piece[] = [
   { file: 'luxo-hop', title: 'Luxo hops', character: 'luxo', balance: false,
     script: [[0.5, 0.5, 0.5], [0.5, 0.0, 0.6], [0.5, 1.0, 0.15], [0.5, 0.0, 0.5], [0.5, 0.5, 0.6], [0.5, 0.0, 0.6], [0.5, 1.0, 0.15], [0.5, 0.0, 0.5], [0.5, 0.5, 1.5]] },
   { file: 'luxo-backflip', title: 'Luxo backflip, landed on its base', character: 'luxo', balance: false,
-    script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.18], [0.75, 0.0, 0.9], [0.5, 0.5, 1.5]] },
+    script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.2], [0.5, 0.0, 0.9], [0.5, 0.5, 1.5]] },
   // Automatic balance throughout (COM over the feet, 75 px samples, 0.35 s look-ahead). The
   // performer sinks into the deepest squat with the cursor eased left (the deep squat balances a
   // little behind the middle), holds it, then springs up in one move with the cursor to the right

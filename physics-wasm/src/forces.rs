@@ -1,9 +1,10 @@
 //! Generalised forces gathered by the stages of one step, before the velocity solve.
 //!
-//! The unknown of the solve is the end-of-step rate vector x' = (ċ', q̇') — COM velocity (floating
-//! bodies only) then the rotational coordinates. Stiff forces are linearly implicit in it:
-//!   joint actuators   τ_k = r_k − d_k·q̇'_k                        (diagonal)
-//!   contact springs   f   = f0 − c·(g·x'),  g the contact direction's Jacobian row
+//! The unknown of the solve is the step's rate vector x = (ċ, q̇) — COM velocity (floating bodies
+//! only) then the rotational coordinates — by which the coordinates drift: q' = q + h·x. Stiff
+//! forces are linearly implicit in it:
+//!   joint actuators   τ_k = r_k − d_k·x_k                           (diagonal)
+//!   contact springs   f   = f0 − c·(g·x),  g the contact direction's Jacobian row
 //! so they stay stable at a step far longer than the lightest link's period under them.
 
 use crate::model::{MAX_CONTACTS, MAX_COORDS};
@@ -27,6 +28,9 @@ pub struct Forces {
     pub pd_stiff: [f64; MAX_COORDS],
     pub pd_kd: [f64; MAX_COORDS],
     pub pd_limit: [f64; MAX_COORDS],
+    /// where in the step each actuator is evaluated (integrate.rs): ½ is the implicit midpoint,
+    /// 1 backward Euler; a joint too stiff to resolve at the step gets more than ½
+    pub pd_theta: [f64; MAX_COORDS],
     /// implicit contact rows in use (their data lives in `ContactRows`)
     pub rows: usize,
 }
@@ -39,6 +43,8 @@ pub struct Row {
     pub f0: f64,
     pub c: f64,
     pub contact: usize,
+    /// the contact point's x at the step's start (a sliding point's anchor is dragged from it)
+    pub x: f64,
     /// normal rows never pull; tangential rows are clamped to the cone of their contact's normal
     pub normal: bool,
     /// the velocity solve's first guess: the normal force pushed at the step's start (explicitly),
@@ -48,7 +54,7 @@ pub struct Row {
 
 impl Forces {
     pub fn zero() -> Forces {
-        Forces { com: DVec2::ZERO, q: [0.0; MAX_COORDS], implicit_r: [0.0; MAX_COORDS], implicit_d: [0.0; MAX_COORDS], pd_r: [0.0; MAX_COORDS], pd_stiff: [0.0; MAX_COORDS], pd_kd: [0.0; MAX_COORDS], pd_limit: [0.0; MAX_COORDS], rows: 0 }
+        Forces { com: DVec2::ZERO, q: [0.0; MAX_COORDS], implicit_r: [0.0; MAX_COORDS], implicit_d: [0.0; MAX_COORDS], pd_r: [0.0; MAX_COORDS], pd_stiff: [0.0; MAX_COORDS], pd_kd: [0.0; MAX_COORDS], pd_limit: [0.0; MAX_COORDS], pd_theta: [0.5; MAX_COORDS], rows: 0 }
     }
 }
 
@@ -57,7 +63,7 @@ pub struct ContactRows(pub [Row; MAX_ROWS]);
 
 impl ContactRows {
     pub fn new() -> ContactRows {
-        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, normal: true, pushing: false }; MAX_ROWS])
+        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, x: 0.0, normal: true, pushing: false }; MAX_ROWS])
     }
 }
 

@@ -1,19 +1,25 @@
-//! Integration: symplectic Euler in momentum form, i.e. a leapfrog whose stored momenta are the
-//! half-step momenta.
+//! Integration: the implicit midpoint rule in momentum form, with the stiff forces at their own
+//! point θ of the step (a one-leg θ-method). The stored momenta p are those at the step's start.
 //!
-//!   kick:   (M + dt·D + dt·Σ c gᵀg) x' = p + dt·(F + ∂T/∂q + r + Σ f0 g)     x' = (ċ', q̇')
-//!   p'  = p + dt·(F + ∂T/∂q + τ(x') + Σ gᵀ f(x'))
-//!   drift:  (c, q)' = (c, q) + dt·x'
+//!   (M(q̄) + Σ θ h ∂F/∂x) x = p + h·(½ S(q̄, x) + Σ θ F(x)),   q̄ = q + ½ h x
+//!   p' = p + h·(S(q̄, x) + Σ F(x)),   (c, q)' = (c, q) + h·x
+//!
+//! S are the smooth forces (gravity, ∂T/∂q), taken at the midpoint q̄ with the step's rate x: for
+//! them the step is the implicit midpoint rule, symmetric and second order, and for a mass matrix
+//! that changes with the configuration too (the double pendulum, a tumbling chain), where the
+//! symplectic Euler before it was first order and let energy drift by 10 % in 10 s. The step
+//! (step.rs) finds q̄ by a predictor and one corrector. F are the stiff forces: PD actuators at
+//! their θ ∈ [½, 1] (pd.rs), joint limits and ground contact at θ = 1 (backward Euler), which
+//! damps modes far faster than the step instead of letting them ring.
 //!
 //! `system` builds the kick's matrix and right-hand side without the bounded forces; the active
-//! set (solve.rs) adds those and solves for x'; `kick_drift` then applies exactly the forces that
+//! set (solve.rs) adds those and solves for x; `kick_drift` then applies exactly the forces that
 //! solve saw.
 //!
 //! Momentum form matters: the root coordinates (COM translation, root angle) are cyclic, so their
 //! momenta change only by external forces. In free flight the linear momentum changes by exactly
-//! dt·M·g per step and the angular momentum about the COM not at all, and the COM runs on the
-//! exact parabola of the leapfrog. The energy of conservative motion oscillates at O((ω·dt)²)
-//! with no drift when read with synchronised momenta (see `Sim::energy`).
+//! h·M·g per step and the angular momentum about the COM not at all, and the COM runs on the
+//! exact parabola (the midpoint rule is exact for a constant force).
 
 use crate::dynamics::Matrix;
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
@@ -21,44 +27,39 @@ use crate::model::{Model, MAX_COORDS};
 use crate::solve::Big;
 use crate::state::State;
 
-/// The kick's linear system before the active set's forces: `a·x' = rhs`.
+/// The kick's linear system before the active set's forces: `a·x = rhs`.
 pub struct Kick {
-    /// explicit generalised force on every rate: gravity on the COM, ∂T/∂q, the joint limits'
-    /// constant part
+    /// the explicit generalised force on every rate over the step: the smooth forces at the
+    /// midpoint, the joint limits' constant part
     pub explicit: [f64; MAX_RATES],
-    /// M + dt·D (the joint limits' damping)
+    /// M(q̄) + h·D (the joint limits' damping)
     pub a: Big,
-    /// p + dt·explicit
+    /// p + h·(½·smooth + the limits' constant part)
     pub rhs: [f64; MAX_RATES],
 }
 
-pub fn system(model: &Model, s: &State, mass: &Matrix, dtdq: &[f64; MAX_COORDS], f: &Forces) -> Kick {
-    let dt = model.dt;
+/// `smooth` is gravity and ∂T/∂q at the midpoint, over the rates (COM translation first).
+pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES], f: &Forces, h: f64) -> Kick {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let gravity = [model.mass * s.gravity[0], model.mass * s.gravity[1]];
     let mut explicit = [0.0; MAX_RATES];
     let mut a: Big = [[0.0; MAX_RATES]; MAX_RATES];
-    if model.floating {
-        explicit[0] = f.com.x + gravity[0];
-        explicit[1] = f.com.y + gravity[1];
-        a[0][0] = model.mass;
-        a[1][1] = model.mass;
-    }
-    for k in 0..nc {
-        explicit[off + k] = f.q[k] + dtdq[k] + f.implicit_r[k];
-        for l in 0..nc {
-            a[off + k][off + l] = mass[k][l];
-        }
-        a[off + k][off + k] += dt * f.implicit_d[k];
-    }
     let mut rhs = [0.0; MAX_RATES];
     if model.floating {
-        rhs[0] = s.com_momentum[0] + dt * explicit[0];
-        rhs[1] = s.com_momentum[1] + dt * explicit[1];
+        for ax in 0..2 {
+            explicit[ax] = smooth[ax];
+            a[ax][ax] = model.mass;
+            rhs[ax] = s.com_momentum[ax] + 0.5 * h * smooth[ax];
+        }
     }
     for k in 0..nc {
-        rhs[off + k] = s.p[k] + dt * explicit[off + k];
+        let i = off + k;
+        explicit[i] = smooth[i] + f.implicit_r[k];
+        for l in 0..nc {
+            a[i][off + l] = mass[k][l];
+        }
+        a[i][i] += h * f.implicit_d[k];
+        rhs[i] = s.p[k] + h * (0.5 * smooth[i] + f.implicit_r[k]);
     }
     Kick { explicit, a, rhs }
 }
@@ -66,31 +67,38 @@ pub fn system(model: &Model, s: &State, mass: &Matrix, dtdq: &[f64; MAX_COORDS],
 /// Kicks the momenta with the forces at the solved rates and drifts the coordinates by them.
 /// `drive` is the active set's saturated drives (0: implicit), `contact` each row's settled force.
 #[allow(clippy::too_many_arguments)]
-pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], drive: &[f64; MAX_COORDS], contact: &[f64; MAX_ROWS]) {
-    let dt = model.dt;
+pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], drive: &[f64; MAX_COORDS], contact: &[f64; MAX_ROWS], h: f64) {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
     let n = off + nc;
     let mut total = kick.explicit;
+    // h·(θ − ½)·F of the stiff forces: what their θ put into p beyond the motion's momenta
+    let mut lag = [0.0; MAX_RATES];
     for k in 0..nc {
-        total[off + k] -= f.implicit_d[k] * rates[off + k];
+        let limit = f.implicit_r[k] - f.implicit_d[k] * rates[off + k];
         let drive = if drive[k] != 0.0 { drive[k] } else { f.pd_r[k] - f.pd_stiff[k] * rates[off + k] };
-        total[off + k] += drive - f.pd_kd[k] * rates[off + k];
+        let pd = drive - f.pd_kd[k] * rates[off + k];
+        total[off + k] += pd - f.implicit_d[k] * rates[off + k];
+        lag[off + k] = -h * ((f.pd_theta[k] - 0.5) * pd + 0.5 * limit);
     }
     for (i, r) in rows.0[..f.rows].iter().enumerate() {
         for k in 0..n {
             total[k] += r.g[k] * contact[i];
+            lag[k] -= 0.5 * h * r.g[k] * contact[i];
         }
     }
     if model.floating {
+        s.com_lag = [lag[0], lag[1]];
+    }
+    s.lag[..nc].copy_from_slice(&lag[off..off + nc]);
+    if model.floating {
         for ax in 0..2 {
-            s.com_momentum[ax] += dt * total[ax];
-            s.com[ax] += dt * rates[ax];
+            s.com_momentum[ax] += h * total[ax];
+            s.com[ax] += h * rates[ax];
         }
     }
     for k in 0..nc {
-        s.p[k] += dt * total[off + k];
-        s.q[k] += dt * rates[off + k];
+        s.p[k] += h * total[off + k];
+        s.q[k] += h * rates[off + k];
     }
-    s.step += 1;
 }

@@ -394,10 +394,10 @@ impl Sim {
         Ok(())
     }
 
-    /// Mechanical energy (kinetic + gravitational; contact springs excluded), read with the
-    /// synchronised momenta p + dt/2·F(q) of the leapfrog, where the stored p are half-step values.
+    /// Mechanical energy (kinetic + gravitational; contact springs excluded), J. The stored
+    /// momenta are the step's start values, so this is the energy at the state's time.
     pub fn energy(&mut self) -> Result<f64, String> {
-        let (qd, com_vel) = self.synchronised_rates()?;
+        let (qd, com_vel) = self.rates()?;
         let d = step::derive(&self.model, &self.state, &mut self.ws)?;
         let nc = self.model.coords();
         let mut t = 0.5 * self.model.mass * com_vel.length_squared();
@@ -411,14 +411,21 @@ impl Sim {
         Ok(t + v)
     }
 
-    /// Angular momentum about the whole body's COM, kg·m²/s (synchronised like `energy`).
+    /// Angular momentum about the whole body's COM, kg·m²/s.
     pub fn angular_momentum(&mut self) -> Result<f64, String> {
-        let (qd, com_vel) = self.synchronised_rates()?;
+        let (qd, com_vel) = self.rates()?;
         step::derive(&self.model, &self.state, &mut self.ws)?;
         self.ws.qd = qd;
         self.ws.com_vel = com_vel;
         crate::kinematics::velocities(&self.model, &mut self.ws);
-        let g = self.com();
+        let g = {
+            let mut g = DVec2::ZERO;
+            for (i, l) in self.model.links.iter().enumerate() {
+                g += l.mass * self.ws.pos[i];
+            }
+            g / self.model.mass
+        };
+        let com_vel = self.ws.com_vel;
         let mut l = 0.0;
         for (i, link) in self.model.links.iter().enumerate() {
             l += link.inertia * self.ws.omega[i] + link.mass * (self.ws.pos[i] - g).perp_dot(self.ws.vel[i] - com_vel);
@@ -426,46 +433,68 @@ impl Sim {
         Ok(l)
     }
 
-    /// COM velocity, synchronised with the positions.
+    /// COM velocity, m/s: the linear momentum over the mass, exact while nothing touches (while
+    /// the ground pushes, the stored momentum plus the contact's lag, see state.rs).
     pub fn com_velocity(&mut self) -> Result<DVec2, String> {
-        Ok(self.synchronised_rates()?.1)
+        Ok(self.rates()?.1)
     }
 
-    /// q̇ and ċ at the positions' time: half a kick of the conservative forces beyond the stored p.
-    fn synchronised_rates(&mut self) -> Result<([f64; MAX_COORDS], DVec2), String> {
-        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+    /// q̇ and ċ at the state's time: the stored momenta plus the stiff forces' lag (state.rs).
+    fn rates(&mut self) -> Result<([f64; MAX_COORDS], DVec2), String> {
+        let s = &self.state;
         let nc = self.model.coords();
-        let mut dtdq = [0.0; MAX_COORDS];
-        crate::dynamics::velocity_forces(&self.model, &self.ws, &mut dtdq);
-        let mut f = crate::forces::Forces::zero();
-        step::gravity(&self.model, &self.state, &self.ws, &mut f);
-        let half = 0.5 * self.model.dt;
-        let mut p = self.state.p;
+        let d = step::derive(&self.model, s, &mut self.ws)?;
+        let mut qd = [0.0; MAX_COORDS];
         for k in 0..nc {
-            p[k] += half * (f.q[k] + dtdq[k]);
+            qd[k] = s.p[k] + s.lag[k];
         }
-        let mut l = d.mass;
-        crate::dynamics::cholesky(&mut l, nc)?;
-        crate::dynamics::solve(&l, nc, &mut p);
-        let com_vel = if self.model.floating {
-            (DVec2::new(self.state.com_momentum[0], self.state.com_momentum[1]) + half * self.model.mass * DVec2::new(self.state.gravity[0], self.state.gravity[1])) / self.model.mass
-        } else {
-            DVec2::ZERO
-        };
-        Ok((p, com_vel))
+        crate::dynamics::solve(&d.chol, nc, &mut qd);
+        let com_vel = if self.model.floating { DVec2::new(s.com_momentum[0] + s.com_lag[0], s.com_momentum[1] + s.com_lag[1]) / self.model.mass } else { DVec2::ZERO };
+        Ok((qd, com_vel))
     }
 
-    /// Sets joint rates (and the root's) directly, for tests of free motion: q̇ → p = M q̇.
+    /// The coordinate rates: the root's angular rate (floating) then the joint rates, rad/s.
+    pub fn coordinate_rates(&mut self) -> Result<Vec<f64>, String> {
+        let nc = self.model.coords();
+        Ok(self.rates()?.0[..nc].to_vec())
+    }
+
+    /// Sets the COM velocity and the coordinate rates (root angular rate if floating, then
+    /// every joint's), as initial conditions: q̇ → p = M q̇. A fixed root takes no COM velocity.
     pub fn set_rates(&mut self, com_vel: DVec2, qd: &[f64]) -> Result<(), String> {
         let nc = self.model.coords();
+        let what = if self.model.floating { "the root's angular rate then one per joint" } else { "one per joint" };
         if qd.len() != nc {
-            return Err(format!("setRates: needs {nc} rates"));
+            return Err(format!("setRates: '{}' needs {nc} rates ({what}), got {}", self.model.name, qd.len()));
+        }
+        if let Some(i) = qd.iter().position(|a| !a.is_finite() || a.abs() > 1e3) {
+            return Err(format!("setRates: rate {i} is {}, not a finite number within ±1000 rad/s", qd[i]));
+        }
+        if !com_vel.is_finite() || com_vel.abs().max_element() > 1e3 {
+            return Err(format!("setRates: COM velocity ({}, {}) is not finite within ±1000 m/s", com_vel.x, com_vel.y));
+        }
+        if !self.model.floating && com_vel != DVec2::ZERO {
+            return Err(format!("setRates: '{}' has a fixed root, so its COM velocity cannot be set", self.model.name));
         }
         let d = step::derive(&self.model, &self.state, &mut self.ws)?;
         for k in 0..nc {
             self.state.p[k] = (0..nc).map(|l| d.mass[k][l] * qd[l]).sum();
         }
         self.state.com_momentum = [self.model.mass * com_vel.x, self.model.mass * com_vel.y];
+        self.state.com_lag = [0.0; 2];
+        self.state.lag = [0.0; MAX_COORDS];
+        Ok(())
+    }
+
+    /// Moves the whole body so that its COM is at (x, y), m (floating characters only).
+    pub fn place_com(&mut self, x: f64, y: f64) -> Result<(), String> {
+        if !self.model.floating {
+            return Err(format!("setCom: '{}' has a fixed root", self.model.name));
+        }
+        if !x.is_finite() || !y.is_finite() || x.abs() > 1e3 || y.abs() > 1e3 {
+            return Err(format!("setCom: ({x}, {y}) is not finite within ±1000 m"));
+        }
+        self.set_com(x, y);
         Ok(())
     }
 

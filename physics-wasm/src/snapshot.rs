@@ -18,7 +18,7 @@ use crate::model::{Model, MAX_CONTACTS, MAX_COORDS};
 use crate::state::State;
 
 pub const MAGIC: [u8; 4] = *b"GLMS";
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 const HEADER: usize = 24;
 /// larger than any character's snapshot: the boundary refuses bigger inputs before copying them
 pub const MAX_BYTES: usize = 4096;
@@ -108,6 +108,8 @@ pub const FIELDS: &[Field] = &[
     Field { name: "com momentum", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.com_momentum), load: |s, w| s.com_momentum.copy_from_slice(w), check: any },
     Field { name: "q", len: Len::Coords, save: |s, w| w.copy_from_slice(&s.q[..w.len()]), load: |s, w| s.q[..w.len()].copy_from_slice(w), check: any },
     Field { name: "p", len: Len::Coords, save: |s, w| w.copy_from_slice(&s.p[..w.len()]), load: |s, w| s.p[..w.len()].copy_from_slice(w), check: any },
+    Field { name: "com lag", len: Len::Fixed(2), save: |s, w| w.copy_from_slice(&s.com_lag), load: |s, w| s.com_lag.copy_from_slice(w), check: any },
+    Field { name: "lag", len: Len::Coords, save: |s, w| w.copy_from_slice(&s.lag[..w.len()]), load: |s, w| s.lag[..w.len()].copy_from_slice(w), check: any },
     Field { name: "target", len: Len::Dof, save: |s, w| w.copy_from_slice(&s.targets[..w.len()]), load: |s, w| s.targets[..w.len()].copy_from_slice(w), check: any },
     Field { name: "contact flag", len: Len::Contacts, save: |s, w| w.copy_from_slice(&s.contact_active[..w.len()]), load: |s, w| s.contact_active[..w.len()].copy_from_slice(w), check: contact_flags },
     Field { name: "anchor", len: Len::Contacts, save: |s, w| w.copy_from_slice(&s.anchors[..w.len()]), load: |s, w| s.anchors[..w.len()].copy_from_slice(w), check: any },
@@ -174,7 +176,7 @@ const MAX_PAYLOAD: usize = {
 
 // Box2D's tripwire: a State field added or resized changes the size, and then it needs its row
 // in FIELDS (and VERSION a bump) before this number is updated.
-const _: () = assert!(std::mem::size_of::<State>() == 760, "State changed: give the new field a row in snapshot::FIELDS, bump VERSION, then update this size");
+const _: () = assert!(std::mem::size_of::<State>() == 872, "State changed: give the new field a row in snapshot::FIELDS, bump VERSION, then update this size");
 // every snapshot the limits allow fits the buffer the boundary accepts
 const _: () = assert!(HEADER + 8 * MAX_PAYLOAD + 8 <= MAX_BYTES);
 

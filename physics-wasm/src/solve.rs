@@ -1,8 +1,8 @@
-//! The velocity solve and its active set: which bounded forces act, and how, at the end-of-step
-//! rates x' = (ċ', q̇').
+//! The velocity solve and its active set: which bounded forces act, and how, at the step's rates
+//! x' = (ċ', q̇') (the coordinates drift by h·x').
 //!
 //! The kick (integrate.rs) is linear in x' once every bounded force is either implicit in x' or a
-//! constant: (A + Σ dt·c·g hᵀ) x' = b + Σ dt·f0·g. The bounds are
+//! constant: (A + Σ w·c·g hᵀ) x' = b + Σ w·f0·g, w = θ·h the force's weight. The bounds are
 //!   - a PD drive's torque limit: a drive past it becomes the limit, a constant;
 //!   - a normal contact row never pulls: one that would leaves the solve;
 //!   - friction within the cone μ·Fn': sticking friction is the implicit spring-damper to its
@@ -23,7 +23,6 @@
 
 use crate::dynamics::lu_solve;
 use crate::forces::{ContactRows, Forces, Row, MAX_RATES, MAX_ROWS};
-use crate::kinematics::Workspace;
 use crate::model::{Model, MAX_COORDS};
 use crate::state::State;
 
@@ -68,11 +67,11 @@ impl ActiveSet {
 
 /// Solves `a·x' = rhs` with the bounded forces of `f` and `rows` sorted out by the active set;
 /// returns the end-of-step rates of the last solve and the set it was solved with.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES]) -> Result<([f64; MAX_RATES], ActiveSet), String> {
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
     let mut set = ActiveSet::first_guess(f, rows);
     let mut rates = [0.0; MAX_RATES];
     for round in 0..MAX_ROUNDS {
-        rates = solve_with(model, f, rows, a, rhs, &set)?;
+        rates = solve_with(model, f, rows, a, rhs, &set, h)?;
         if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, &mut set) {
             break;
         }
@@ -81,21 +80,23 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64;
 }
 
 /// One velocity solve: the system matrix with the active set's implicit forces added, the
-/// constants of the rest on the right-hand side.
-fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], set: &ActiveSet) -> Result<[f64; MAX_RATES], String> {
-    let dt = model.dt;
+/// constants of the rest on the right-hand side. The step's corrector calls it again with the
+/// set the first solve settled on.
+pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
+    let dt = h;
     let off = if model.floating { 2 } else { 0 };
     let n = off + model.coords();
     let mut l = *a;
     let mut x = *rhs;
     for k in 0..model.coords() {
-        // the damper always acts; only the drive saturates
-        l[off + k][off + k] += dt * f.pd_kd[k];
+        // an actuator weighs θ·h in the solve (pd.rs); the damper always acts, only the drive saturates
+        let w = dt * f.pd_theta[k];
+        l[off + k][off + k] += w * f.pd_kd[k];
         if set.drive[k] == 0.0 {
-            l[off + k][off + k] += dt * f.pd_stiff[k];
-            x[off + k] += dt * f.pd_r[k];
+            l[off + k][off + k] += w * f.pd_stiff[k];
+            x[off + k] += w * f.pd_r[k];
         } else {
-            x[off + k] += dt * set.drive[k];
+            x[off + k] += w * set.drive[k];
         }
     }
     for (i, r) in rows.0[..f.rows].iter().enumerate() {
@@ -208,7 +209,7 @@ pub fn row_force(model: &Model, r: &Row, rates: &[f64; MAX_RATES]) -> f64 {
 /// anchor is dragged to x + Ft/kt, so that the spring alone holds the cone's force.
 /// Returns each row's force in `out` (rows in order, a tangential row right after its normal).
 #[allow(clippy::too_many_arguments)]
-pub fn settle(model: &Model, s: &mut State, ws: &Workspace, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], mode: &[Mode], out: &mut [f64]) {
+pub fn settle(model: &Model, s: &mut State, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], mode: &[Mode], out: &mut [f64]) {
     let mut normal_force = 0.0;
     for i in 0..f.rows {
         let r = &rows.0[i];
@@ -226,7 +227,7 @@ pub fn settle(model: &Model, s: &mut State, ws: &Workspace, f: &Forces, rows: &C
                 }
             };
             if slides {
-                s.anchors[r.contact] = ws.contact_point(model, r.contact).x + force / model.ground.kt;
+                s.anchors[r.contact] = r.x + force / model.ground.kt;
             }
             force
         };

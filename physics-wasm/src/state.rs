@@ -31,6 +31,10 @@ pub struct State {
     pub q: [f64; MAX_COORDS],
     /// generalised momenta conjugate to q (half-step momenta of the leapfrog)   (coords)
     pub p: [f64; MAX_COORDS],
+    /// the motion's momenta minus the stored ones: h·(θ − ½)·F of the last (sub-)step's stiff
+    /// forces (integrate.rs), so that read-outs see the motion's velocity      (2, coords)
+    pub com_lag: [f64; 2],
+    pub lag: [f64; MAX_COORDS],
     /// desired joint angles of the PD actuators, rad                       (dof)
     pub targets: [f64; MAX_COORDS],
     /// contact points touching the ground: 1.0 or 0.0                      (contacts)
@@ -55,6 +59,8 @@ impl State {
             com_momentum: [0.0; 2],
             q: [0.0; MAX_COORDS],
             p: [0.0; MAX_COORDS],
+            com_lag: [0.0; 2],
+            lag: [0.0; MAX_COORDS],
             targets: [0.0; MAX_COORDS],
             contact_active: [0.0; MAX_CONTACTS],
             anchors: [0.0; MAX_CONTACTS],

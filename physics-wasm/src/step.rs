@@ -1,12 +1,16 @@
 //! One fixed step, as a table of contents of its stages, in a fixed order:
-//!   derive (positions → Jacobians → mass matrix → q̇ = M⁻¹p → velocities)
-//!   → ∂T/∂q → gravity → PD and joint limits → contact rows
-//!   → the kick's system → active-set velocity solve → settle the contact forces → kick and drift
+//!   impact? (a contact point about to strike the ground splits the step into sub-steps)
+//!   then per (sub-)step of length h:
+//!   derive at the start (positions → Jacobians → mass matrix → q̇ = M⁻¹p → velocities)
+//!   → PD and joint limits → contact rows
+//!   → predictor: the smooth forces at the midpoint q + ½h·q̇ → active-set velocity solve
+//!   → corrector: the smooth forces at the midpoint of the solved rates → re-solve in that set
+//!   → settle the contact forces → kick and drift
 //!   → check (finite, within BOUND).
 //! Each stage reads the model and the state only, so two equal states give equal next steps.
 
 use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
-use crate::forces::{ContactRows, Forces, MAX_ROWS};
+use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
 use crate::kinematics::{jacobians, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
 use crate::snapshot::BOUND;
@@ -14,9 +18,20 @@ use crate::state::State;
 use crate::{integrate, solve};
 use glam::DVec2;
 
+/// Sub-steps of an impact step at most. A point striking the ground is first seen inside it up
+/// to |ẏ|·dt deep (13.5 mm at 2.4 m/s for dt = 1/180 s), which made landings depend on the
+/// phase of the step at touch-down; sub-steps bound that to IMPACT_DEPTH.
+pub const MAX_SUBSTEPS: u32 = 8;
+/// the depth a striking point may gain in one sub-step, m
+const IMPACT_DEPTH: f64 = 0.001;
+/// a touching point pressing in faster than this is still in its impact, m/s
+const IMPACT_SPEED: f64 = 0.25;
+
 /// Stages shared by the step and by read-outs that need velocities (energy, momentum).
 pub struct Derived {
     pub mass: Matrix,
+    /// the Cholesky factor of `mass`
+    pub chol: Matrix,
 }
 
 /// positions → Jacobians → mass matrix → velocities q̇ = M⁻¹ p.
@@ -33,12 +48,12 @@ pub fn derive(model: &Model, s: &State, ws: &mut Workspace) -> Result<Derived, S
     ws.qd = qd;
     ws.com_vel = if model.floating { DVec2::new(s.com_momentum[0], s.com_momentum[1]) / model.mass } else { DVec2::ZERO };
     velocities(model, ws);
-    Ok(Derived { mass })
+    Ok(Derived { mass, chol: l })
 }
 
 /// Gravity's generalised force on the rotational coordinates. Zero for a floating body (gravity
 /// acts on its COM alone), the pendulum's restoring torque for a fixed root.
-pub fn gravity(model: &Model, s: &State, ws: &Workspace, f: &mut Forces) {
+pub fn gravity(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_COORDS]) {
     if model.floating {
         return;
     }
@@ -48,26 +63,117 @@ pub fn gravity(model: &Model, s: &State, ws: &Workspace, f: &mut Forces) {
         for &i in &model.moved_by[k] {
             sum += model.links[i].mass * ws.own[i][k].dot(g);
         }
-        f.q[k] += sum;
+        out[k] += sum;
     }
+}
+
+/// The diagonal of M⁻¹ from its Cholesky factor: (M⁻¹)_kk = |L⁻¹ e_k|².
+fn inverse_diagonal(l: &Matrix, n: usize) -> [f64; MAX_COORDS] {
+    let mut out = [0.0; MAX_COORDS];
+    for (k, d) in out.iter_mut().enumerate().take(n) {
+        let mut y = [0.0; MAX_COORDS];
+        for i in k..n {
+            let mut s = if i == k { 1.0 } else { 0.0 };
+            for j in k..i {
+                s -= l[i][j] * y[j];
+            }
+            y[i] = s / l[i][i];
+            *d += y[i] * y[i];
+        }
+    }
+    out
+}
+
+/// The smooth forces (gravity, ∂T/∂q) and the mass matrix at the midpoint q + ½h·x of rates x,
+/// the velocities there being x. Leaves `ws` at the midpoint.
+fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) -> Matrix {
+    let off = if model.floating { 2 } else { 0 };
+    let nc = model.coords();
+    let mut mid = s.clone();
+    if model.floating {
+        for ax in 0..2 {
+            mid.com[ax] += 0.5 * h * x[ax];
+        }
+    }
+    for k in 0..nc {
+        mid.q[k] += 0.5 * h * x[off + k];
+    }
+    positions(model, &mid, ws);
+    jacobians(model, ws);
+    let mut mass: Matrix = [[0.0; MAX_COORDS]; MAX_COORDS];
+    mass_matrix(model, ws, &mut mass);
+    ws.qd[..nc].copy_from_slice(&x[off..off + nc]);
+    ws.com_vel = if model.floating { DVec2::new(x[0], x[1]) } else { DVec2::ZERO };
+    velocities(model, ws);
+    let mut q = [0.0; MAX_COORDS];
+    velocity_forces(model, ws, &mut q);
+    gravity(model, &mid, ws, &mut q);
+    if model.floating {
+        out[0] = model.mass * s.gravity[0];
+        out[1] = model.mass * s.gravity[1];
+    }
+    out[off..off + nc].copy_from_slice(&q[..nc]);
+    mass
+}
+
+/// How many sub-steps this step needs: one unless a contact point strikes the ground in it.
+fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String> {
+    if model.contacts.is_empty() {
+        return Ok(1);
+    }
+    derive(model, s, ws)?;
+    let mut n = 1u32;
+    for c in 0..model.contacts.len() {
+        let x = ws.contact_point(model, c);
+        let vy = ws.point_velocity(model.contacts[c].link, x).y;
+        let fall = -vy * model.dt;
+        let striking = if x.y > 0.0 { x.y < fall } else { -vy > IMPACT_SPEED };
+        if striking {
+            let need = libm::ceil(fall / IMPACT_DEPTH).clamp(1.0, f64::from(MAX_SUBSTEPS));
+            n = n.max(need as u32);
+        }
+    }
+    Ok(n)
+}
+
+/// One (sub-)step of length h: predictor, corrector, kick and drift.
+fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
+    let d = derive(model, s, ws)?;
+    let nc = model.coords();
+    let off = if model.floating { 2 } else { 0 };
+    let minv = inverse_diagonal(&d.chol, nc);
+    let mut f = Forces::zero();
+    crate::pd::actuators(model, s, &minv, h, &mut f);
+    crate::contact::ground(model, s, ws, h, &mut f, rows);
+    let mut x = [0.0; MAX_RATES];
+    if model.floating {
+        x[0] = ws.com_vel.x;
+        x[1] = ws.com_vel.y;
+    }
+    x[off..off + nc].copy_from_slice(&ws.qd[..nc]);
+    let mut smooth = [0.0; MAX_RATES];
+    let mass = smooth_at(model, s, &x, h, ws, &mut smooth);
+    let kick = integrate::system(model, s, &mass, &smooth, &f, h);
+    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, h)?;
+    let mass = smooth_at(model, s, &first, h, ws, &mut smooth);
+    let kick = integrate::system(model, s, &mass, &smooth, &f, h);
+    let x = solve::solve_with(model, &f, rows, &kick.a, &kick.rhs, &set, h)?;
+    let mut contact = [0.0; MAX_ROWS];
+    solve::settle(model, s, &f, rows, &x, &set.mode, &mut contact);
+    integrate::kick_drift(model, s, &kick, &f, rows, &x, &set.drive, &contact, h);
+    Ok(())
 }
 
 /// Advances `s` by one step. On error (a singular solve, a non-finite or exploding value) `s`
 /// is left exactly as it was.
 pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows) -> Result<(), String> {
+    let n = substeps(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    let h = model.dt / f64::from(n);
     let mut next = s.clone();
-    let d = derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
-    let mut dtdq = [0.0; MAX_COORDS];
-    velocity_forces(model, ws, &mut dtdq);
-    let mut f = Forces::zero();
-    gravity(model, &next, ws, &mut f);
-    crate::pd::actuators(model, &next, &mut f);
-    crate::contact::ground(model, &mut next, ws, &mut f, rows);
-    let kick = integrate::system(model, &next, &d.mass, &dtdq, &f);
-    let (rates, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs).map_err(|e| blown(model, s, &e))?;
-    let mut contact = [0.0; MAX_ROWS];
-    solve::settle(model, &mut next, ws, &f, rows, &rates, &set.mode, &mut contact);
-    integrate::kick_drift(model, &mut next, &kick, &f, rows, &rates, &set.drive, &contact);
+    for _ in 0..n {
+        advance(model, &mut next, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    }
+    next.step += 1;
     check(model, &next).map_err(|e| blown(model, s, &e))?;
     *s = next;
     Ok(())

@@ -139,8 +139,10 @@ fn every_mutated_snapshot_is_rejected_and_the_state_kept() {
         longer.push(0);
         check(&longer, "one byte longer", &mut sim);
         let mut other_version = good.clone();
-        other_version[4] = 2;
-        check(&other_version, "version 2", &mut sim);
+        // version 1 stored half-step momenta; the midpoint integrator stores the step's start's
+        let other = physics_wasm::snapshot::VERSION - 1;
+        other_version[4..6].copy_from_slice(&other.to_le_bytes());
+        check(&other_version, "an older version", &mut sim);
         let other = &all[(ci + 1) % all.len()];
         check(&other.sim().snapshot(), &format!("{}'s snapshot", other.name), &mut sim);
         // NaN, infinities and huge values in each f64 field, with a valid checksum so that the
@@ -183,6 +185,8 @@ fn a_snapshot_carries_every_state_field() {
         s.gravity = [next(), -next()];
         s.com = [next(), next()];
         s.com_momentum = [next(), next()];
+        s.com_lag = [next(), -next()];
+        s.q[..nc].iter_mut().chain(s.lag[..nc].iter_mut()).for_each(|v| *v = -next());
         s.q[..nc].iter_mut().chain(s.p[..nc].iter_mut()).chain(s.targets[..dof].iter_mut()).for_each(|v| *v = next());
         for k in 0..nct {
             s.contact_active[k] = (k % 2) as f64;
@@ -294,6 +298,7 @@ fn custom_mappings_keep_their_pinned_hashes() {
     // Mappings moved out of the Model into the Sim's MappingTable; these values were measured
     // before the move, so they pin that a custom mapping's identity, and with it the snapshot
     // bytes, is what it was (the golden scripts pin it for the characters' own mappings).
+    // Re-pinned when the integrator became the implicit midpoint (issue 15): every trajectory moved.
     let mut sim = Sim::new("luxo").unwrap();
     sim.step(30).unwrap();
     sim.add_mapping(r#"{"name": "nod", "nu": 2, "nv": 1, "posesDeg": [[[30, -70, -60], [30, -70, 60]]], "mirror": [["hinge", "neck"]]}"#).unwrap();
@@ -302,14 +307,14 @@ fn custom_mappings_keep_their_pinned_hashes() {
     sim.step(180).unwrap();
     let added = physics_wasm::hash::hex(sim.state_hash());
     println!("golden custom mapping added: {added}");
-    assert_eq!(added, "2c92806c0fafe7ea");
+    assert_eq!(added, "c323ccef4e5bf7b1");
     // replacing the active mapping re-evaluates the input under the new grid
     sim.add_mapping(r#"{"name": "nod", "nu": 1, "nv": 2, "posesDeg": [[[10, -50, -20]], [[20, -60, 30]]]}"#).unwrap();
     sim.set_input(0.3, 0.7).unwrap();
     sim.step(60).unwrap();
     let replaced = physics_wasm::hash::hex(sim.state_hash());
     println!("golden custom mapping replaced: {replaced}");
-    assert_eq!(replaced, "43786ec5e069fcb4");
+    assert_eq!(replaced, "b5f8e671380bc8aa");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

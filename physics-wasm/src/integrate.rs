@@ -76,10 +76,11 @@ pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &
     let mut lag = [0.0; MAX_RATES];
     for k in 0..nc {
         let limit = f.implicit_r[k] - f.implicit_d[k] * rates[off + k];
+        let theta = if drive[k] != 0.0 { 1.0 } else { f.pd_theta[k] };
         let drive = if drive[k] != 0.0 { drive[k] } else { f.pd_r[k] - f.pd_stiff[k] * rates[off + k] };
         let pd = drive - f.pd_kd[k] * rates[off + k];
         total[off + k] += pd - f.implicit_d[k] * rates[off + k];
-        lag[off + k] = -h * ((f.pd_theta[k] - 0.5) * pd + 0.5 * limit);
+        lag[off + k] = -h * ((theta - 0.5) * pd + 0.5 * limit);
     }
     for (i, r) in rows.0[..f.rows].iter().enumerate() {
         for k in 0..n {

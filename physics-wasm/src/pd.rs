@@ -4,8 +4,8 @@
 //! at the coordinates q + θ·h·x and the rate x,
 //!   τ = ks (θd − q − θ h x) − kd x  =  r − (θ h ks + kd) x,   r = ks (θd − q).
 //! θ = ½ is the implicit midpoint: second order, no numerical damping, and A-stable, so the
-//! step response follows the continuous law (the biped's knee within 0.5 % of the step, where
-//! stable PD, θ = 1, over-damped it by dt·ks and was 9 % off). But the midpoint does not damp
+//! step response follows the continuous law (the biped's knee within 1.7 % of the step, where
+//! stable PD, θ = 1, over-damped it by dt·ks and was 5 % off). But the midpoint does not damp
 //! modes far faster than the step: a stiff, heavily damped joint on a light link (the biped's
 //! ankle, ζ ≈ 8, its fast mode at h·kd/I ≈ 50) would ring at the step rate. So θ rises towards
 //! backward Euler (θ = 1, Tan, Liu & Turk's stable PD) for a joint whose mode the step cannot
@@ -15,6 +15,11 @@
 //! its limit is re-solved with the limit as a constant drive (solve.rs). The damper −kd x always
 //! acts, so a saturated light link (a foot in the air) cannot chatter at the step rate, which an
 //! exactly clamped total torque did at high gain scales (it blew up).
+//! A saturated actuator, damper and all, is at θ = 1, the contacts' θ: a limit torque switches on
+//! whole at a step boundary (a key pose picked, an input jump), and at θ = ½ the ground bore only
+//! half of it in that step and the rest a step late. With the biped's knees and hips at their
+//! 100 N·m limits on a sudden crouch, the un-borne half kicked the body off its feet (up 0.5 m/s,
+//! back 0.5 m/s, +17 J in four steps) where the same model at dt/16 crouches and stands.
 //! Joint limits are stiff one-sided springs, always backward Euler (θ = 1).
 
 use crate::forces::Forces;

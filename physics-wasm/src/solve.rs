@@ -89,8 +89,9 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &
     let mut l = *a;
     let mut x = *rhs;
     for k in 0..model.coords() {
-        // an actuator weighs θ·h in the solve (pd.rs); the damper always acts, only the drive saturates
-        let w = dt * f.pd_theta[k];
+        // an actuator weighs θ·h in the solve (pd.rs), a saturated one h (θ = 1, pd.rs); the
+        // damper always acts, only the drive saturates
+        let w = dt * pd_theta(f, set, k);
         l[off + k][off + k] += w * f.pd_kd[k];
         if set.drive[k] == 0.0 {
             l[off + k][off + k] += w * f.pd_stiff[k];
@@ -114,6 +115,12 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &
     }
     lu_solve(&mut l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
     Ok(x)
+}
+
+/// The θ of actuator k in this solve: its own while its drive is implicit, 1 once the drive
+/// saturates (a constant torque is applied in the same phase as the contacts that bear it, pd.rs).
+pub fn pd_theta(f: &Forces, set: &ActiveSet, k: usize) -> f64 {
+    if set.drive[k] == 0.0 { f.pd_theta[k] } else { 1.0 }
 }
 
 /// Adds a force f0 − c·(h·x') acting along g: dt·c·g hᵀ to the matrix, dt·f0·g to the right side.

@@ -171,19 +171,52 @@ fn pd_step_response(name: &str, dt: f64, joint: usize, step: f64, gain: f64) -> 
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn pd_step_responses_follow_the_continuous_law_within_two_percent_of_the_step() {
     // the continuous law: the same model at a step 32 times finer (the scheme is second order,
-    // so that is within 0.1 % of the limit)
-    // The knee is not there yet: 6.8 % (issue 15 stays open on it; see the README).
-    for (name, joint, what) in [("biped", 0, "hip"), ("luxo", 2, "neck")] {
-        let step = 0.3;
+    // so that is within 0.1 % of the limit). The knee flexes: it stands at 0°, its stop (range
+    // −150°..0°), so a +0.3 rad step would drive it into the joint limit and measure that.
+    for (name, joint, what, step) in [("biped", 0, "hip", 0.3), ("biped", 1, "knee", -0.3), ("luxo", 2, "neck", 0.3)] {
         let got = pd_step_response(name, DT, joint, step, 1.0);
         let fine = pd_step_response(name, DT / 32.0, joint, step, 1.0);
-        let worst = got.iter().zip(&fine).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / step;
+        let worst = got.iter().zip(&fine).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / step.abs();
         assert!(worst <= 0.02, "{name} {what}: the step response strays {:.2} % of the step from the continuous law's", worst * 100.0);
         for gain in [0.1, 0.5, 2.0, 4.0] {
             let r = pd_step_response(name, DT, joint, step, gain);
             let start = r[0] - (r[0] - r[1]);
             let end = *r.last().unwrap();
-            assert!(r.iter().all(|a| a.is_finite()) && (end - start).abs() < 2.0 * step, "{name} {what} at gain scale {gain}: unstable, ended at {end}");
+            assert!(r.iter().all(|a| a.is_finite()) && (end - start).abs() < 2.0 * step.abs(), "{name} {what} at gain scale {gain}: unstable, ended at {end}");
         }
     }
+}
+
+/// The biped on the ground, squat mapping, the input jumping at t = 0 from standing to a
+/// crouch, (u, v) = (0.5, 0.6), held: the COM over `seconds`, every 1/180 s, at step `dt`.
+fn sudden_crouch(dt: f64, seconds: f64) -> Vec<DVec2> {
+    let mut spec: serde_json::Value = serde_json::from_str(Sim::character_spec("biped").unwrap()).unwrap();
+    spec["dt"] = dt.into();
+    let mut sim = Sim::from_json(&spec.to_string()).unwrap();
+    sim.set_mapping("squat").unwrap();
+    sim.set_input(0.5, 0.6).unwrap();
+    let per = (DT / dt).round() as u32;
+    (0..(seconds / DT).round() as u32).map(|_| {
+        sim.step(per).unwrap();
+        assert!(!sim.failed(), "the biped fell in a sudden crouch at dt = {dt}");
+        sim.com()
+    }).collect()
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_sudden_crouch_at_the_torque_limits_follows_the_fine_step() {
+    // The knees' and hips' drives saturate at their 100 N·m limits at once. Saturated drives act
+    // at θ = 1 with the contacts that bear them (pd.rs); at θ = ½ the ground bore half the
+    // torque a step late, and this crouch threw the biped up and back off its feet (COM up
+    // 0.5 m/s in four steps) and it fell, where the same model at dt/16 crouches and stays up.
+    let got = sudden_crouch(DT, 1.0);
+    let fine = sudden_crouch(DT / 16.0, 1.0);
+    let dy = got.iter().zip(&fine).map(|(a, b)| (a.y - b.y).abs()).fold(0.0, f64::max);
+    // the horizontal drift is a balance's: it grows as the crouched body tips, so over half a second
+    let dx = got[..90].iter().zip(&fine).map(|(a, b)| (a.x - b.x).abs()).fold(0.0, f64::max);
+    // Not closer yet: at the product's step the feet slide back about 6 cm as the crouch starts
+    // (20 mm of height, 34 mm of drift), where dt/16 keeps them within 5 mm (README, fidelity).
+    assert!(dy < 0.025, "the COM's height strayed {:.1} mm from the fine step's in a sudden crouch", dy * 1e3);
+    assert!(dx < 0.04, "the COM drifted {:.1} mm from the fine step's in half a second of a sudden crouch", dx * 1e3);
 }

@@ -275,21 +275,24 @@ fn ground_contact_never_adds_energy_at_impacts() {
     // in a step at ct 500 too. The random trials run on after falls (lying, kicking), where
     // contacts come and go most. Every character runs as it is, and the biped also at the ground
     // damping where it pumped.
-    let mut cases: Vec<(String, Box<dyn Fn() -> Sim>)> = Vec::new();
+    // (name, shipped or a variant of a shipped one, the maker)
+    let mut cases: Vec<(String, bool, Box<dyn Fn() -> Sim>)> = Vec::new();
     for c in every_character() {
-        cases.push((c.name.clone(), Box::new(move || c.sim())));
+        cases.push((c.name.clone(), c.shipped(), Box::new(move || c.sim())));
     }
     for ct in [500.0, 800.0] {
-        cases.push((format!("biped at ground ct {ct}"), Box::new(move || biped_with_ground_ct(ct))));
+        cases.push((format!("biped at ground ct {ct}"), true, Box::new(move || biped_with_ground_ct(ct))));
     }
-    let mut worst = (f64::NEG_INFINITY, String::new());
-    let mut note = |rise: f64, what: String| {
-        eprintln!("{what}: energy rose {rise:.1} J beyond what the drives can do");
-        if rise > worst.0 {
-            worst = (rise, what);
-        }
-    };
-    for (name, make) in &cases {
+    // the worst rise of the shipped characters, and of the test-only ones
+    let mut worst = [(f64::NEG_INFINITY, String::new()), (f64::NEG_INFINITY, String::new())];
+    for (name, shipped, make) in &cases {
+        let w = &mut worst[usize::from(!*shipped)];
+        let mut note = |rise: f64, what: String| {
+            eprintln!("{what}: energy rose {rise:.1} J beyond what the drives can do");
+            if rise > w.0 {
+                *w = (rise, what);
+            }
+        };
         let mut sim = make();
         let second = steps_for(&sim, 1.0);
         let (rise, at) = worst_unexplained_rise(&mut sim, &mut |_| (0.96, 0.93), second);
@@ -311,9 +314,13 @@ fn ground_contact_never_adds_energy_at_impacts() {
             }
         }
     }
-    // 12 J: the read-out of a θ-method step. Energy is read from the stored momenta plus the stiff
-    // forces' lag (state.rs), which an input jump changes at once for the stiff joints (θ near 1);
-    // the rises of up to 9.5 J come only at the steps where the random input jumps. The pumping
-    // this guards against was kilojoules.
-    assert!(worst.0 < 12.0, "{}: energy rose {:.2} J in a step beyond what the drives can do", worst.1, worst.0);
+    // 2 J covers the read-out for the shipped characters (under 1 J measured). The read-out
+    // velocity is M⁻¹(p + lag), the lag carrying half the contact's impulse, ½h·F (state.rs), an
+    // O(h·F) term: for the test-only stilts (a 4 kg body on 0.5 kg stilts, ground kn 40 kN/m) a
+    // stilt driven into the ground stores up to 3.5 J in its spring over a few steps at 300–600 N,
+    // and the read-out rises 1–1.5 J a step beyond the drives' work with it (6.6 J at gain scale 2
+    // at worst), so 8 J for them. The pumping this guards against was kilojoules.
+    let [shipped, test_only] = worst;
+    assert!(shipped.0 < 2.0, "{}: energy rose {:.2} J in a step beyond what the drives can do", shipped.1, shipped.0);
+    assert!(test_only.0 < 8.0, "{}: energy rose {:.2} J in a step beyond what the drives can do", test_only.1, test_only.0);
 }

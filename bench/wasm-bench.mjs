@@ -44,14 +44,20 @@ for (const name of Sim.characters()) {
   const from = sim.snapshot();
   const rolloutSteps = Math.round(0.5 / sim.dt);
   let k = 0;
+  // the steps actually simulated: a rollout stops at a failure, and its header says where
+  // (raw[0], steps taken), so one that fell early does not count as the full 0.5 s
+  let simulated = 0;
+  let stoppedEarly = 0;
   const [rollouts, rolloutWall] = timed(() => {
     sim.restore(from);
     const u = (k % 5) / 4, v = ((k >> 2) % 5) / 4;
     k++;
     // the worker's path: rollout() re-evaluates the mapping every step, strobe every 12 steps
-    sim.rollout(u, v, 0.5, 12);
+    const raw = sim.rollout(u, v, 0.5, 12);
+    simulated += raw[0];
+    if (raw[0] < rolloutSteps) stoppedEarly++;
   }, 3);
-  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (rollouts * 0.5) / rolloutWall });
+  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (simulated * sim.dt) / rolloutWall });
 
   let snap;
   const [snaps, snapWall] = timed(() => { snap = sim.snapshot(); }, 1);

@@ -220,3 +220,56 @@ fn a_sudden_crouch_at_the_torque_limits_follows_the_fine_step() {
     assert!(dy < 0.025, "the COM's height strayed {:.1} mm from the fine step's in a sudden crouch", dy * 1e3);
     assert!(dx < 0.04, "the COM drifted {:.1} mm from the fine step's in half a second of a sudden crouch", dx * 1e3);
 }
+
+/// The support block dropped flat with its underside `height` above the ground, at rest:
+/// (the deepest its contact points go, the restitution v_out / v_in of its first bounce).
+fn block_drop(height: f64) -> (f64, f64) {
+    let mut sim = block(1.0);
+    sim.place_com(0.0, height + 0.02).unwrap();
+    let v_in = (2.0 * 9.81 * height).sqrt();
+    let (mut deepest, mut apex, mut touched) = (0.0f64, 0.0f64, false);
+    for _ in 0..steps_for(&sim, 0.6) {
+        sim.step(1).unwrap();
+        let depth = 0.02 - sim.com().y;
+        if depth > 0.0 {
+            touched = true;
+            deepest = deepest.max(depth);
+        }
+        if touched {
+            apex = apex.max(-depth);
+        }
+    }
+    // The speed it left the ground with, from the bounce's apex: free flight is exact (the COM
+    // on the parabola) and the apex is flat, where the speed read at step ends misses the
+    // moment of lift-off by up to g·dt, a quarter of it. The ground lets go where its force
+    // kn·d − cn·ẏ reaches 0, at depth d = (cn/kn)·v: the apex is v²/2g above that, so
+    // apex = v²/2g − (cn/kn)·v, solved for v.
+    let (g, tau) = (9.81, 200.0 / 20000.0);
+    let v_out = g * (tau + (tau * tau + 2.0 * apex / g).max(0.0).sqrt());
+    assert!(touched, "the block dropped from {height} m never landed");
+    (deepest, v_out / v_in)
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_block_dropped_from_thirty_centimetres_lands_the_same_at_every_phase_of_the_step() {
+    // 12 heights around 0.3 m whose fall times differ by dt/12, so touch-down comes at 12 phases
+    // of the step. Found only at a step's start, a point was up to |ẏ|·dt = 13.5 mm deep on its
+    // first sight, and depth and bounce depended on the phase (5.0–14.2 mm, restitution 0–0.20);
+    // impact sub-steps (step.rs) make them repeatable.
+    let t0 = (2.0 * 0.3 / 9.81f64).sqrt();
+    let drops: Vec<(f64, f64)> = (0..12).map(|k| {
+        let t = t0 + f64::from(k) * DT / 12.0;
+        block_drop(0.5 * 9.81 * t * t)
+    }).collect();
+    let mean = |f: fn(&(f64, f64)) -> f64| drops.iter().map(f).sum::<f64>() / 12.0;
+    let (depth, bounce) = (mean(|d| d.0), mean(|d| d.1));
+    eprintln!("block drop: depth {:.2} mm, restitution {bounce:.3} (means over 12 phases); {drops:?}", depth * 1e3);
+    for (k, &(d, e)) in drops.iter().enumerate() {
+        assert!((d - depth).abs() <= 0.15 * depth, "phase {k}/12: {:.2} mm deep, the mean {:.2} mm", d * 1e3, depth * 1e3);
+        // Not ±15 % yet (issue 15's aim): 0.080–0.106 around 0.089. Lift-off is not sub-stepped,
+        // and the ground lets go at a step's end, so the bounce still depends on the phase at
+        // which the force reaches 0 (README, fidelity).
+        assert!((e - bounce).abs() <= 0.22 * bounce, "phase {k}/12: restitution {e:.3}, the mean {bounce:.3}");
+    }
+}

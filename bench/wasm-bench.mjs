@@ -1,12 +1,15 @@
 // npm run bench: the physics core in wasm under Node, one JSON line per measurement.
 // Step cost, rollout throughput (restore, then 0.5 s with targets recomputed every step,
-// repeated ≥ 3 s), snapshot and restore cost and size, for every character.
+// repeated ≥ 3 s), snapshot and restore cost and size, for every character. The rollout line also
+// gives throughput per second of this process's own CPU time, which a machine shared with other
+// jobs disturbs far less than wall time. GLIMPSE_WASM=path benches another build of the same crate
+// (the wasm before wasm-opt, say).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import os from 'node:os';
 import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
 
-const wasm = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
+const wasm = readFileSync(process.env.GLIMPSE_WASM || fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
 await init({ module_or_path: wasm });
 
 const machine = `${os.cpus()[0]?.model ?? 'cpu'} ×${os.cpus().length}, node ${process.version}`;
@@ -48,6 +51,7 @@ for (const name of Sim.characters()) {
   // (raw[0], steps taken), so one that fell early does not count as the full 0.5 s
   let simulated = 0;
   let stoppedEarly = 0;
+  const cpu0 = process.cpuUsage();
   const [rollouts, rolloutWall] = timed(() => {
     sim.restore(from);
     const u = (k % 5) / 4, v = ((k >> 2) % 5) / 4;
@@ -57,7 +61,9 @@ for (const name of Sim.characters()) {
     simulated += raw[0];
     if (raw[0] < rolloutSteps) stoppedEarly++;
   }, 3);
-  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (simulated * sim.dt) / rolloutWall });
+  const cpu = process.cpuUsage(cpu0);
+  const cpuSeconds = (cpu.user + cpu.system) / 1e6;
+  emit({ bench: 'rollout', character: name, seconds_each: 0.5, steps_each: rolloutSteps, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, rollouts_per_second: rollouts / rolloutWall, sim_seconds_per_wall_second: (simulated * sim.dt) / rolloutWall, sim_seconds_per_cpu_second: (simulated * sim.dt) / cpuSeconds });
 
   let snap;
   const [snaps, snapWall] = timed(() => { snap = sim.snapshot(); }, 1);

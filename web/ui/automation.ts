@@ -5,6 +5,7 @@
 // the app itself.
 import type { ClutchView } from '../core/clutch';
 import type { Budget } from '../core/predictions/budget';
+import { verdictSeconds } from '../core/predictions/prediction-settings';
 import type { Square } from '../core/input';
 import type { PlayerState } from '../core/player';
 import type { PatternName } from '../core/sampling';
@@ -22,6 +23,8 @@ import type { Session } from '../core/session';
 import { stateEntries, type LiveView } from './live-view';
 import type { PlayerMode, ReplayPredictionsState } from './player-mode';
 import type { Screen } from './screen';
+import type { PadState } from './gamepad';
+import type { ChallengeState } from '../core/challenges/live-challenge';
 
 /** One answered sample of the displayed set, as state() reports it. */
 export interface PredictionState {
@@ -29,9 +32,17 @@ export interface PredictionState {
   v: number;
   generation: number;
   failed: boolean;
+  /** stands at the look-ahead, falls before the verdict horizon: drawn "about to fall" */
+  falling: boolean;
+  /** simulated s from the state it was predicted from at which a falling one falls */
+  fallsAt: number | null;
   highlighted: boolean;
   /** the miniature was drawn this frame (failed ones only with "show failed faint") */
   drawn: boolean;
+  /** the motion cue's arrow as drawn, CSS px; null when none was */
+  motion: { from: { x: number; y: number }; to: { x: number; y: number } } | null;
+  /** a culled sample's ✕ as drawn, CSS px; null for any other */
+  culledMark: { x: number; y: number } | null;
   /** where the miniature stands, CSS px; null when not drawn */
   at: { x: number; y: number } | null;
   /** the drawn figure's box, CSS px; null when not drawn */
@@ -50,6 +61,8 @@ export interface GlimpseState extends SessionState {
   spacing: number;
   /** simulated s */
   lookahead: number;
+  /** the verdict horizon the predictions are asked with, s: the look-ahead, or the "warn of falls within" time if longer */
+  verdictSeconds: number;
   /** the displayed set, one entry per answered sample (timed-out ones are left out) */
   predictions: PredictionState[];
   /** generation of the displayed set, null before one completes */
@@ -82,6 +95,12 @@ export interface GlimpseState extends SessionState {
   panel: { open: boolean; drawer: boolean };
   /** the clutch: whether the pointer has the input ('pointer', 'drag' for a finger) or it is held (null), and where it is on screen */
   clutch: ClutchView;
+  /** the gamepad performing (its id, null while none is connected) and whether its stick holds the input */
+  gamepad: PadState;
+  /** the world the character stands in: one flat ground for every character */
+  world: 'flat';
+  /** the challenge taken up on the live screen (its attempt, clock, verdict, best time), null for a free performance */
+  challenge: ChallengeState | null;
   /** frames per second and main-thread work per frame (simulation, predictions' bookkeeping, drawing), smoothed */
   frame: { fps: number; workMs: number };
   /**
@@ -100,6 +119,8 @@ export interface GlimpseState extends SessionState {
   mode: 'live' | 'player';
   /** the player: position, speed, loop, and the verdict once the end was reached; null when live */
   player: PlayerState | null;
+  /** the open recording's challenge, judged again from its replay: null when it names none */
+  playerChallenge: ReturnType<PlayerMode['challenge']>;
   /**
    * the player's predictions: recomputed from the replay at its step, centred on the recorded
    * input (the marker), as last drawn; null when live
@@ -139,6 +160,8 @@ export interface PredictionDetail {
   generation: number;
   verdict: string;
   stepsTaken: number;
+  /** steps from the source state at which it falls past the look-ahead (a falling one), else null */
+  fallsAtSteps: number | null;
   /** stateHash() the rollout ended in */
   hash: string;
   /** final link poses, [x, y, angle] per link */
@@ -250,6 +273,8 @@ export interface AutomationParts {
   lookaheadLabel(): string | null;
   pointerType(): string | null;
   clutch(): ClutchView;
+  gamepad(): PadState;
+  challenge(): ChallengeState | null;
   coach(): string | null;
   dock: { readonly open: boolean; readonly drawer: boolean };
   editor: Pick<EditorSession, 'isOpen'>;
@@ -261,7 +286,7 @@ export interface AutomationParts {
 }
 
 /** Prediction `index` of a displayed set in full, for the oracle check. */
-function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail | null {
+function detailOf(shown: DisplayedSet | null, index: number, dt: number): PredictionDetail | null {
   const q = shown?.predictions[index];
   if (!shown || !q?.result) return null;
   return {
@@ -270,6 +295,7 @@ function detailOf(shown: DisplayedSet | null, index: number): PredictionDetail |
     generation: q.generation,
     verdict: q.verdict,
     stepsTaken: q.result.stepsTaken,
+    fallsAtSteps: q.result.fallsAt === null ? null : Math.round(q.result.fallsAt / dt),
     hash: q.result.hash,
     final: Array.from(q.result.final),
     sourceHash: shown.source.stateHash,
@@ -296,6 +322,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     pattern: predictions.patternOverride ?? p.pattern,
     spacing: p.spacing,
     lookahead: p.lookahead,
+    verdictSeconds: verdictSeconds(p),
     predictions: stateEntries(view.onScreen),
     generation: shown?.generation ?? null,
     issuedGeneration: predictions.issuedGeneration,
@@ -307,6 +334,9 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     lookaheadLabel: a.lookaheadLabel(),
     pointerType: a.pointerType(),
     clutch: a.clutch(),
+    gamepad: a.gamepad(),
+    world: 'flat',
+    challenge: a.challenge(),
     characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,
     coach: (({ text }) => (text === null ? null : { text }))({ text: a.coach() }),
     panel: { open: a.dock.open, drawer: a.dock.drawer },
@@ -316,6 +346,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     clock: (a.player.active ? a.player.manual.on : live.manual.on) ? 'manual' : 'real',
     mode: a.player.active ? 'player' : 'live',
     player: a.player.state(),
+    playerChallenge: a.player.challenge(),
     playerPredictions: a.player.predictionsState(),
     notice: a.notice.shown,
     share: a.shareBox.url === null ? null : { url: a.shareBox.url, outcome: a.shareBox.outcome, open: a.shareBox.open },
@@ -340,9 +371,9 @@ export function debugHooks(a: AutomationParts): GlimpseDebug {
   return {
     killWorker: (index = 0, mode = 'crash') => a.workers.kill(index, mode),
     workers: () => ({ live: a.workers.count, poolSize: a.pool.size, ...a.pool.stats }),
-    prediction: (index) => detailOf(view.onScreen.shown, index),
-    alternate: (index) => detailOf(view.altOnScreen.shown, index),
-    playerPrediction: (index) => detailOf(a.player.drawnPredictions(), index),
+    prediction: (index) => detailOf(view.onScreen.shown, index, session.sim.dt),
+    alternate: (index) => detailOf(view.altOnScreen.shown, index, session.sim.dt),
+    playerPrediction: (index) => detailOf(a.player.drawnPredictions(), index, session.sim.dt),
     mainPoses: () => Array.from(session.poses().poses),
     holdInput: (u, v, steps) => session.stepHolding(u, v, steps),
     drawn: () => view.drawnLog.map((r) => ({ ...r, generations: r.generations.slice() })),

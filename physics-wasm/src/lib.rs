@@ -275,6 +275,43 @@ impl Sim {
     pub fn energy(&mut self) -> Result<f64, JsError> {
         self.0.energy().map_err(js)
     }
+
+    /// Research API: sets initial conditions. `comVelocity` is [vx, vy], m/s (a fixed-root
+    /// character takes only [0, 0]); `rates` the coordinate rates, rad/s: the root's angular rate
+    /// (floating) then one per joint, as `coordinateRates` returns them. Throws, changing
+    /// nothing, on a wrong count or a value not finite within ±1000.
+    #[wasm_bindgen(js_name = setRates)]
+    pub fn set_rates(&mut self, com_velocity: &[f64], rates: &[f64]) -> Result<(), JsError> {
+        let [vx, vy] = com_velocity else {
+            return Err(js(format!("setRates: the COM velocity is [vx, vy], got {} numbers", com_velocity.len())));
+        };
+        self.0.set_rates(glam::DVec2::new(*vx, *vy), rates).map_err(js)
+    }
+
+    /// The coordinate rates now: the root's angular rate (floating) then the joints', rad/s.
+    #[wasm_bindgen(js_name = coordinateRates)]
+    pub fn coordinate_rates(&mut self) -> Result<Vec<f64>, JsError> {
+        self.0.coordinate_rates().map_err(js)
+    }
+
+    /// Angular momentum about the whole body's COM, kg·m²/s (counter-clockwise positive).
+    #[wasm_bindgen(js_name = angularMomentum)]
+    pub fn angular_momentum(&mut self) -> Result<f64, JsError> {
+        self.0.angular_momentum().map_err(js)
+    }
+
+    /// [vx, vy], the COM velocity, m/s.
+    #[wasm_bindgen(js_name = comVelocity)]
+    pub fn com_velocity(&mut self) -> Result<Vec<f64>, JsError> {
+        self.0.com_velocity().map(|v| vec![v.x, v.y]).map_err(js)
+    }
+
+    /// Moves the whole body, pose unchanged, so its COM is at (x, y), m; floating characters
+    /// only (a fixed root throws), within ±1000 m.
+    #[wasm_bindgen(js_name = placeCom)]
+    pub fn place_com(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        self.0.place_com(x, y).map_err(js)
+    }
 }
 
 /// One attempt at a challenge (challenges/*.json). It reads what a Sim reports after each step

@@ -489,10 +489,10 @@ impl Sim {
     /// Moves the whole body so that its COM is at (x, y), m (floating characters only).
     pub fn place_com(&mut self, x: f64, y: f64) -> Result<(), String> {
         if !self.model.floating {
-            return Err(format!("setCom: '{}' has a fixed root", self.model.name));
+            return Err(format!("placeCom: '{}' has a fixed root", self.model.name));
         }
         if !x.is_finite() || !y.is_finite() || x.abs() > 1e3 || y.abs() > 1e3 {
-            return Err(format!("setCom: ({x}, {y}) is not finite within ±1000 m"));
+            return Err(format!("placeCom: ({x}, {y}) is not finite within ±1000 m"));
         }
         self.set_com(x, y);
         Ok(())

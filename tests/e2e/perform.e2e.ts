@@ -64,18 +64,23 @@ describe('performing with the mouse', () => {
     expect(s0.mapping).toBe('squat');
     expect(s0.tempo).toBe(1);
     const standing = s0.root.y;
-    // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced
+    // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced, leaning a little
+    // forward (u = 0.55). At u = 0.5 the deep squat's COM ends behind the heels and the figure
+    // topples backwards, in the converged model too (dt/8 agrees to the millimetre); it stood
+    // there only while stable PD's numerical damping slowed its joints (before issue 15). It stands
+    // from u = 0.52 to 0.58.
+    const U = 0.55;
     let r: Sampled = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0 };
     for (let k = 0; k <= 20; k++) {
-      await moveToInput(a, 0.5, 1 - k / 20);
-      await inputReaches(a, 0.5, 1 - k / 20);
+      await moveToInput(a, U, 1 - k / 20);
+      await inputReaches(a, U, 1 - k / 20);
       r = merge(r, await sampled(a, 6));
     }
     r = merge(r, await sampled(a, 30));
     const squat = await a.state();
     for (let k = 0; k <= 20; k++) {
-      await moveToInput(a, 0.5, k / 20);
-      await inputReaches(a, 0.5, k / 20);
+      await moveToInput(a, U, k / 20);
+      await inputReaches(a, U, k / 20);
       r = merge(r, await sampled(a, 6));
     }
     r = merge(r, await sampled(a, 60));

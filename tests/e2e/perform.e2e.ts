@@ -65,10 +65,9 @@ describe('performing with the mouse', () => {
     expect(s0.tempo).toBe(1);
     const standing = s0.root.y;
     // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced, leaning a little
-    // forward (u = 0.55). At u = 0.5 the deep squat's COM ends behind the heels and the figure
-    // topples backwards, in the converged model too (dt/8 agrees to the millimetre); it stood
-    // there only while stable PD's numerical damping slowed its joints (before issue 15). It stands
-    // from u = 0.52 to 0.58.
+    // forward (u = 0.55). u = 0.5 is the edge of what stands: run in Node, the figure topples
+    // backwards there (the deep squat's COM behind the heels), in the converged model (dt/8) too,
+    // and stands from u = 0.52 to 0.58; before issue 15 stable PD's numerical damping held it up.
     const U = 0.55;
     let r: Sampled = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0 };
     for (let k = 0; k <= 20; k++) {

@@ -34,7 +34,9 @@ const KICK: Hold[] = [[0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 0.4], [0.5, 1.0, 1.0, 1.0
 export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character' | 'mapping' | 'challenge'>> = {
   'luxo-hop-forward': { balance: false, script: [[0.5, 0.5, 0.5], ...repeat(8, [[0.62, 0.0, 0.5, 0.2], [0.62, 1.0, 0.15], [0.62, 0.0, 0.45]] as Hold[])] },
   'luxo-high-hop': { balance: false, script: [[0.5, 0.5, 0.5], [0.5, 0.0, 0.6], [0.5, 1.0, 0.15], [0.5, 0.0, 0.5], [0.5, 0.5, 2.0]] },
-  'luxo-backflip': { balance: false, script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.18], [0.75, 0.0, 0.9], [0.5, 0.5, 1.5]] },
+  // the gallery's backflip timing: under issue 15's physics (second-order integrator, torque limits
+  // within the step) the old kick (0.18 s, tuck at u = 0.75) falls at 1.78 s; this one lands
+  'luxo-backflip': { balance: false, script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.2], [0.5, 0.0, 0.9], [0.5, 0.5, 1.5]] },
   'biped-five-squats': { balance: true, script: [[0.5, 1.0, 0.8], ...repeat(5, [[0.5, 0.0, 1.4, 1.2], [0.5, 1.0, 1.4, 1.2]] as Hold[]), [0.5, 1.0, 1.0]] },
   'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
   'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },

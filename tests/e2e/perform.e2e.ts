@@ -64,18 +64,22 @@ describe('performing with the mouse', () => {
     expect(s0.mapping).toBe('squat');
     expect(s0.tempo).toBe(1);
     const standing = s0.root.y;
-    // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced
+    // down over 2 s, hold, up over 2 s, settle: slowly enough to stay balanced, leaning a little
+    // forward (u = 0.55). u = 0.5 is the edge of what stands: run in Node, the figure topples
+    // backwards there (the deep squat's COM behind the heels), in the converged model (dt/8) too,
+    // and stands from u = 0.52 to 0.58; before issue 15 stable PD's numerical damping held it up.
+    const U = 0.55;
     let r: Sampled = { maxLowest: -Infinity, minRootY: Infinity, maxRootY: -Infinity, frames: 0 };
     for (let k = 0; k <= 20; k++) {
-      await moveToInput(a, 0.5, 1 - k / 20);
-      await inputReaches(a, 0.5, 1 - k / 20);
+      await moveToInput(a, U, 1 - k / 20);
+      await inputReaches(a, U, 1 - k / 20);
       r = merge(r, await sampled(a, 6));
     }
     r = merge(r, await sampled(a, 30));
     const squat = await a.state();
     for (let k = 0; k <= 20; k++) {
-      await moveToInput(a, 0.5, k / 20);
-      await inputReaches(a, 0.5, k / 20);
+      await moveToInput(a, U, k / 20);
+      await inputReaches(a, U, k / 20);
       r = merge(r, await sampled(a, 6));
     }
     r = merge(r, await sampled(a, 60));

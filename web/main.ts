@@ -82,7 +82,7 @@ async function start(): Promise<void> {
     workers: () => pool.size,
     legend: new Legend(byId('legend')),
     challenge: () => challenge.state(),
-    coach: { guide, card: coachCard, active: () => !help.open && !editor.isOpen && !player.active && !embed, touch: () => pointer.touch() },
+    coach: { guide, card: coachCard, active: () => !help.open && !editor.isOpen && !player.active && !embed && !study.active, touch: () => pointer.touch() },
     pointer: () => pointer.now(),
     held: () => pointer.heldAt(),
     // a link opened while editing: the editor cancels (it edits the live Sim, not a replay)

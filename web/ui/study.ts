@@ -207,7 +207,8 @@ export class StudyView {
         return void this.card(`Part ${s.block} of ${s.of}`, s.condition.label).append(next('Start'));
       case 'trial': {
         // the stage is the participant's: a thin strip says where they are and what counts
-        this.root.replaceChildren(el('div', `${s.practice ? 'Practice' : `Attempt ${s.trial.index} of ${s.of}`} · ${s.trial.condition.label} · R starts again`, 'study-strip'));
+        const where = s.practice ? 'Practice' : `Attempt ${s.trial.index} of ${s.of} · ${s.trial.condition.label}`;
+        this.root.replaceChildren(el('div', `${where} · R starts again`, 'study-strip'));
         return;
       }
       case 'result': {

@@ -2,7 +2,8 @@
 // phone's size: none of the serious or critical kind may be found.
 import AxeBuilder from '@axe-core/playwright';
 import { describe, expect, test } from 'vitest';
-import { browserSuite, frames, panelButton, screenshotPath, until, type App } from './browser';
+import { readFileSync } from 'node:fs';
+import { browserSuite, frames, panelButton, panelControl, screenshotPath, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -40,6 +41,30 @@ describe.each(SIZES)('accessibility at $name size', ({ name, width, height, touc
     await until(a, (x) => x.player !== null, 'the player');
     await frames(a, 3);
     expect(await serious(a)).toEqual([]);
+  });
+
+  test('a study: its designer, and a participant\'s first screen', async () => {
+    const a = await suite.open({ width, height, touch });
+    await panelButton(a, 'Study…');
+    await a.page.waitForSelector('#study .study-card');
+    expect(await serious(a)).toEqual([]);
+    await a.page.click('#study .study-button:has-text("Run it here")');
+    await a.page.waitForSelector('#study-participant');
+    expect(await serious(a)).toEqual([]);
+    await a.page.screenshot({ path: screenshotPath(`axe-study-${name}.png`) });
+  });
+
+  test('a challenge taken up, and a verified link in the player', async () => {
+    const a = await suite.open({ width, height, touch });
+    await (await panelControl(a, 'Challenge')).selectOption('cat-bound');
+    await until(a, (x) => x.challenge?.id === 'cat-bound', 'the challenge');
+    await frames(a, 3);
+    expect(await serious(a)).toEqual([]);
+    const b = await suite.open({ width, height, touch, hash: readFileSync(new URL('../../public/challenges/cat-bound.link', import.meta.url), 'utf8').trim() });
+    await until(b, (x) => x.playerChallenge !== null, 'the verdict');
+    await frames(b, 2);
+    expect(await serious(b)).toEqual([]);
+    await b.page.screenshot({ path: screenshotPath(`axe-verified-${name}.png`) });
   });
 
   test('the mapping editor', async () => {

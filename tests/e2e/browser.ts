@@ -5,6 +5,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Locator, type Page } from 'playwright-core';
 import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
 import type { AdvanceRequest } from '../../web/core/manual-clock';
+import type { Recording } from '../../web/core/recording/model';
 import type { GlimpseState } from '../../web/ui/automation';
 
 export const RESULTS_DIR = fileURLToPath(new URL('../../test-results/', import.meta.url));
@@ -282,4 +283,24 @@ export async function touchPath(a: App, points: readonly { x: number; y: number 
 /** A finger's straight drag from `from` to `to` in `steps` moves; `lift` false leaves it down. */
 export function touchDrag(a: App, from: { x: number; y: number }, to: { x: number; y: number }, steps = 8, lift = true): Promise<void> {
   return touchPath(a, Array.from({ length: steps + 1 }, (_, k) => ({ x: from.x + (k / steps) * (to.x - from.x), y: from.y + (k / steps) * (to.y - from.y) })), undefined, lift);
+}
+
+/**
+ * A recording's inputs given back by a scripted performer: at each control point, the input in
+ * force at that step of the recording (`dt` the step). The live performance is the recording's
+ * exactly when its inputs all fall on control points.
+ */
+export async function performInputs(a: App, rec: Pick<Recording, 'events' | 'startInput'>, dt: number): Promise<void> {
+  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
+  await a.page.evaluate(
+    ([inputs, start, dt]) => {
+      window.glimpse!.debug.perform((t) => {
+        const step = Math.round(t / dt);
+        let now = start;
+        for (const e of inputs) if (e.step <= step) now = e;
+        return { u: now.u, v: now.v };
+      });
+    },
+    [inputs, rec.startInput, dt] as const,
+  );
 }

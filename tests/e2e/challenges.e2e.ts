@@ -6,8 +6,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment } from '../../web/core/recording/link';
-import type { Recording } from '../../web/core/recording/model';
-import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
@@ -16,22 +15,6 @@ const IDS = ['biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound'
 async function choose(a: App, id: string | null): Promise<void> {
   await (await panelControl(a, 'Challenge')).selectOption(id ?? 'off');
   await until(a, (s) => (s.challenge?.id ?? null) === id, `the challenge ${id}`);
-}
-
-/** The recording's inputs as a scripted performer: at each control point, the input in force at that step. */
-async function perform(a: App, rec: Recording, dt: number): Promise<void> {
-  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
-  await a.page.evaluate(
-    ([inputs, start, dt]) => {
-      window.glimpse!.debug.perform((t) => {
-        const step = Math.round(t / dt);
-        let now = start;
-        for (const e of inputs) if (e.step <= step) now = e;
-        return { u: now.u, v: now.v };
-      });
-    },
-    [inputs, rec.startInput, dt] as const,
-  );
 }
 
 describe('challenges', () => {
@@ -47,7 +30,7 @@ describe('challenges', () => {
     // the shipped attempt's inputs all change on control points: performed live, it is the same performance
     const rec = await fromFragment(readFileSync(`${DIR}luxo-high-hop.link`, 'utf8').trim());
     // the product's fixed step, 1/180 s
-    await perform(a, rec, 1 / 180);
+    await performInputs(a, rec, 1 / 180);
     s = await advance(a, { steps: rec.endStep });
     expect(s.challenge!.verdict).toBe('done');
     expect(s.challenge!.elapsed).toBeGreaterThan(0.5);

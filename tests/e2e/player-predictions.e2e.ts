@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, type Recording } from '../../web/core/recording';
 import type { GlimpseState, PredictionDetail } from '../../web/ui/automation';
-import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, until, type App } from './browser';
+import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, until, type App, performInputs } from './browser';
 
 const suite = browserSuite();
 
@@ -177,20 +177,8 @@ describe("the player's predictions", () => {
   }, 60_000);
 });
 
-/** The recording's inputs as a scripted performer: at each control point, the input in force at that step. */
+/** The piece's inputs by a scripted performer; it changes nothing else, and its inputs fall on control points (every 3 steps). */
 async function perform(a: App, rec: Recording, dt: number): Promise<void> {
-  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
-  // the piece changes nothing else, and its inputs fall on control points (every 3 steps)
   expect(rec.events.every((e) => e.kind === 'input' && e.step % 3 === 0)).toBe(true);
-  await a.page.evaluate(
-    ([inputs, start, dt]) => {
-      window.glimpse!.debug.perform((t) => {
-        const step = Math.round(t / dt);
-        let now = start;
-        for (const e of inputs) if (e.step <= step) now = e;
-        return { u: now.u, v: now.v };
-      });
-    },
-    [inputs, rec.startInput, dt] as const,
-  );
+  await performInputs(a, rec, dt);
 }

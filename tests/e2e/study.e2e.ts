@@ -9,27 +9,15 @@ import { describe, expect, test } from 'vitest';
 import { fromFragment } from '../../web/core/recording/link';
 import { designFragment, exampleDesign, type StudyDesign } from '../../web/core/study/design';
 import { fromCsv, toCsv, type ResultRow } from '../../web/core/study/results';
-import { advance, browserSuite, manualClock, panelButton, screenshotPath, until, type App } from './browser';
+import { advance, browserSuite, manualClock, panelButton, screenshotPath, until, type App, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
 const DESIGN: StudyDesign = { ...exampleDesign(), title: 'Two conditions', attempts: 2, limit: 6, practice: false };
 
-/** The shipped attempt's inputs as a scripted performer, from the attempt's start. */
+/** The shipped attempt's inputs by a scripted performer, from the attempt's start (the product's step, 1/180 s). */
 async function perform(a: App, challenge: string): Promise<void> {
-  const rec = await fromFragment(readFileSync(`${DIR}${challenge}.link`, 'utf8').trim());
-  const inputs = rec.events.flatMap((e) => (e.kind === 'input' ? [{ step: e.step, u: e.u, v: e.v }] : []));
-  await a.page.evaluate(
-    ([inputs, start]) => {
-      window.glimpse!.debug.perform((t) => {
-        const step = Math.round(t * 180);
-        let now = start;
-        for (const e of inputs) if (e.step <= step) now = e;
-        return { u: now.u, v: now.v };
-      });
-    },
-    [inputs, rec.startInput] as const,
-  );
+  await performInputs(a, await fromFragment(readFileSync(`${DIR}${challenge}.link`, 'utf8').trim()), 1 / 180);
 }
 
 async function begin(a: App, participant: number): Promise<void> {

@@ -111,7 +111,7 @@ fn cycles_count_low_then_high_and_a_hold_must_not_break() {
     let mut sim = Sim::new("biped").unwrap();
     let mut j = judge("biped-five-squats", &mut sim);
     let poses = sim.link_poses();
-    let mut feed = |j: &mut Judge, y: f64| {
+    let feed = |j: &mut Judge, y: f64| {
         let (p, c) = reading_at(&poses, y);
         j.observe(&Reading { poses: &p, com: c, failed: false, good: true }).unwrap()
     };
@@ -138,7 +138,7 @@ fn cycles_count_low_then_high_and_a_hold_must_not_break() {
     let mut lifted = base.clone();
     lifted[foot_r + 1] += 0.05;
     let steps = (3.0 / sim.dt()).round() as u64;
-    let mut feed = |j: &mut Judge, p: &[f64]| j.observe(&Reading { poses: p, com: [0.0, 0.7], failed: false, good: false }).unwrap();
+    let feed = |j: &mut Judge, p: &[f64]| j.observe(&Reading { poses: p, com: [0.0, 0.7], failed: false, good: false }).unwrap();
     for _ in 0..steps - 10 {
         feed(&mut j, &lifted);
     }

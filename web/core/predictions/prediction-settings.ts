@@ -37,9 +37,10 @@ export const SPACING_MAX_PX = 200;
 export const SPACING_STEP_PX = 5;
 /**
  * The verdict horizon's choices, s (0: no verdict past the look-ahead). The default 1 s: from
- * standing, holding an input topples Luxo 0.35–0.9 s later and the biped 0.7–3 s later (most by
- * 1.5 s), so at the default look-ahead of 0.35 s almost none of those falls shows yet; 1 s catches
- * all but two of Luxo's 62 and about half the biped's, at under three times the rollout work.
+ * standing, holding an input topples Luxo mostly 0.35–0.9 s later and the biped 0.7–3 s later
+ * (most by 1.5 s), so at the default look-ahead of 0.35 s almost none of those falls shows yet;
+ * over an 11 × 11 grid 1 s catches 60 of Luxo's 63 falls and 65 of the biped's 114, at under
+ * three times the rollout work.
  */
 export const WARN_WITHIN_CHOICES = [0, 0.75, 1, 1.5, 2] as const;
 export const WARN_WITHIN_DEFAULT_S = 1;

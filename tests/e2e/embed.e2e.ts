@@ -78,7 +78,8 @@ describe('the embeddable player', () => {
         const end = await frame.evaluate(() => window.glimpse!.state().player!);
         expect(end.verdict).toBe('exact');
         expect(end.endHash).toBe(take.hash);
-        expect(await frame.textContent('#player-verdict')).toContain('exact replay');
+        // the bar says so at its next redraw
+        await frame.waitForFunction(() => (document.getElementById('player-verdict')?.textContent ?? '').includes('exact replay'), undefined, { timeout: 10_000 });
         await page.screenshot({ path: screenshotPath(name) });
         expect(host.problems).toEqual([]);
       } finally {

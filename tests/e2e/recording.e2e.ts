@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, playToEnd, screenshotPath, shows, tempoOne, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, playToEnd, screenshotPath, shows, tempoOne, until, type App } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL(`../../${process.env.GLIMPSE_DIST ?? 'dist'}/index.html`, import.meta.url));
@@ -116,7 +116,7 @@ describe('recording and sharing', () => {
       const end = await playToEnd(b);
       expect(end.player!.verdict).toBe('exact');
       expect(end.player!.endHash).toBe(after.hash);
-      expect(await b.page.textContent('#player-verdict')).toContain('exact replay');
+      await shows(b, '#player-verdict', 'exact replay');
       await b.page.screenshot({ path: screenshotPath('glimpse-player.png') });
       // scrubbing back (keyframes) and to the end again lands on the same hash
       await clickRange(b, '#player-scrub', 0.3);
@@ -146,7 +146,9 @@ describe('recording and sharing', () => {
     const head = await until(a, (s) => s.paused, 'paused');
     const log = await poseLog(a);
     const first = head.recording.take;
-    // drag the timeline back to about 40 %: the past shows, paused
+    // drag the timeline back to about 40 %: the past shows, paused (the bar is laid out for the
+    // pause first: on a loaded machine it redraws a few frames late)
+    await frames(a, 3);
     await clickRange(a, '#timeline-scrub', 0.4);
     let past = await until(a, (s) => s.recording.scrub !== null, 'scrubbing');
     expect(past.paused).toBe(true);
@@ -304,7 +306,8 @@ describe('recording and sharing', () => {
     await a.page.keyboard.press('End');
     const end = await until(a, (x) => x.player!.verdict !== null, 'the end of the piece');
     expect(end.player!.verdict).toBe('exact');
-    expect(await a.page.textContent('#player-verdict')).toContain('exact replay');
+    // the bar says so at its next redraw
+    await shows(a, '#player-verdict', 'exact replay');
   });
 
   test('the ghost of an earlier take moves in step with the live one, exactly as it was recorded', async () => {

@@ -107,8 +107,8 @@ describe('the main screen', () => {
     await a.page.keyboard.press('Space');
     const paused = await a.state();
     expect(paused.paused).toBe(true);
+    await shows(a, '#banner', 'Paused');
     expect(await a.page.isVisible('#banner')).toBe(true);
-    expect(await a.page.textContent('#banner')).toContain('Paused');
     // frames go on, time does not
     expect((await frames(a, 20)).time).toBe(paused.time);
 

@@ -100,7 +100,7 @@ describe('automatic control', () => {
         expect(ring[0]).toBeGreaterThan(200);
         expect(ring[1]).toBeGreaterThan(110);
         expect(ring[2]).toBeLessThan(90);
-        expect(await a.page.textContent('.hud-auto')).toContain('saturated');
+        await shows(a, '.hud-auto', 'saturated');
       }
       // `.` takes the control point: the input the simulation then holds is the dot's
       await a.page.keyboard.press('.');

@@ -304,3 +304,12 @@ export async function performInputs(a: App, rec: Pick<Recording, 'events' | 'sta
     [inputs, rec.startInput, dt] as const,
   );
 }
+
+/** Until the element's text is exactly `text` (the page redraws it at its next frame); fails with what it shows. */
+export async function textIs(a: App, selector: string, text: string, timeout = 10_000): Promise<void> {
+  try {
+    await a.page.waitForFunction(([sel, t]) => document.querySelector(sel!)?.textContent === t, [selector, text] as const, { timeout });
+  } catch {
+    expect(await a.page.textContent(selector)).toBe(text);
+  }
+}

@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment } from '../../web/core/recording/link';
-import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App, textIs, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
@@ -46,7 +46,7 @@ describe('challenges', () => {
     const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
     expect(opened.playerChallenge).toMatchObject({ id: 'luxo-high-hop', verdict: 'done', verified: true });
     expect(opened.playerChallenge!.seconds).toBeCloseTo(s.challenge!.elapsed, 9);
-    expect(await b.page.textContent('#player-challenge')).toBe(`✓ verified: Clear 8 cm in ${s.challenge!.elapsed.toFixed(2)} s`);
+    await textIs(b, '#player-challenge', `✓ verified: Clear 8 cm in ${s.challenge!.elapsed.toFixed(2)} s`);
     await b.page.screenshot({ path: screenshotPath('glimpse-challenge-verified.png') });
 
     // R is the next attempt; the best time is still there after a reload

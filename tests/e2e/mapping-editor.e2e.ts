@@ -7,7 +7,7 @@
 // never saw the mapping. It fits a desktop window and a phone, beside the character.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, tempoOne, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, tempoOne, until, textIs, type App } from './browser';
 
 const suite = browserSuite();
 const DEG = Math.PI / 180;
@@ -103,7 +103,7 @@ describe('mapping editor', () => {
       expect(end.player!.verdict).toBe('exact');
       expect(end.player!.endHash).toBe(live.hash);
       // the viewer keeps the mapping the take was performed with, and performs with it
-      expect(await b.page.textContent('#player-keep')).toBe('Keep its mapping “nod”');
+      await textIs(b, '#player-keep', 'Keep its mapping “nod”');
       await b.page.click('#player-keep');
       const kept = await until(b, (s) => s.notice !== null, 'the notice');
       expect(kept.notice).toMatchObject({ kind: 'info', text: expect.stringContaining('Kept “nod” for luxo') });

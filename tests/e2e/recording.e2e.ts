@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { CSP } from '../../scripts/csp.mjs';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, playToEnd, screenshotPath, shows, tempoOne, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, playToEnd, screenshotPath, shows, tempoOne, until, textIs, type App } from './browser';
 
 const suite = browserSuite();
 const DIST_INDEX = fileURLToPath(new URL(`../../${process.env.GLIMPSE_DIST ?? 'dist'}/index.html`, import.meta.url));
@@ -283,7 +283,7 @@ describe('recording and sharing', () => {
     try {
       const p = await until(b, (x) => x.player !== null, 'the player');
       expect(p.player!.name).toBe(name);
-      expect(await b.page.textContent('#player-title')).toBe(`${name} · ${p.player!.character}`);
+      await textIs(b, '#player-title', `${name} · ${p.player!.character}`);
       expect(await b.page.locator('#player img, #hud img').count()).toBe(0);
       // a few drawn frames for anything the hostile name could still set off
       await b.page.evaluate(() => new Promise((done) => { let n = 10; const f = () => (--n > 0 ? requestAnimationFrame(f) : done(null)); requestAnimationFrame(f); }));

@@ -313,3 +313,14 @@ export async function textIs(a: App, selector: string, text: string, timeout = 1
     expect(await a.page.textContent(selector)).toBe(text);
   }
 }
+
+/** Until the drawn set answers exactly the current question (paused, pointer still): returns the state. */
+export async function settled(a: App, extra: (s: GlimpseState) => boolean = () => true): Promise<GlimpseState> {
+  const deadline = Date.now() + 8000;
+  for (;;) {
+    // two frames on from whatever the test just did (a key, a wheel turn), so the frame's question includes it
+    const s = await a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
+    if (s.predictionsCurrent && s.generation === s.issuedGeneration && s.predictions.length > 0 && extra(s)) return s;
+    if (Date.now() > deadline) throw new Error(`predictions never settled: ${JSON.stringify({ gen: s.generation, issued: s.issuedGeneration, current: s.predictionsCurrent, n: s.predictions.length, pattern: s.pattern, l: s.lookahead })}`);
+  }
+}

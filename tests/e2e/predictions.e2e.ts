@@ -3,20 +3,9 @@
 // window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelControl, pause, screenshotPath, sleep, touchDrag, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelControl, pause, screenshotPath, sleep, touchDrag, until, type App, settled } from './browser';
 
 const suite = browserSuite();
-
-/** Until the drawn set answers exactly the current question (paused, pointer still): returns the state. */
-async function settled(a: App, extra: (s: GlimpseState) => boolean = () => true): Promise<GlimpseState> {
-  const deadline = Date.now() + 8000;
-  for (;;) {
-    // two frames on from whatever the test just did (a key, a wheel turn), so the frame's question includes it
-    const s = await a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
-    if (s.predictionsCurrent && s.generation === s.issuedGeneration && s.predictions.length > 0 && extra(s)) return s;
-    if (Date.now() > deadline) throw new Error(`predictions never settled: ${JSON.stringify({ gen: s.generation, issued: s.issuedGeneration, current: s.predictionsCurrent, n: s.predictions.length, pattern: s.pattern, l: s.lookahead })}`);
-  }
-}
 
 /** The drawn entries' grid offsets (screen order: dy +1 is below), from their inputs, in spacings. */
 function offsets(s: GlimpseState): [number, number][] {

@@ -3,19 +3,9 @@
 // Real workers, the real painter, the main simulation held on the same input to check each claim.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, manualClock, moveToInput, inputReaches, advance, panelControl, pause, screenshotPath, type App } from './browser';
+import { browserSuite, manualClock, moveToInput, inputReaches, advance, panelControl, pause, screenshotPath, type App, settled } from './browser';
 
 const suite = browserSuite();
-
-/** Until the drawn set answers exactly the current question (paused, pointer still) and `extra` holds. */
-async function settled(a: App, extra: (s: GlimpseState) => boolean = () => true, ms = 8000): Promise<GlimpseState> {
-  const deadline = Date.now() + ms;
-  for (;;) {
-    const s = await a.page.evaluate(() => new Promise<GlimpseState>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.glimpse!.state())))));
-    if (s.predictionsCurrent && s.generation === s.issuedGeneration && s.predictions.length > 0 && extra(s)) return s;
-    if (Date.now() > deadline) throw new Error(`predictions never settled: ${JSON.stringify({ gen: s.generation, issued: s.issuedGeneration, n: s.predictions.length })}`);
-  }
-}
 
 /** Canvas pixels within `r` CSS px of each point whose colour `match` accepts. */
 function pixelsNear(a: App, points: { x: number; y: number }[], r: number, match: 'amber' | 'white' | 'red'): Promise<number> {

@@ -13,7 +13,8 @@ const FRAME_MS = 1000 / 60;
 function countingPhysics() {
   const live = new Set<Sim>();
   const physics: Physics = {
-    ...simPhysics,
+    characters: () => simPhysics.characters(),
+    characterSpec: (n) => simPhysics.characterSpec(n),
     create: (n) => {
       const sim = simPhysics.create(n) as Sim;
       live.add(sim);

@@ -7,10 +7,11 @@ import { LiveChallenge } from './core/challenges/live-challenge';
 import { AutoPilot } from './core/control/auto-pilot';
 import { LiveLoop } from './core/live';
 import { simPhysics } from './core/sim-physics';
+import { CharacterOpener } from './ui/character-opener';
 import { NO_GHOST } from './core/takes/ghost';
 import { TakeArchive } from './core/takes/take-archive';
 import { benchRecording } from './debug/recording-bench';
-import { compilePhysics, Sim } from './physics';
+import { compilePhysics } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
 import { finishLine } from './ui/challenge-view';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
@@ -50,7 +51,7 @@ async function start(): Promise<void> {
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
   const { embed, app } = siteShell(notice);
-  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => new Sim(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
+  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => simPhysics.create(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
 
   const canvas = byId<HTMLCanvasElement>('stage');
   const { guide, card: coachCard, help, again, keyPoses } = firstMinute(session, catalog, preferences, () => pad.state().id);
@@ -68,7 +69,8 @@ async function start(): Promise<void> {
   const toggleGhost = () => (live.ghost.toggle() ? notice.withdraw(NO_GHOST) : notice.show('info', NO_GHOST), panel.sync());
   const tips = new Tooltip(byId('tip'));
   const dock = new PanelDock(app, byId<HTMLButtonElement>('panel-button'), byId('panel'), tips);
-  const panel = settingsPanel({ session, help, toggleEditor, again, live, notice, autopilot, desk, challenge, player, tips, study: () => study });
+  const characterFile = new CharacterOpener({ files: simPhysics, store, notice, choose: (name) => (session.setCharacter(name), panel.sync()) });
+  const panel = settingsPanel({ session, help, toggleEditor, again, live, notice, autopilot, desk, challenge, player, tips, characterFile, study: () => study });
   player.followLinks();
   wireGallery(panel, async (fragment, title) => void (await player.openFragment(fragment, title)), (m) => notice.show('error', m));
 

@@ -11,4 +11,8 @@ export interface Physics<S = PhysicsSim> {
   characters(): string[];
   characterSpec(name: string): string;
   create(name: string): S;
+  /** a character opened from a file: its JSON, which recordings and rollout requests carry (character-files.ts) */
+  fileJson?(name: string): string | undefined;
+  /** registers the character a recording carries, under its recorded name; throws why it cannot */
+  adopt?(name: string, json: string): void;
 }

@@ -23,6 +23,7 @@ export interface PanelDeps {
   challenge: LiveChallenge;
   player: PlayerMode;
   tips: Tooltip;
+  characterFile: { pick(): void };
   /** made after the panel (it must bind its keys before the page's) */
   study: () => { openDesigner(): void };
 }
@@ -40,6 +41,7 @@ export function settingsPanel(d: PanelDeps): Panel {
       auto: { objectives: () => autopilot.objectives(session.character), current: () => autopilot.objective(session.character)?.id ?? null, choose: (id) => (autopilot.choose(id), panel.sync()), pattern: () => autopilot.pattern(session.character) },
       recording: desk,
       study: () => d.study().openDesigner(),
+      characterFile: () => d.characterFile.pick(),
       challenge: { list: () => challenge.list(), current: () => challenge.current?.id ?? null, choose: (id) => (challenge.choose(id), panel.sync()), best: (id) => challenge.bestOf(id) },
       player: { get active() { return player.active; }, close: () => player.close(), share: () => desk.share(), download: () => desk.download() },
     },

@@ -69,6 +69,8 @@ export interface PanelActions {
   challenge: ChallengeChoice;
   /** the study designer: make a study, run it, see results */
   study(): void;
+  /** opens a character file of the performer's own */
+  characterFile(): void;
   /** the player is showing a recording: the panel shows what applies to it */
   player: { readonly active: boolean; close(): void; share(): void; download(): void };
 }
@@ -160,6 +162,7 @@ export class Panel {
     more.append(moreButtons);
     kit.button(moreButtons, 'Step', 'One step of 1/60 s while paused.', () => session.stepOnce(), '.');
     kit.button(moreButtons, 'Mapping editor', 'Make your own mapping: pose the character at each corner of the square.', () => actions.editor(), 'E');
+    kit.button(moreButtons, 'Character file…', 'Perform with a character of your own: a JSON file in Glimpse’s character format (links, joints, gains, contact points, mappings). It joins the character list, and every take of it carries it in its link.', () => actions.characterFile());
     kit.button(moreButtons, 'Guide again', 'Show the first-minute guide again.', () => actions.coach());
     kit.button(moreButtons, 'Study…', 'Run a user study: choose challenges and conditions (predictions off and on, say), share the design as a link, collect every attempt and plot the results. Nothing leaves the browser unless you download it.', () => actions.study());
 

@@ -245,6 +245,8 @@ export class PlayerMode {
     let player: Player;
     let look: { drawing: CharacterDrawing; extent: Extent };
     try {
+      // a character from a file comes with the recording: known from here on, as if opened
+      if (rec.characterJson !== undefined) this.physics.adopt?.(rec.character, rec.characterJson);
       const sim = this.physics.create(rec.character);
       const drawing = parseCharacterDrawing(this.physics.characterSpec(rec.character));
       look = { drawing, extent: characterExtent(drawing, sim.linkPoses()) };

@@ -44,6 +44,8 @@ export interface PoolOptions {
   maxStartFailures?: number;
   /** wall s per simulated s assumed before any rollout has been timed */
   initialA?: number;
+  /** a character opened from a file: its JSON, which every request for it carries */
+  characterJson?: (character: string) => string | undefined;
 }
 
 export interface PoolStats {
@@ -90,7 +92,7 @@ export class RolloutPool {
   /** A as this pool has timed it, for deadlines */
   readonly cost = new CostMeter();
   private readonly slots: Slot[] = [];
-  private readonly opts: Required<PoolOptions>;
+  private readonly opts: Required<Omit<PoolOptions, 'characterJson'>> & Pick<PoolOptions, 'characterJson'>;
   private current: Run | null = null;
   private lastGeneration = -Infinity;
   private nextId = 1;
@@ -213,6 +215,7 @@ export class RolloutPool {
       slot.state = 'busy';
       slot.batch = batch;
       const { job } = batch.run;
+      const characterJson = this.opts.characterJson?.(job.character);
       const msg: RolloutRequest = {
         id: this.nextId++,
         type: MessageType.Rollout,
@@ -225,6 +228,7 @@ export class RolloutPool {
         strobeEvery: job.strobeEvery,
         samples: batch.indices.map((index) => ({ index, u: job.samples[index]!.u, v: job.samples[index]!.v })),
         ...(job.customMappings?.length ? { customMappings: [...job.customMappings] } : {}),
+        ...(characterJson !== undefined && { characterJson }),
         ...(job.mode ? { mode: { ...job.mode } } : {}),
       };
       this.send(slot, msg, this.deadline(batch));
@@ -392,3 +396,4 @@ export class RolloutPool {
 function now(): number {
   return performance.now();
 }
+

@@ -44,6 +44,8 @@ export interface RolloutRequest {
   samples: WireSample[];
   /** custom mappings the main Sim was given, in order (its snapshots need the same model) */
   customMappings?: string[];
+  /** the character's JSON when it was opened from a file (Sim.fromJson), absent for a built-in one */
+  characterJson?: string;
   /** a mode switch applied after restoring, before the rollouts: what switching now would give */
   mode?: Mode;
 }
@@ -155,6 +157,8 @@ export function parseRequest(msg: unknown): Request | string {
       if (custom !== undefined && !(Array.isArray(custom) && custom.every((c) => typeof c === 'string'))) {
         return `rollout: customMappings must be an array of JSON strings, got ${describe(custom)}`;
       }
+      const characterJson = msg.characterJson;
+      if (characterJson !== undefined && typeof characterJson !== 'string') return `rollout: characterJson must be a JSON string, got ${describe(characterJson)}`;
       const mode = msg.mode;
       if (mode !== undefined && !(isObj(mode) && (mode.mirror === undefined || typeof mode.mirror === 'boolean') && (mode.mapping === undefined || typeof mode.mapping === 'string'))) {
         return `rollout: mode must be {mirror?: boolean, mapping?: string}, got ${describe(mode)}`;
@@ -166,6 +170,7 @@ export function parseRequest(msg: unknown): Request | string {
       };
       if (verdict !== undefined) request.verdictSeconds = verdict;
       if (custom !== undefined) request.customMappings = custom as string[];
+      if (characterJson !== undefined) request.characterJson = characterJson;
       if (mode !== undefined) request.mode = { ...(mode.mirror !== undefined && { mirror: mode.mirror as boolean }), ...(mode.mapping !== undefined && { mapping: mode.mapping as string }) };
       return request;
     }

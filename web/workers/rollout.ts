@@ -14,10 +14,11 @@ export const MOTION_STEPS = 9;
 /** The physics as a worker starts it: instantiated once from the posted module, then Sims. */
 export interface RolloutPhysics {
   init(source: WebAssembly.Module | BufferSource): Promise<void>;
-  createSim(character: string): RolloutSim;
+  /** a built-in character by name, or one given as JSON (opened from a file) */
+  createSim(character: string, json?: string): RolloutSim;
 }
 
-export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character) => new Sim(character) };
+export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character, json) => (json === undefined ? new Sim(character) : Sim.fromJson(json)) };
 
 export interface RolloutContext {
   readonly physics: RolloutPhysics;
@@ -71,12 +72,13 @@ export async function handleRequest(msg: unknown, ctx: RolloutContext): Promise<
 }
 
 function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
-  // a Sim per character and set of custom mappings: the snapshot's identity covers the mappings
+  // a Sim per character (and its data, for one from a file) and set of custom mappings: the
+  // snapshot's identity covers them all
   const custom = req.customMappings ?? [];
-  const key = [req.character, ...custom].join('\u0000');
+  const key = [req.character, req.characterJson ?? '', ...custom].join('\u0000');
   let sim = ctx.sims.get(key);
   if (!sim) {
-    sim = ctx.physics.createSim(req.character);
+    sim = ctx.physics.createSim(req.character, req.characterJson);
     for (const json of custom) sim.addMapping(json);
     ctx.sims.set(key, sim);
   }

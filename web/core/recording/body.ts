@@ -7,6 +7,7 @@ import {
   INPUT_SCALE,
   LIMITS,
   RecordingError,
+  carriedCharacterProblem,
   challengeIdProblem,
   characterProblem,
   checkRecording,
@@ -99,9 +100,10 @@ export function writeBody(rec: Recording): Uint8Array {
   w.string(rec.character);
   w.string(rec.name);
   w.f64(rec.gainScale);
-  // bit 0: the start mirror; bit 1: a challenge id follows
-  w.u8((rec.startMirror ? 1 : 0) | (rec.challenge !== undefined ? 2 : 0));
+  // bit 0: the start mirror; bit 1: a challenge id follows; bit 2: then the character's JSON
+  w.u8((rec.startMirror ? 1 : 0) | (rec.challenge !== undefined ? 2 : 0) | (rec.characterJson !== undefined ? 4 : 0));
   if (rec.challenge !== undefined) w.string(rec.challenge);
+  if (rec.characterJson !== undefined) w.string(rec.characterJson);
   w.varint(rec.mappings.length);
   for (const m of rec.mappings) {
     w.string(m.name);
@@ -169,7 +171,7 @@ function bad(message: string, code: 'field' | 'character' | 'mapping' = 'field')
 /** A Recording from an uncompressed body; every field is range-checked as it is read. */
 export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recording {
   const r = new Reader(body);
-  const { character, name, gainScale, flags, challenge } = readHead(r, options);
+  const { character, name, gainScale, flags, challenge, characterJson } = readHead(r, options);
   const mappings = readMappings(r);
   const start = readStart(r, mappings.length);
   const events = readEvents(r, start, mappings.length);
@@ -188,17 +190,26 @@ export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recordi
     marks: { in: start.markIn, out: start.markOut },
     finalHash: start.finalHash,
     ...(challenge !== undefined && { challenge }),
+    ...(characterJson !== undefined && { characterJson }),
   };
   // the same rules the encoder applies, so whatever decodes re-encodes
   checkRecording(rec, 'field', options.characters);
   return rec;
 }
 
-function readHead(r: Reader, options: DecodeOptions): { character: string; name: string; gainScale: number; flags: number; challenge?: string } {
+interface Head {
+  character: string;
+  name: string;
+  gainScale: number;
+  flags: number;
+  challenge?: string;
+  characterJson?: string;
+}
+
+function readHead(r: Reader, options: DecodeOptions): Head {
   const character = r.string(LIMITS.characterChars, 'the character name');
   const cp = characterProblem(character);
   if (cp) bad(cp);
-  if (options.characters && !options.characters.includes(character)) bad(unknownCharacter(character, options.characters), 'character');
   const name = r.string(NAME_BYTES, 'the take name');
   const np = takeNameProblem(name);
   if (np) bad(np);
@@ -207,12 +218,19 @@ function readHead(r: Reader, options: DecodeOptions): { character: string; name:
     bad(`the gain scale is ${gainScale}, outside [${LIMITS.gainMin}, ${LIMITS.gainMax}]`);
   }
   const flags = r.u8('the flags');
-  if (flags > 3) bad(`the flags byte is ${flags}; format 1 uses only the lowest two bits`);
-  if ((flags & 2) === 0) return { character, name, gainScale, flags };
-  const challenge = r.string(CHALLENGE_BYTES, 'the challenge');
-  const chp = challengeIdProblem(challenge);
-  if (chp) bad(chp);
-  return { character, name, gainScale, flags, challenge };
+  if (flags > 7) bad(`the flags byte is ${flags}; format 1 uses only the lowest three bits`);
+  const head: Head = { character, name, gainScale, flags };
+  if ((flags & 2) !== 0) {
+    head.challenge = r.string(CHALLENGE_BYTES, 'the challenge');
+    const chp = challengeIdProblem(head.challenge);
+    if (chp) bad(chp);
+  }
+  if ((flags & 4) !== 0) {
+    head.characterJson = r.string(LIMITS.characterBytes, 'the character it carries');
+    const p = carriedCharacterProblem(head.characterJson, character);
+    if (p) bad(p);
+  } else if (options.characters && !options.characters.includes(character)) bad(unknownCharacter(character, options.characters), 'character');
+  return head;
 }
 
 function readMappings(r: Reader): MappingRef[] {

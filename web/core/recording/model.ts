@@ -21,6 +21,8 @@ export const LIMITS = {
   mappingNameChars: 48,
   /** a custom mapping's JSON, UTF-8 bytes */
   customBytes: 65536,
+  /** a carried character's JSON (one opened from a file), UTF-8 bytes */
+  characterBytes: 65536,
   /** nesting of a custom mapping's JSON (the built-in ones nest 4 deep) */
   customDepth: 16,
   /** gain scale accepted by Sim.setGainScale */
@@ -91,8 +93,13 @@ export interface MappingRef {
 
 export interface Recording {
   readonly version: typeof FORMAT_VERSION;
-  /** one of Sim.characters() */
+  /** one of Sim.characters(), or the name of the character `characterJson` carries */
   readonly character: string;
+  /**
+   * a character opened from a file travels with its takes: its JSON (character format, its
+   * `name` the recording's character), which a replay registers before it builds the Sim
+   */
+  readonly characterJson?: string;
   /** the take's name, ≤ 80 characters, no control characters */
   readonly name: string;
   /** PD gain scale at reset, in [0.1, 4] */
@@ -217,6 +224,25 @@ export function customMappingProblem(json: string, name: string): string | null 
   return null;
 }
 
+/** Why `json` cannot be the character a recording of `name` carries, or null (the physics checks the rest when it builds it). */
+export function carriedCharacterProblem(json: string, name: string): string | null {
+  const bytes = utf8Bytes(json);
+  if (bytes > LIMITS.characterBytes) return `the character ${JSON.stringify(name)} it carries is ${bytes} bytes (at most ${LIMITS.characterBytes})`;
+  if (jsonDepth(json) > LIMITS.customDepth) return `the character ${JSON.stringify(name)} it carries nests deeper than ${LIMITS.customDepth} levels`;
+  let parsed: unknown;
+  try {
+    parsed = JSON.parse(json);
+  } catch {
+    return `the character ${JSON.stringify(name)} it carries is not valid JSON`;
+  }
+  if (typeof parsed !== 'object' || parsed === null || Array.isArray(parsed)) return `the character ${JSON.stringify(name)} it carries is not a JSON object`;
+  const bad = reservedKeyIn(parsed);
+  if (bad !== null) return `the character ${JSON.stringify(name)} it carries contains the key ${JSON.stringify(bad)}, which is not allowed`;
+  const inner = (parsed as { name?: unknown }).name;
+  if (inner !== name) return `the character it carries names itself ${JSON.stringify(inner)}, not ${JSON.stringify(name)}`;
+  return null;
+}
+
 // Bracket depth outside strings, so a deeply nested payload is refused before JSON.parse sees it.
 function jsonDepth(json: string): number {
   let depth = 0;
@@ -266,7 +292,10 @@ export function checkRecording(rec: Recording, code: RecordingErrorCode = 'inval
   if (rec.version !== FORMAT_VERSION) fail(`recording version ${String(rec.version)} is not ${FORMAT_VERSION}`);
   const cp = characterProblem(rec.character);
   if (cp) fail(cp);
-  if (characters && !characters.includes(rec.character)) fail(unknownCharacter(rec.character, characters), 'character');
+  if (rec.characterJson !== undefined) {
+    const p = carriedCharacterProblem(rec.characterJson, rec.character);
+    if (p) fail(p);
+  } else if (characters && !characters.includes(rec.character)) fail(unknownCharacter(rec.character, characters), 'character');
   const np = takeNameProblem(rec.name);
   if (np) fail(np);
   checkGain(rec.gainScale, 'the gain scale', fail);

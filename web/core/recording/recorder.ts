@@ -21,6 +21,8 @@ export type RecordableSim = StartableSim & Pick<SimLike, 'mapping' | 'mirror' | 
 export interface RecorderOptions {
   /** custom mappings the Sim has been given, name → JSON; every other name is built in */
   readonly custom?: ReadonlyMap<string, string>;
+  /** the character's JSON when it was opened from a file: every take carries it */
+  readonly characterJson?: string;
 }
 
 export interface TakeOptions {
@@ -161,6 +163,7 @@ export class Recorder {
       marks: options.marks ? { in: options.marks.in, out: options.marks.out } : { in: 0, out: endStep },
       finalHash: this.sim.stateHash(),
       ...(options.challenge !== undefined && { challenge: options.challenge }),
+      ...(this.options.characterJson !== undefined && { characterJson: this.options.characterJson }),
     };
     checkRecording(rec);
     return rec;
@@ -188,7 +191,8 @@ export class Recorder {
  * `custom` is name → JSON of the custom mappings the Sim holds, in its order (CustomMappings.asMap).
  * Throws an Error if the Sim's mappings are not its built-in ones followed by exactly those.
  */
-export function startRecording(sim: RecordableSim, custom: ReadonlyMap<string, string>): Recorder {
+export function startRecording(sim: RecordableSim, custom: ReadonlyMap<string, string>, characterJson?: string): Recorder {
+  const options = { custom, ...(characterJson !== undefined && { characterJson }) };
   const have = sim.mappings();
   const names = [...custom.keys()];
   const tail = have.slice(have.length - names.length);
@@ -197,10 +201,10 @@ export function startRecording(sim: RecordableSim, custom: ReadonlyMap<string, s
     throw new Error(`startRecording: the Sim's mappings (${have.join(', ')}) are not its built-in ones followed by the custom ones (${names.join(', ')}) in that order.`);
   }
   if (builtIns.length === 0) throw new Error('startRecording: the Sim has no built-in mapping to start from.');
-  if (names.length === 0) return new Recorder(sim, { custom });
+  if (names.length === 0) return new Recorder(sim, options);
   const wanted = sim.mapping();
   sim.setMapping(builtIns[0]);
-  const rec = new Recorder(sim, { custom });
+  const rec = new Recorder(sim, options);
   for (const name of names) rec.mapping(name);
   rec.mapping(wanted);
   return rec;

@@ -100,7 +100,7 @@ export class LiveTake {
    * recording cannot start.
    */
   begin(sim: TakeSim, customs: ReadonlyMap<string, string>): void {
-    const recorder = startRecording(sim, customs);
+    const recorder = startRecording(sim, customs, this.physics.fileJson?.(sim.character));
     const keyframes = new Keyframes({ every: keyframeEvery(sim.dt) });
     keyframes.offer(0, () => sim.snapshot());
     // the take before ends here, an attempt at whatever challenge it was; the new one is none yet

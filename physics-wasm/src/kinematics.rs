@@ -36,6 +36,10 @@ pub struct Workspace {
     pub omega: [f64; MAX_LINKS],
     pub qd: [f64; MAX_COORDS],
     pub com_vel: DVec2,
+    /// the (COM, coordinates) the poses above were computed from, bit for bit, if any: a rollout
+    /// reads the poses of the state it then steps from, and a step's first stage is those poses,
+    /// so they are computed once (a Workspace serves one model)
+    posed: Option<[u64; MAX_COORDS + 2]>,
 }
 
 impl Default for Workspace {
@@ -57,6 +61,7 @@ impl Workspace {
             omega: [0.0; MAX_LINKS],
             qd: [0.0; MAX_COORDS],
             com_vel: DVec2::ZERO,
+            posed: None,
         }
     }
 
@@ -116,15 +121,35 @@ pub fn link_of_coord(model: &Model, k: usize) -> usize {
 
 /// Link angles and positions from the state's coordinates.
 pub fn positions(model: &Model, s: &State, ws: &mut Workspace) {
+    pose(model, &s.com, &s.q, ws);
+}
+
+/// Link angles and positions at the COM `com` and the coordinates `q`; nothing is recomputed
+/// when the workspace already holds the poses of these very bits.
+pub fn pose(model: &Model, com: &[f64; 2], q: &[f64; MAX_COORDS], ws: &mut Workspace) {
+    let nc = model.coords();
+    let same = |a: &[f64], b: &[u64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == *y);
+    if let Some(key) = &ws.posed {
+        if same(com, &key[..2]) && same(&q[..nc], &key[2..2 + nc]) {
+            return;
+        }
+    }
+    let mut key = [0u64; MAX_COORDS + 2];
+    key[0] = com[0].to_bits();
+    key[1] = com[1].to_bits();
+    for k in 0..nc {
+        key[2 + k] = q[k].to_bits();
+    }
+    ws.posed = Some(key);
     let n = model.links.len();
     let off = usize::from(model.floating);
-    ws.angle[0] = if model.floating { s.q[0] } else { model.root_angle };
+    ws.angle[0] = if model.floating { q[0] } else { model.root_angle };
     ws.rot[0] = DVec2::from_angle(ws.angle[0]);
     ws.pos[0] = if model.floating { DVec2::ZERO } else { model.root_position };
     for i in 1..n {
         let l = &model.links[i];
         let p = l.parent.unwrap_or(0);
-        ws.angle[i] = ws.angle[p] + s.q[off + i - 1];
+        ws.angle[i] = ws.angle[p] + q[off + i - 1];
         ws.rot[i] = DVec2::from_angle(ws.angle[i]);
         let joint = ws.pos[p] + ws.rot[p].rotate(l.parent_anchor);
         ws.pivot[i] = joint;
@@ -136,7 +161,7 @@ pub fn positions(model: &Model, s: &State, ws: &mut Workspace) {
         for i in 0..n {
             g += model.links[i].mass * ws.pos[i];
         }
-        let shift = DVec2::new(s.com[0], s.com[1]) - g / model.mass;
+        let shift = DVec2::new(com[0], com[1]) - g / model.mass;
         for i in 0..n {
             ws.pos[i] += shift;
             ws.pivot[i] += shift;

@@ -86,7 +86,11 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &
     let dt = h;
     let off = if model.floating { 2 } else { 0 };
     let n = off + model.coords();
-    let mut l = *a;
+    // only the leading n×n block is in use
+    let mut l: Big = [[0.0; MAX_RATES]; MAX_RATES];
+    for (li, ai) in l.iter_mut().zip(a).take(n) {
+        li[..n].copy_from_slice(&ai[..n]);
+    }
     let mut x = *rhs;
     for k in 0..model.coords() {
         // an actuator weighs θ·h in the solve (pd.rs), a saturated one h (θ = 1, pd.rs); the

@@ -11,7 +11,7 @@
 
 use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
-use crate::kinematics::{jacobians, positions, velocities, Workspace};
+use crate::kinematics::{jacobians, pose, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
 use crate::snapshot::BOUND;
 use crate::state::State;
@@ -89,16 +89,17 @@ fn inverse_diagonal(l: &Matrix, n: usize) -> [f64; MAX_COORDS] {
 fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) -> Matrix {
     let off = if model.floating { 2 } else { 0 };
     let nc = model.coords();
-    let mut mid = s.clone();
+    let mut com = s.com;
     if model.floating {
         for ax in 0..2 {
-            mid.com[ax] += 0.5 * h * x[ax];
+            com[ax] += 0.5 * h * x[ax];
         }
     }
+    let mut q = s.q;
     for k in 0..nc {
-        mid.q[k] += 0.5 * h * x[off + k];
+        q[k] += 0.5 * h * x[off + k];
     }
-    positions(model, &mid, ws);
+    pose(model, &com, &q, ws);
     jacobians(model, ws);
     let mut mass: Matrix = [[0.0; MAX_COORDS]; MAX_COORDS];
     mass_matrix(model, ws, &mut mass);
@@ -107,7 +108,7 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     velocities(model, ws);
     let mut q = [0.0; MAX_COORDS];
     velocity_forces(model, ws, &mut q);
-    gravity(model, &mid, ws, &mut q);
+    gravity(model, s, ws, &mut q);
     if model.floating {
         out[0] = model.mass * s.gravity[0];
         out[1] = model.mass * s.gravity[1];
@@ -117,11 +118,8 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
 }
 
 /// How many sub-steps this step needs: one unless a contact point strikes the ground in it.
-fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String> {
-    if model.contacts.is_empty() {
-        return Ok(1);
-    }
-    derive(model, s, ws)?;
+/// `ws` holds the step's start (`derive`).
+fn substeps(model: &Model, ws: &Workspace) -> u32 {
     let mut n = 1u32;
     for c in 0..model.contacts.len() {
         let x = ws.contact_point(model, c);
@@ -133,12 +131,12 @@ fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String>
             n = n.max(need as u32);
         }
     }
-    Ok(n)
+    n
 }
 
-/// One (sub-)step of length h: predictor, corrector, kick and drift.
-fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
-    let d = derive(model, s, ws)?;
+/// One (sub-)step of length h: predictor, corrector, kick and drift. `d` and `ws` hold the
+/// sub-step's start (`derive`).
+fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
     let minv = inverse_diagonal(&d.chol, nc);
@@ -167,11 +165,15 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
 /// Advances `s` by one step. On error (a singular solve, a non-finite or exploding value) `s`
 /// is left exactly as it was.
 pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows) -> Result<(), String> {
-    let n = substeps(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    // the start's derived stages serve both the impact check and the first sub-step
+    let d = derive(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    let n = substeps(model, ws);
     let h = model.dt / f64::from(n);
     let mut next = s.clone();
-    for _ in 0..n {
-        advance(model, &mut next, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    for _ in 1..n {
+        let d = derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
+        advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
     }
     next.step += 1;
     check(model, &next).map_err(|e| blown(model, s, &e))?;

@@ -67,10 +67,12 @@ pub fn gravity(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_COO
     }
 }
 
-/// The diagonal of M⁻¹ from its Cholesky factor: (M⁻¹)_kk = |L⁻¹ e_k|².
-fn inverse_diagonal(l: &Matrix, n: usize) -> [f64; MAX_COORDS] {
+/// The diagonal of M⁻¹ from its Cholesky factor, (M⁻¹)_kk = |L⁻¹ e_k|², for the coordinates
+/// from `first` on (the actuated ones: a floating root's angle has no drive, and its column is
+/// the dearest).
+fn inverse_diagonal(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
     let mut out = [0.0; MAX_COORDS];
-    for (k, d) in out.iter_mut().enumerate().take(n) {
+    for (k, d) in out.iter_mut().enumerate().take(n).skip(first) {
         let mut y = [0.0; MAX_COORDS];
         for i in k..n {
             let mut s = if i == k { 1.0 } else { 0.0 };
@@ -139,7 +141,7 @@ fn substeps(model: &Model, ws: &Workspace) -> u32 {
 fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let minv = inverse_diagonal(&d.chol, nc);
+    let minv = inverse_diagonal(&d.chol, nc, usize::from(model.floating));
     let mut f = Forces::zero();
     crate::pd::actuators(model, s, &minv, h, &mut f);
     crate::contact::ground(model, s, ws, h, &mut f, rows);

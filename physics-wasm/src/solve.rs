@@ -66,9 +66,15 @@ impl ActiveSet {
 }
 
 /// Solves `a·x' = rhs` with the bounded forces of `f` and `rows` sorted out by the active set;
-/// returns the end-of-step rates of the last solve and the set it was solved with.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
+/// returns the end-of-step rates of the last solve and the set it was solved with. `start` is
+/// the rates at the step's start: a drive already past its limit there starts saturated, which
+/// saves the biped's held-input rollouts a quarter of their solves.
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], start: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
     let mut set = ActiveSet::first_guess(f, rows);
+    let off = if model.floating { 2 } else { 0 };
+    for k in 0..model.coords() {
+        set.drive[k] = saturated(f, k, start[off + k]);
+    }
     let mut rates = [0.0; MAX_RATES];
     for round in 0..MAX_ROUNDS {
         rates = solve_with(model, f, rows, a, rhs, &set, h)?;
@@ -149,12 +155,7 @@ fn reclassify(model: &Model, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_R
     let off = if model.floating { 2 } else { 0 };
     let mut changed = false;
     for k in 0..model.coords() {
-        let limit = f.pd_limit[k];
-        if limit <= 0.0 {
-            continue;
-        }
-        let wanted = f.pd_r[k] - f.pd_stiff[k] * rates[off + k];
-        let now = if wanted.abs() > limit { limit.copysign(wanted) } else { 0.0 };
+        let now = saturated(f, k, rates[off + k]);
         if now != set.drive[k] {
             set.drive[k] = now;
             changed = true;
@@ -178,6 +179,17 @@ fn reclassify(model: &Model, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_R
         }
     }
     changed
+}
+
+/// Actuator k's drive at the rate `rate`: 0 within its limit (implicit), else the limit with the
+/// drive's sign; 0 for a coordinate without an actuator.
+fn saturated(f: &Forces, k: usize, rate: f64) -> f64 {
+    let limit = f.pd_limit[k];
+    if limit <= 0.0 {
+        return 0.0;
+    }
+    let wanted = f.pd_r[k] - f.pd_stiff[k] * rate;
+    if wanted.abs() > limit { limit.copysign(wanted) } else { 0.0 }
 }
 
 /// A tangential row's next mode, from the solved rates and its normal row's mode and force there.

@@ -154,7 +154,7 @@ fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: 
     let mut smooth = [0.0; MAX_RATES];
     let mass = smooth_at(model, s, &x, h, ws, &mut smooth);
     let kick = integrate::system(model, s, &mass, &smooth, &f, h);
-    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, h)?;
+    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, &x, h)?;
     let mass = smooth_at(model, s, &first, h, ws, &mut smooth);
     let kick = integrate::system(model, s, &mass, &smooth, &f, h);
     let x = solve::solve_with(model, &f, rows, &kick.a, &kick.rhs, &set, h)?;

@@ -10,14 +10,15 @@
 //    actually simulated) of the biped and Luxo, against MuJoCo-wasm stepping an equivalent model
 //    (same links, masses, inertias, hinges, limits, PD drives and contact points, built from the
 //    character's JSON) at its default 2 ms step, in the same run.
-// FIDELITY_SECONDS=s changes the ≥ 3 s of each throughput measurement.
+// FIDELITY_SECONDS=s changes the ≥ 3 s of each throughput measurement. GLIMPSE_WASM=path measures
+// another build of the same crate (an older one, say, against MuJoCo in the same session).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import os from 'node:os';
 import loadMujoco from 'mujoco-js';
 import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
 
-const wasm = readFileSync(fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
+const wasm = readFileSync(process.env.GLIMPSE_WASM || fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
 await init({ module_or_path: wasm });
 const mj = await loadMujoco();
 mj.FS.mkdir('/fidelity');
@@ -215,11 +216,16 @@ function characterXml(spec, timestep) {
 }
 
 const seconds = Number(process.env.FIDELITY_SECONDS ?? 3);
-/** runs fn repeatedly for at least `seconds`, returns wall seconds */
+/** runs fn repeatedly for at least `seconds`, returns wall seconds; `cpu.seconds` is this
+ *  process's CPU time over the same runs, which other jobs on a shared machine disturb far less */
+const cpu = { seconds: 0 };
 function timed(fn) {
+  const c0 = process.cpuUsage();
   const t0 = now();
   let t = t0;
   while (t - t0 < seconds) { fn(); t = now(); }
+  const c = process.cpuUsage(c0);
+  cpu.seconds = (c.user + c.system) / 1e6;
   return t - t0;
 }
 const grid = (k) => [(k % 5) / 4, ((k >> 2) % 5) / 4];
@@ -241,6 +247,7 @@ for (const name of ['biped', 'luxo']) {
     rollouts++;
   });
   const ours = (simulated * sim.dt) / ourWall;
+  const oursCpu = (simulated * sim.dt) / cpu.seconds;
   // each input's PD targets, for MuJoCo's drives
   const targets = Array.from({ length: 25 }, (_, i) => { sim.restore(from); sim.setInput(...grid(i)); return [...sim.targets()]; });
   sim.free();
@@ -266,13 +273,14 @@ for (const name of ['biped', 'luxo']) {
     mjRollouts++;
   });
   const theirs = (mjSteps * dt) / mjWall;
+  const theirsCpu = (mjSteps * dt) / cpu.seconds;
   const finite = Array.from(d.qpos).every(Number.isFinite);
   free(d, m);
   emit({
     bench: 'throughput', character: name, links: spec.links.length, joints: dof, contact_points: spec.contacts.length,
-    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, sim_seconds_per_wall_second: ours },
-    mujoco: { timestep: dt, integrator: 'Euler', rollouts: mjRollouts, steps_simulated: mjSteps, sim_seconds_per_wall_second: theirs, settled_root_height_m: settledHeight, contacts_when_settled: contactsSettled, finite, version: mj.mj_version() },
-    ratio: ours / theirs, at_least_10x: ours / theirs >= 10,
+    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, sim_seconds_per_wall_second: ours, sim_seconds_per_cpu_second: oursCpu },
+    mujoco: { timestep: dt, integrator: 'Euler', rollouts: mjRollouts, steps_simulated: mjSteps, sim_seconds_per_wall_second: theirs, sim_seconds_per_cpu_second: theirsCpu, settled_root_height_m: settledHeight, contacts_when_settled: contactsSettled, finite, version: mj.mj_version() },
+    ratio: ours / theirs, ratio_cpu: oursCpu / theirsCpu, at_least_10x: ours / theirs >= 10,
   });
 }
 mj.FS.unmount('/fidelity');

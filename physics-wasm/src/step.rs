@@ -11,7 +11,7 @@
 
 use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
-use crate::kinematics::{jacobians, positions, velocities, Workspace};
+use crate::kinematics::{jacobians, pose, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
 use crate::snapshot::BOUND;
 use crate::state::State;
@@ -67,10 +67,12 @@ pub fn gravity(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_COO
     }
 }
 
-/// The diagonal of M⁻¹ from its Cholesky factor: (M⁻¹)_kk = |L⁻¹ e_k|².
-fn inverse_diagonal(l: &Matrix, n: usize) -> [f64; MAX_COORDS] {
+/// The diagonal of M⁻¹ from its Cholesky factor, (M⁻¹)_kk = |L⁻¹ e_k|², for the coordinates
+/// from `first` on (the actuated ones: a floating root's angle has no drive, and its column is
+/// the dearest).
+fn inverse_diagonal(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
     let mut out = [0.0; MAX_COORDS];
-    for (k, d) in out.iter_mut().enumerate().take(n) {
+    for (k, d) in out.iter_mut().enumerate().take(n).skip(first) {
         let mut y = [0.0; MAX_COORDS];
         for i in k..n {
             let mut s = if i == k { 1.0 } else { 0.0 };
@@ -89,16 +91,17 @@ fn inverse_diagonal(l: &Matrix, n: usize) -> [f64; MAX_COORDS] {
 fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) -> Matrix {
     let off = if model.floating { 2 } else { 0 };
     let nc = model.coords();
-    let mut mid = s.clone();
+    let mut com = s.com;
     if model.floating {
         for ax in 0..2 {
-            mid.com[ax] += 0.5 * h * x[ax];
+            com[ax] += 0.5 * h * x[ax];
         }
     }
+    let mut q = s.q;
     for k in 0..nc {
-        mid.q[k] += 0.5 * h * x[off + k];
+        q[k] += 0.5 * h * x[off + k];
     }
-    positions(model, &mid, ws);
+    pose(model, &com, &q, ws);
     jacobians(model, ws);
     let mut mass: Matrix = [[0.0; MAX_COORDS]; MAX_COORDS];
     mass_matrix(model, ws, &mut mass);
@@ -107,7 +110,7 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     velocities(model, ws);
     let mut q = [0.0; MAX_COORDS];
     velocity_forces(model, ws, &mut q);
-    gravity(model, &mid, ws, &mut q);
+    gravity(model, s, ws, &mut q);
     if model.floating {
         out[0] = model.mass * s.gravity[0];
         out[1] = model.mass * s.gravity[1];
@@ -117,11 +120,8 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
 }
 
 /// How many sub-steps this step needs: one unless a contact point strikes the ground in it.
-fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String> {
-    if model.contacts.is_empty() {
-        return Ok(1);
-    }
-    derive(model, s, ws)?;
+/// `ws` holds the step's start (`derive`).
+fn substeps(model: &Model, ws: &Workspace) -> u32 {
     let mut n = 1u32;
     for c in 0..model.contacts.len() {
         let x = ws.contact_point(model, c);
@@ -133,15 +133,15 @@ fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String>
             n = n.max(need as u32);
         }
     }
-    Ok(n)
+    n
 }
 
-/// One (sub-)step of length h: predictor, corrector, kick and drift.
-fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
-    let d = derive(model, s, ws)?;
+/// One (sub-)step of length h: predictor, corrector, kick and drift. `d` and `ws` hold the
+/// sub-step's start (`derive`).
+fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let minv = inverse_diagonal(&d.chol, nc);
+    let minv = inverse_diagonal(&d.chol, nc, usize::from(model.floating));
     let mut f = Forces::zero();
     crate::pd::actuators(model, s, &minv, h, &mut f);
     crate::contact::ground(model, s, ws, h, &mut f, rows);
@@ -154,7 +154,7 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
     let mut smooth = [0.0; MAX_RATES];
     let mass = smooth_at(model, s, &x, h, ws, &mut smooth);
     let kick = integrate::system(model, s, &mass, &smooth, &f, h);
-    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, h)?;
+    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, &x, h)?;
     let mass = smooth_at(model, s, &first, h, ws, &mut smooth);
     let kick = integrate::system(model, s, &mass, &smooth, &f, h);
     let x = solve::solve_with(model, &f, rows, &kick.a, &kick.rhs, &set, h)?;
@@ -167,11 +167,15 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
 /// Advances `s` by one step. On error (a singular solve, a non-finite or exploding value) `s`
 /// is left exactly as it was.
 pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows) -> Result<(), String> {
-    let n = substeps(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    // the start's derived stages serve both the impact check and the first sub-step
+    let d = derive(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    let n = substeps(model, ws);
     let h = model.dt / f64::from(n);
     let mut next = s.clone();
-    for _ in 0..n {
-        advance(model, &mut next, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    for _ in 1..n {
+        let d = derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
+        advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
     }
     next.step += 1;
     check(model, &next).map_err(|e| blown(model, s, &e))?;

@@ -1,5 +1,5 @@
-// Embeds every characters/*.json and challenges/*.json at build time, so adding a character or a
-// challenge is adding its file.
+// Embeds every characters/*.json, challenges/*.json and worlds/*.json at build time, so adding a
+// character, a challenge or a world is adding its file.
 // Also writes tests/characters/*.json into a second file that only the integration tests include
 // (`TEST_CHARACTERS`): characters the tests run over but the crate never ships.
 use std::{env, fs, path::Path};
@@ -32,6 +32,8 @@ fn main() {
     fs::write(out.join("characters.rs"), shipped).expect("write characters.rs");
     let challenges = embed(&root.join("challenges"), "CHALLENGES", "(id, JSON) of every embedded challenge, sorted by id");
     fs::write(out.join("challenges.rs"), challenges).expect("write challenges.rs");
+    let worlds = embed(&root.join("worlds"), "WORLDS", "(id, JSON) of every embedded world, sorted by id");
+    fs::write(out.join("worlds.rs"), worlds).expect("write worlds.rs");
     let tests = embed(&root.join("tests/characters"), "TEST_CHARACTERS", "(name, JSON) of every test-only character (tests/characters/*.json), sorted by name; never shipped");
     fs::write(out.join("test_characters.rs"), tests).expect("write test_characters.rs");
 }

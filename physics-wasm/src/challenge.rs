@@ -75,6 +75,13 @@ pub struct ChallengeSpec {
     pub test: Goal,
     /// for a distance goal, the finish line's distance from the start's centre of mass, m (drawn)
     pub finish: Option<f64>,
+    /// the world it is performed in (`worlds/*.json`), flat if not given
+    #[serde(default = "flat")]
+    pub world: String,
+}
+
+fn flat() -> String {
+    "flat".into()
 }
 
 /// The contact points, resolved to indices, of the conditions of one character.
@@ -135,6 +142,7 @@ pub fn parse_spec(json: &str) -> Result<ChallengeSpec, String> {
     if !(spec.seconds.is_finite() && spec.seconds > 0.0 && spec.seconds <= 120.0) {
         return Err(format!("challenge {}: seconds must be in (0, 120], got {}", spec.id, spec.seconds));
     }
+    crate::world::world_json(&spec.world).map_err(|e| format!("challenge {}: {e}", spec.id))?;
     Ok(spec)
 }
 
@@ -179,6 +187,9 @@ impl Judge {
     pub fn new(spec: ChallengeSpec, sim: &Sim) -> Result<Judge, String> {
         if sim.model.name != spec.character {
             return Err(format!("challenge {} is for {}, not {}", spec.id, spec.character, sim.model.name));
+        }
+        if sim.model.world.id != spec.world {
+            return Err(format!("challenge {} is in world '{}', not '{}'", spec.id, spec.world, sim.model.world.id));
         }
         let dt = sim.dt();
         let mut leaves = Vec::new();

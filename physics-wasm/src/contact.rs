@@ -1,19 +1,20 @@
-//! Penalty ground contact (ground is y = 0) with Coulomb friction through stick anchors.
+//! Penalty contact against the world's surfaces (world.rs: the ground, boxes, steps, ramps) with
+//! Coulomb friction through stick anchors.
 //!
-//! Normal: Fn = kn·depth − cn·ẏ, never negative (the ground pushes, never pulls).
-//! Tangential: a spring-damper to the anchor, Ft = −kt (x − a) − ct ẋ, clamped to |Ft| ≤ μ Fn.
-//! When the clamp binds the point slides: the anchor is dragged to x + Ft/kt, so that the spring
-//! alone holds exactly the cone's force. Anchors are state (the paper's §3.4 pitfall): a restored
-//! simulation that lost them would slip where the original sticks.
+//! Each contact point inside a solid touches one face (`World::touch`: the nearest unburied face
+//! over the solids it is inside, or the one it touched before while that is nearly as near). With
+//! n that face's outward normal, t = (n.y, −n.x) its tangent and depth = c − n·x:
+//! Normal: Fn = kn·depth − cn·(v·n), never negative (the surface pushes, never pulls).
+//! Tangential: a spring-damper to the anchor, Ft = −kt (x·t − a) − ct (v·t), clamped to |Ft| ≤ μ Fn
+//! with the face's own μ. When the clamp binds the point slides: the anchor is dragged to
+//! x·t + Ft/kt, so that the spring alone holds exactly the cone's force. Anchors are state (the
+//! paper's §3.4 pitfall): a restored simulation that lost them would slip where the original sticks.
 //!
-//! Both springs are backward Euler, linearly implicit in the step's rate (depth' = depth − h·ẏ'):
-//!   Fn' = kn·depth − (cn + h·kn)·ẏ',   Ft' = −kt (x − a) − (ct + h·kt)·ẋ'.
-//! (Not the midpoint: a contact's modes are far faster than the step, and the midpoint would let
-//! them ring.)
-//! This stage only writes the rows: every touching point gets both, and whether it pushes,
-//! sticks or slides is decided at the solved rates by the active set (solve.rs), which also
-//! drags the anchors of sliding points (`solve::settle`).
-
+//! How an anchor is kept on a slanted or side face: as a coordinate along that face's tangent,
+//! a = x·t (on level ground a = x, as before worlds). The contact flag names the face (its index
+//! + 1, 0 off), so the anchor is read on the line it was set on; a point that comes to touch
+//! another face has its anchor put where it is, along the new face.
+//!
 use crate::forces::{ContactRows, Forces, MAX_RATES};
 use crate::kinematics::Workspace;
 use crate::model::{Model, MAX_COORDS};
@@ -38,33 +39,65 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, h: f64, f: &mut Forc
     for c in 0..model.contacts.len() {
         let link = model.contacts[c].link;
         let x = ws.contact_point(model, c);
-        let depth = -x.y;
-        if depth <= 0.0 {
+        let held = if s.contact_active[c] == 0.0 { None } else { Some(s.contact_active[c] as usize - 1) };
+        let Some(touch) = model.world.touch(x, held) else {
             s.contact_active[c] = 0.0;
             s.anchors[c] = 0.0;
             continue;
+        };
+        let face = &model.world.faces[touch.face];
+        let (depth, along) = (touch.depth, x.dot(face.t));
+        if held != Some(touch.face) {
+            s.contact_active[c] = (touch.face + 1) as f64;
+            s.anchors[c] = along;
         }
-        if s.contact_active[c] == 0.0 {
-            s.contact_active[c] = 1.0;
-            s.anchors[c] = x.x;
-        }
-        // A point leaving the ground faster than its spring pushes starts outside the solve; the
+        let mu = face.mu.unwrap_or(gr.mu);
+        // A point leaving the surface faster than its spring pushes starts outside the solve; the
         // active set (solve.rs) brings it back if the solved motion presses it in after all.
-        let pushing = gr.kn * depth - gr.cn * ws.point_velocity(link, x).y > 0.0;
+        let pushing = gr.kn * depth - gr.cn * ws.point_velocity(link, x).dot(face.n) > 0.0;
         let mut jac = [DVec2::ZERO; MAX_COORDS];
         ws.point_jacobian(model, link, x, &mut jac);
-        push_row(model, &jac, DVec2::Y, gr.kn * depth, gr.cn + dt * gr.kn, (c, x.x), true, pushing, f, rows);
+        push_row(model, &jac, face.n, gr.kn * depth, gr.cn + dt * gr.kn, (c, along, mu), true, pushing, f, rows);
         // Always a row, sliding or not: whether the point sticks is decided at the solved rates,
         // not from the explicit forces at the step's start, which at an impact (ẏ large and
         // negative) give a cone far wider than the step's and pumped energy into the feet.
-        let spring = -gr.kt * (x.x - s.anchors[c]);
-        push_row(model, &jac, DVec2::X, spring, gr.ct + dt * gr.kt, (c, x.x), false, pushing, f, rows);
+        let spring = -gr.kt * (along - s.anchors[c]);
+        push_row(model, &jac, face.t, spring, gr.ct + dt * gr.kt, (c, along, mu), false, pushing, f, rows);
+    }
+}
+
+/// How many sub-steps contact point c asks of this step (1 if none): a point that will strike a
+/// surface within the step, or is pressing into one faster than IMPACT_SPEED, is split so that it
+/// gains at most IMPACT_DEPTH of depth per sub-step. On the flat ground this is the test of before
+/// worlds, exactly; elsewhere it is a swept test of the point's path over the step against every
+/// solid (`World::strike`), so a point at hop speed (3 m/s: 16.7 mm a step) meets a 5 cm step's
+/// side in 2 mm sub-steps and is pushed back by the side, not up through the corner.
+pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth: f64, impact_speed: f64, max: u32) -> u32 {
+    let x = ws.contact_point(model, c);
+    let v = ws.point_velocity(model.contacts[c].link, x);
+    let fall = if model.world.is_flat() {
+        let fall = -v.y * model.dt;
+        let striking = if x.y > 0.0 { x.y < fall } else { -v.y > impact_speed };
+        striking.then_some(fall)
+    } else {
+        let held = if s.contact_active[c] == 0.0 { None } else { Some(s.contact_active[c] as usize - 1) };
+        match model.world.touch(x, held) {
+            Some(t) => {
+                let into = -v.dot(model.world.faces[t.face].n);
+                (into > impact_speed).then_some(into * model.dt)
+            }
+            None => model.world.strike(x, v, model.dt),
+        }
+    };
+    match fall {
+        Some(fall) => libm::ceil(fall / impact_depth).clamp(1.0, f64::from(max)) as u32,
+        None => 1,
     }
 }
 
 /// Appends a contact row: a force f0 − c·(g·x') along `dir` at the contact point.
 #[allow(clippy::too_many_arguments)]
-fn push_row(model: &Model, jac: &[DVec2; MAX_COORDS], dir: DVec2, f0: f64, c: f64, (contact, x): (usize, f64), normal: bool, pushing: bool, f: &mut Forces, rows: &mut ContactRows) {
+fn push_row(model: &Model, jac: &[DVec2; MAX_COORDS], dir: DVec2, f0: f64, c: f64, (contact, x, mu): (usize, f64, f64), normal: bool, pushing: bool, f: &mut Forces, rows: &mut ContactRows) {
     let r = &mut rows.0[f.rows];
     row_jacobian(model, jac, dir, &mut r.g);
     r.f0 = f0;
@@ -73,5 +106,6 @@ fn push_row(model: &Model, jac: &[DVec2; MAX_COORDS], dir: DVec2, f0: f64, c: f6
     r.x = x;
     r.normal = normal;
     r.pushing = pushing;
+    r.mu = mu;
     f.rows += 1;
 }

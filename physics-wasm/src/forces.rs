@@ -43,13 +43,16 @@ pub struct Row {
     pub f0: f64,
     pub c: f64,
     pub contact: usize,
-    /// the contact point's x at the step's start (a sliding point's anchor is dragged from it)
+    /// the contact point's coordinate along the touched surface's tangent at the step's start
+    /// (x on level ground; a sliding point's anchor is dragged from it)
     pub x: f64,
     /// normal rows never pull; tangential rows are clamped to the cone of their contact's normal
     pub normal: bool,
     /// the velocity solve's first guess: the normal force pushed at the step's start (explicitly),
     /// so the row starts in the solve (a tangential row copies its normal's)
     pub pushing: bool,
+    /// the touched surface's friction coefficient (its own, or the character's ground μ)
+    pub mu: f64,
 }
 
 impl Forces {
@@ -63,7 +66,7 @@ pub struct ContactRows(pub [Row; MAX_ROWS]);
 
 impl ContactRows {
     pub fn new() -> ContactRows {
-        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, x: 0.0, normal: true, pushing: false }; MAX_ROWS])
+        ContactRows([Row { g: [0.0; MAX_RATES], f0: 0.0, c: 0.0, contact: 0, x: 0.0, normal: true, pushing: false, mu: 0.0 }; MAX_ROWS])
     }
 }
 

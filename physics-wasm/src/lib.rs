@@ -21,6 +21,7 @@ pub mod solve;
 pub mod spec;
 pub mod state;
 pub mod step;
+pub mod world;
 
 use wasm_bindgen::prelude::*;
 
@@ -80,6 +81,43 @@ impl Sim {
 
     pub fn characters() -> Vec<String> {
         sim::Sim::characters()
+    }
+
+    /// An embedded character in an embedded world ("flat" | "steps" | …, `Sim.worlds()`); an
+    /// unknown name throws an Error naming the choices.
+    #[wasm_bindgen(js_name = withWorld)]
+    pub fn with_world(character: &str, world: &str) -> Result<Sim, JsError> {
+        sim::Sim::with_world(character, world).map(|s| Sim(s, Vec::with_capacity(1024))).map_err(js)
+    }
+
+    /// A character and a world, both given as JSON at run time, with the checks of embedded ones.
+    #[wasm_bindgen(js_name = fromJsonWithWorld)]
+    pub fn from_json_with_world(character: &str, world: &str) -> Result<Sim, JsError> {
+        sim::Sim::from_json_with_world(character, world).map(|s| Sim(s, Vec::with_capacity(1024))).map_err(js)
+    }
+
+    /// The embedded worlds' ids, sorted.
+    pub fn worlds() -> Vec<String> {
+        crate::world::world_ids()
+    }
+
+    /// A world's JSON as embedded.
+    #[wasm_bindgen(js_name = worldSpec)]
+    pub fn world_spec(id: &str) -> Result<String, JsError> {
+        crate::world::world_json(id).map(str::to_string).map_err(js)
+    }
+
+    /// The id of the world this Sim is in.
+    #[wasm_bindgen(getter)]
+    pub fn world(&self) -> String {
+        self.0.model.world.id.clone()
+    }
+
+    /// What to draw of the world, as JSON: `{ id, description, ground: [[from, to]], pits:
+    /// [[from, to, depth]], polygons: [{ kind, points: [[x, y]], mu }] }`, metres.
+    #[wasm_bindgen(js_name = worldOutline)]
+    pub fn world_outline(&self) -> String {
+        self.0.model.world.outline_json()
     }
 
     /// The physics' limits as a plain JS object (typed `SimLimits`, a fresh object per call,

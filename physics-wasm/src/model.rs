@@ -106,6 +106,9 @@ pub struct Model {
     pub joints: Vec<Joint>,
     pub contacts: Vec<ContactPoint>,
     pub ground: Ground,
+    /// the static pieces the character stands on (`world.rs`); the flat ground unless the Sim
+    /// was built with another world. Not part of `physics`: the snapshot mixes its identity in.
+    pub world: crate::world::World,
     /// joint-limit penalty: N·m/rad and N·m·s/rad
     pub limit_ks: f64,
     pub limit_kd: f64,

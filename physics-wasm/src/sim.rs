@@ -81,7 +81,22 @@ impl Sim {
 
     /// A character given as JSON (the embedded ones are `new`'s), with the same checks.
     pub fn from_json(json: &str) -> Result<Sim, String> {
-        let spec::Character { model, mappings } = spec::parse(json)?;
+        Sim::in_world(json, crate::world::flat())
+    }
+
+    /// An embedded character in an embedded world (`worlds/*.json`).
+    pub fn with_world(name: &str, world: &str) -> Result<Sim, String> {
+        Sim::in_world(Sim::character_spec(name)?, crate::world::embedded(world)?)
+    }
+
+    /// A character and a world, both as JSON, with the checks of each.
+    pub fn from_json_with_world(character: &str, world: &str) -> Result<Sim, String> {
+        Sim::in_world(character, crate::world::parse(world)?)
+    }
+
+    fn in_world(json: &str, world: crate::world::World) -> Result<Sim, String> {
+        let spec::Character { mut model, mappings } = spec::parse(json)?;
+        model.world = world;
         let mappings = MappingTable::new(&model, mappings);
         let state = State::zeroed(&model);
         let mut sim = Sim { model, mappings, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), scratch: Vec::new() };
@@ -262,7 +277,7 @@ impl Sim {
     }
 
     /// The character's failure condition: its failure link tilted past the limit, or a
-    /// failing contact point (head, hip) touching the ground.
+    /// failing contact point (head, hip) touching the ground or any piece of the world.
     pub fn failed(&mut self) -> bool {
         crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
         self.failed_at_positions()
@@ -276,7 +291,7 @@ impl Sim {
                 return true;
             }
         }
-        self.model.contacts.iter().enumerate().any(|(c, cp)| cp.fails && self.ws.contact_point(&self.model, c).y < 0.0)
+        self.model.contacts.iter().enumerate().any(|(c, cp)| cp.fails && self.model.world.clearance(self.ws.contact_point(&self.model, c)) < 0.0)
     }
 
     /// The character's highlight criterion (a prediction worth jumping out): upright, grounded,
@@ -292,14 +307,14 @@ impl Sim {
         if tilt.abs() > h.max_tilt {
             return false;
         }
-        if h.grounded.iter().any(|&c| self.ws.contact_point(&self.model, c).y > 0.002) {
+        if h.grounded.iter().any(|&c| self.model.world.clearance(self.ws.contact_point(&self.model, c)) > 0.002) {
             return false;
         }
         if h.com_over_support {
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
             for c in 0..self.model.contacts.len() {
                 let x = self.ws.contact_point(&self.model, c);
-                if x.y <= 0.002 {
+                if self.model.world.clearance(x) <= 0.002 {
                     lo = lo.min(x.x);
                     hi = hi.max(x.x);
                 }

@@ -3,7 +3,8 @@
 //!
 //! Layout, little-endian, 8-byte words:
 //!   0  magic "GLMS"   4  version u16   6  coords u8   7  contacts u8
-//!   8  identity u64 (the character's physics and the Sim's mapping table, `MappingTable::identity`)
+//!   8  identity u64 (the character's physics and the Sim's mapping table, `MappingTable::identity`,
+//!      mixed with the world's unless it is flat: `world::mix`)
 //!   16 payload length u32, dof u32
 //!   24 payload: step u64, then one f64 word per entry of each `FIELDS` row, in the table's order
 //!   .. checksum u64 = hash64 of everything before it
@@ -119,12 +120,15 @@ pub const FIELDS: &[Field] = &[
     Field { name: "gain scale", len: Len::Fixed(1), save: |s, w| w[0] = s.gain_scale, load: |s, w| s.gain_scale = w[0], check: gain_scale },
 ];
 
-/// Contact by contact: the flag is 0 or 1, and a point off the ground (0) has no anchor.
+/// Contact by contact: the flag is 0 (off) or the touched face's index + 1 (1 on the flat
+/// ground), and a point off every surface (0) has no anchor.
 fn contact_flags(flags: &[f64], p: &Payload) -> Result<(), String> {
     let anchors = p.field("anchor");
+    let faces = p.model.world.faces.len() as f64;
     for (c, (&flag, &anchor)) in flags.iter().zip(anchors).enumerate() {
-        if flag != 0.0 && flag != 1.0 {
-            return Err(format!("snapshot contact flag {c} is {flag}, not 0 or 1"));
+        if flag.fract() != 0.0 || !(0.0..=faces).contains(&flag) {
+            let range = if faces == 1.0 { "0 or 1".to_string() } else { format!("0 or a face of world '{}' (1 to {faces})", p.model.world.id) };
+            return Err(format!("snapshot contact flag {c} is {flag}, not {range}"));
         }
         if flag == 0.0 && anchor != 0.0 {
             return Err(format!("snapshot anchor {c} is set on a point off the ground"));
@@ -193,6 +197,25 @@ fn field_name(model: &Model, w: usize) -> String {
     format!("#{w}")
 }
 
+/// the identity the header carries: the character's and its mappings', and the world's
+pub fn identity(model: &Model, mappings: &MappingTable) -> u64 {
+    crate::world::mix(mappings.identity(), &model.world)
+}
+
+/// Why a snapshot's identity is not this Sim's: the same character in another (embedded) world,
+/// said so by name, or another character.
+fn other_identity(model: &Model, mappings: &MappingTable, found: u64) -> String {
+    let here = &model.world.id;
+    let flat = crate::world::flat();
+    let worlds = crate::world::world_ids().into_iter().filter_map(|id| crate::world::embedded(&id).ok());
+    for w in std::iter::once(flat).chain(worlds) {
+        if crate::world::mix(mappings.identity(), &w) == found {
+            return format!("snapshot is of '{}' in world '{}', not in world '{here}'", model.name, w.id);
+        }
+    }
+    format!("snapshot is of another character (or world), not '{}' in world '{here}'", model.name)
+}
+
 pub fn payload_words(model: &Model) -> usize {
     1 + FIELDS.iter().map(|f| f.len.of(model)).sum::<usize>()
 }
@@ -208,7 +231,7 @@ pub fn write(model: &Model, mappings: &MappingTable, s: &State, out: &mut Vec<u8
     out.extend_from_slice(&VERSION.to_le_bytes());
     out.push(model.coords() as u8);
     out.push(model.contacts.len() as u8);
-    out.extend_from_slice(&mappings.identity().to_le_bytes());
+    out.extend_from_slice(&identity(model, mappings).to_le_bytes());
     out.extend_from_slice(&((8 * payload_words(model)) as u32).to_le_bytes());
     out.extend_from_slice(&(model.dof() as u32).to_le_bytes());
     out.extend_from_slice(&s.step.to_le_bytes());
@@ -247,8 +270,8 @@ pub fn read_into(model: &Model, mappings: &MappingTable, bytes: &[u8], out: &mut
         return Err(format!("snapshot version {version} is not supported (this build reads version {VERSION})"));
     }
     let word = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap_or([0; 8]));
-    if word(8) != mappings.identity() {
-        return Err(format!("snapshot is of another character, not '{}'", model.name));
+    if word(8) != identity(model, mappings) {
+        return Err(other_identity(model, mappings, word(8)));
     }
     if bytes.len() != expected {
         return Err(format!("snapshot must have {expected} bytes for '{}', got {}", model.name, bytes.len()));

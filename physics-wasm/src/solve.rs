@@ -108,7 +108,7 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &
             // f = ±μ·(f0n − cn·(gn·x')) along g, its normal row's force (the row before)
             Mode::Slide(sign) => {
                 let normal = &rows.0[i - 1];
-                let mu = sign * model.ground.mu;
+                let mu = sign * r.mu;
                 add_force(&mut l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c);
             }
         }
@@ -188,7 +188,7 @@ fn friction_mode(model: &Model, r: &Row, rates: &[f64; MAX_RATES], was: Mode, no
     if normal_force <= 0.0 {
         return Mode::Off;
     }
-    let limit = model.ground.mu * normal_force;
+    let limit = r.mu * normal_force;
     // what the spring-damper to the anchor would give at these rates
     let wanted = row_force(model, r, rates);
     match was {
@@ -224,7 +224,7 @@ pub fn settle(model: &Model, s: &mut State, f: &Forces, rows: &ContactRows, rate
             normal_force = if mode[i] == Mode::Implicit { row_force(model, r, rates).max(0.0) } else { 0.0 };
             normal_force
         } else {
-            let limit = model.ground.mu * normal_force;
+            let limit = r.mu * normal_force;
             let (force, slides) = match mode[i] {
                 Mode::Off => (0.0, true),
                 Mode::Slide(sign) => (sign * limit, true),

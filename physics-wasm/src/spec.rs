@@ -348,6 +348,7 @@ pub fn parse(text: &str) -> Result<Character, String> {
         joints,
         contacts,
         ground,
+        world: crate::world::flat(),
         limit_ks,
         limit_kd,
         failure,

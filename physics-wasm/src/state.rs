@@ -37,9 +37,11 @@ pub struct State {
     pub lag: [f64; MAX_COORDS],
     /// desired joint angles of the PD actuators, rad                       (dof)
     pub targets: [f64; MAX_COORDS],
-    /// contact points touching the ground: 1.0 or 0.0                      (contacts)
+    /// the face each contact point touches, its index in `World::faces` + 1; 0.0 off (on the
+    /// flat ground 1.0 or 0.0)                                              (contacts)
     pub contact_active: [f64; MAX_CONTACTS],
-    /// stick anchors along the ground, m (0 when not touching)            (contacts)
+    /// stick anchors along the touched face's tangent, x·t, m (x on level ground; 0 when not
+    /// touching; contact.rs)                                                (contacts)
     pub anchors: [f64; MAX_CONTACTS],
     /// the input the targets came from, and the mapping that made them
     pub input: [f64; 2],

@@ -116,7 +116,7 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     mass
 }
 
-/// How many sub-steps this step needs: one unless a contact point strikes the ground in it.
+/// How many sub-steps this step needs: one unless a contact point strikes a surface in it.
 fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String> {
     if model.contacts.is_empty() {
         return Ok(1);
@@ -124,14 +124,7 @@ fn substeps(model: &Model, s: &State, ws: &mut Workspace) -> Result<u32, String>
     derive(model, s, ws)?;
     let mut n = 1u32;
     for c in 0..model.contacts.len() {
-        let x = ws.contact_point(model, c);
-        let vy = ws.point_velocity(model.contacts[c].link, x).y;
-        let fall = -vy * model.dt;
-        let striking = if x.y > 0.0 { x.y < fall } else { -vy > IMPACT_SPEED };
-        if striking {
-            let need = libm::ceil(fall / IMPACT_DEPTH).clamp(1.0, f64::from(MAX_SUBSTEPS));
-            n = n.max(need as u32);
-        }
+        n = n.max(crate::contact::substeps(model, s, ws, c, IMPACT_DEPTH, IMPACT_SPEED, MAX_SUBSTEPS));
     }
     Ok(n)
 }

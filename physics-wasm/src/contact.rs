@@ -1,8 +1,8 @@
 //! Penalty contact against the world's surfaces (world.rs: the ground, boxes, steps, ramps) with
 //! Coulomb friction through stick anchors.
 //!
-//! Each contact point inside a solid touches one face (`World::touch`: the nearest unburied face
-//! over the solids it is inside, or the one it touched before while that is nearly as near). With
+//! Each contact point inside a solid touches one face (`World::touch`: the unburied face it crossed
+//! last over the solids it is inside, or the one it touched before while that is nearly as near). With
 //! n that face's outward normal, t = (n.y, −n.x) its tangent and depth = c − n·x:
 //! Normal: Fn = kn·depth − cn·(v·n), never negative (the surface pushes, never pulls).
 //! Tangential: a spring-damper to the anchor, Ft = −kt (x·t − a) − ct (v·t), clamped to |Ft| ≤ μ Fn
@@ -11,9 +11,9 @@
 //! paper's §3.4 pitfall): a restored simulation that lost them would slip where the original sticks.
 //!
 //! How an anchor is kept on a slanted or side face: as a coordinate along that face's tangent,
-//! a = x·t (on level ground a = x, as before worlds). The contact flag names the face (its index
-//! + 1, 0 off), so the anchor is read on the line it was set on; a point that comes to touch
-//! another face has its anchor put where it is, along the new face.
+//! a = x·t (on level ground a = x, as before worlds). The contact flag names the face, as its
+//! index plus one (0 off), so the anchor is read on the line it was set on; a point that comes to
+//! touch another face has its anchor put where it is, along the new face.
 //!
 use crate::forces::{ContactRows, Forces, MAX_RATES};
 use crate::kinematics::Workspace;
@@ -40,7 +40,8 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, h: f64, f: &mut Forc
         let link = model.contacts[c].link;
         let x = ws.contact_point(model, c);
         let held = if s.contact_active[c] == 0.0 { None } else { Some(s.contact_active[c] as usize - 1) };
-        let Some(touch) = model.world.touch(x, held) else {
+        let v = ws.point_velocity(link, x);
+        let Some(touch) = model.world.touch(x, v, held) else {
             s.contact_active[c] = 0.0;
             s.anchors[c] = 0.0;
             continue;
@@ -54,7 +55,7 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, h: f64, f: &mut Forc
         let mu = face.mu.unwrap_or(gr.mu);
         // A point leaving the surface faster than its spring pushes starts outside the solve; the
         // active set (solve.rs) brings it back if the solved motion presses it in after all.
-        let pushing = gr.kn * depth - gr.cn * ws.point_velocity(link, x).dot(face.n) > 0.0;
+        let pushing = gr.kn * depth - gr.cn * v.dot(face.n) > 0.0;
         let mut jac = [DVec2::ZERO; MAX_COORDS];
         ws.point_jacobian(model, link, x, &mut jac);
         push_row(model, &jac, face.n, gr.kn * depth, gr.cn + dt * gr.kn, (c, along, mu), true, pushing, f, rows);
@@ -81,7 +82,7 @@ pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth
         striking.then_some(fall)
     } else {
         let held = if s.contact_active[c] == 0.0 { None } else { Some(s.contact_active[c] as usize - 1) };
-        match model.world.touch(x, held) {
+        match model.world.touch(x, v, held) {
             Some(t) => {
                 let into = -v.dot(model.world.faces[t.face].n);
                 (into > impact_speed).then_some(into * model.dt)

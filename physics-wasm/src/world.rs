@@ -11,8 +11,8 @@
 //! under the higher one) is *buried*: it still bounds its solid, but no point is pushed out
 //! through it (a point there is pushed out of the top instead, where the surface continues).
 //!
-//! Contact (`touch`): a point inside solids touches the unburied face nearest to it, over all the
-//! solids it is inside; it keeps the face it touched the step before while that face is within
+//! Contact (`touch`): a point inside solids touches the unburied face it crossed last (nearest, for
+//! a point at rest), over all the solids it is inside; it keeps the face it touched the step before while that face is within
 //! KEEP of the nearest, so a point near a corner does not flip between the top and the side and
 //! lose its stick anchor each time. A world with nothing in it is today's flat ground exactly: one
 //! solid y ≤ 0 whose face gives depth −y, tangent coordinate x, normal +Y, bit for bit.
@@ -25,6 +25,8 @@ include!(concat!(env!("OUT_DIR"), "/worlds.rs"));
 
 /// a point keeps the face it touched while that face is at most this much deeper than the nearest, m
 const KEEP: f64 = 0.004;
+/// the slowest entry `touch` tells faces apart by, m/s (slower, the nearest face is touched)
+const ENTRY_SPEED: f64 = 0.05;
 /// pieces leave the character's start clear: nothing within this of x = 0, m
 pub const START_CLEAR: f64 = 0.25;
 /// a world reaches this far from the start at most, m; pieces are at most this many
@@ -359,9 +361,13 @@ impl World {
         self.identity == 0
     }
 
-    /// The face a point at x penetrates, if any; `held` is the face it touched the step before.
-    pub fn touch(&self, x: DVec2, held: Option<usize>) -> Option<Touch> {
-        let mut best: Option<Touch> = None;
+    /// The face a point at x moving at v penetrates, if any; `held` is the face it touched the
+    /// step before. Of the unburied faces of the solids it is inside, the one it crossed last:
+    /// the least depth over the speed it moves in through it (at least ENTRY_SPEED, so a point at
+    /// rest takes the nearest face). A point driven into a step's side 2 mm under the edge is then
+    /// pushed back by the side, not up onto the top, as depth alone would choose at the corner.
+    pub fn touch(&self, x: DVec2, v: DVec2, held: Option<usize>) -> Option<Touch> {
+        let mut best: Option<(Touch, f64)> = None;
         for (s, solid) in self.solids.iter().enumerate() {
             if !self.inside(s, x) {
                 continue;
@@ -369,12 +375,13 @@ impl World {
             for face in solid.first..solid.first + solid.count {
                 let f = &self.faces[face];
                 let d = f.depth(x);
-                if !f.buried && best.is_none_or(|b| d < b.depth) {
-                    best = Some(Touch { face, depth: d });
+                let since = d / (-v.dot(f.n)).max(ENTRY_SPEED);
+                if !f.buried && best.is_none_or(|(_, b)| since < b) {
+                    best = Some((Touch { face, depth: d }, since));
                 }
             }
         }
-        let b = best?;
+        let (b, _) = best?;
         // the face touched before, while the point is still inside its solid and it is nearly the nearest
         if let Some(h) = held.filter(|&h| h != b.face && h < self.faces.len()) {
             let s = self.solids.iter().position(|s| (s.first..s.first + s.count).contains(&h)).unwrap_or(0);

@@ -111,7 +111,7 @@ function fakePage(outcome: (challenge: string, attempt: number) => { done: numbe
     start: (id) => {
       count++;
       t = 0;
-      ch = { id, title: id, goal: '', attempt: 1, elapsed: 0, limit: 30, verdict: 'running', progress: { done: 0, of: 0, unit: '' }, stage: 0, stages: 1, best: null, finishX: null };
+      ch = { id, title: id, goal: '', world: 'flat', attempt: 1, elapsed: 0, limit: 30, verdict: 'running', progress: { done: 0, of: 0, unit: '' }, stage: 0, stages: 1, best: null, finishX: null };
     },
     challenge: () => ch,
     takeSeconds: () => t,

@@ -10,7 +10,7 @@ import { simPhysics } from './core/sim-physics';
 import { NO_GHOST } from './core/takes/ghost';
 import { TakeArchive } from './core/takes/take-archive';
 import { benchRecording } from './debug/recording-bench';
-import { compilePhysics, Sim } from './physics';
+import { compilePhysics } from './physics';
 import { autoDotLayer } from './ui/auto-dot';
 import { finishLine } from './ui/challenge-view';
 import { debugHooks, glimpseState, installHandle } from './ui/automation';
@@ -50,7 +50,7 @@ async function start(): Promise<void> {
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
   const { embed, app } = siteShell(notice);
-  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => new Sim(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
+  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c, w) => simPhysics.create(c, w), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
 
   const canvas = byId<HTMLCanvasElement>('stage');
   const { guide, card: coachCard, help, again, keyPoses } = firstMinute(session, catalog, preferences, () => pad.state().id);

@@ -100,9 +100,9 @@ export class LiveLoop {
     this.ghost = new GhostTrack({
       finished: () => t.state().takes.filter((x) => !x.live),
       recording: (id) => (id === t.takes.live ? null : t.takes.recording(id)),
-      sim: (c) => {
+      sim: (c, w) => {
         if (!o.ghostSims) throw new Error('this page shows no ghosts');
-        return o.ghostSims(c);
+        return o.ghostSims(c, w);
       },
       dt: () => session.sim.dt,
     });
@@ -143,6 +143,7 @@ export class LiveLoop {
       // a reset, another character, mapping or mirror makes every earlier prediction wrong
       epoch: `${session.generation}|${session.sim.mapping()}|${session.sim.mirror()}`,
       character: session.character,
+      world: session.world,
       stateHash: from.stateHash,
       steps: from.steps,
       snapshot: from.snapshot,

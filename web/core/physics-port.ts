@@ -6,9 +6,13 @@ import type { Sim } from '../physics';
 /** The generated Sim's instance side (its string-named members; disposal glue left out). */
 export type PhysicsSim = { [K in keyof Sim as K extends string ? K : never]: Sim[K] };
 
-/** The physics module: its characters, their data, a constructor (of a Sim, or the part a consumer uses). */
+/**
+ * The physics module: its characters, their data, a constructor (of a Sim, or the part a consumer
+ * uses) in a world (absent: the flat ground), and the worlds it has.
+ */
 export interface Physics<S = PhysicsSim> {
   characters(): string[];
   characterSpec(name: string): string;
-  create(name: string): S;
+  create(name: string, world?: string): S;
+  worlds?(): string[];
 }

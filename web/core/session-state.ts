@@ -18,6 +18,8 @@ export type SimReads = Pick<SessionSim, 'character' | 'dt' | 'time' | 'stepCount
 /** What `window.glimpse.state()` reports about the session (plain data, a fresh copy each call). */
 export interface SessionState {
   character: string;
+  /** the world the character is in (an id of Sim.worlds()) */
+  world: string;
   characters: string[];
   mapping: string;
   mappings: string[];
@@ -59,6 +61,7 @@ export function sessionState(s: Session, sim: SessionSim): SessionState {
   const c = sim.com();
   return {
     character: s.character,
+    world: s.world,
     characters: s.characters,
     mapping: s.sim.mapping(),
     mappings: s.sim.mappings(),

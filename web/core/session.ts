@@ -1,11 +1,10 @@
-// The main simulation and the controls a performer has over it: pause, character, mapping, mirror,
-// gains. No DOM: the browser feeds it timestamps and pointer inputs, tests a fake clock. What the
-// Sim receives goes through the live take's timeline (takes/live-take.ts), which records it as it
-// applies it; the steps, in segments ending at control points where automatic control and a
-// scripted performer act, are the Stepper's (stepper.ts); the remembered choices are Preferences'.
-// Custom mappings (the mapping editor's) are given to every main Sim by SessionOptions; while the
-// editor is open the Sim stands still and nothing is recorded (the stage shows the editor's pose),
-// and closing leaves the performance where it was, unless a save or a delete changed the mappings.
+// The main simulation and the controls a performer has over it: pause, character and world, mapping,
+// mirror, gains. No DOM: the browser feeds it timestamps and pointer inputs, tests a fake clock. What
+// the Sim receives goes through the live take's timeline (takes/live-take.ts), which records it as it
+// applies it; the steps, in segments ending at control points where automatic control and a scripted
+// performer act, are the Stepper's (stepper.ts); the remembered choices are Preferences'. Custom
+// mappings (the mapping editor's) are given to every main Sim by SessionOptions; while the editor is
+// open the Sim stands still and nothing is recorded, and closing leaves the performance where it was.
 import { characterExtent, type CharacterDrawing, type Extent } from './character';
 import { sessionState, type SessionState, type ShownPose, type SimReads } from './session-state';
 import { EditorHold } from './editor-hold';
@@ -87,7 +86,7 @@ export class Session {
     if (!names.includes(s.character)) preferences.rememberCharacter(names.includes('luxo') ? 'luxo' : names[0]!);
     preferences.setTempo(s.tempo);
     preferences.rememberGainScale(clampGainScale(s.gainScale));
-    this.install(s.character);
+    this.install(s.character, 'flat');
   }
 
   // ---- reading
@@ -109,6 +108,10 @@ export class Session {
   }
   get characters(): string[] {
     return this.physics.characters();
+  }
+  /** The world the character is in (physics-wasm/worlds): flat unless a challenge chose another; setCharacter keeps it unless given one. */
+  get world(): string {
+    return this.main.world ?? 'flat';
   }
   /** The tempo the performer chose. */
   get tempo(): number {
@@ -217,23 +220,20 @@ export class Session {
     if (this.editor.open) return;
     const hadError = this.error !== null;
     this.guard(() => {
-      this.install(this.character);
+      this.install(this.character, this.world);
       if (hadError) this.paused = false;
     });
     this.changed();
   }
 
-  setCharacter(name: string): void {
-    if (name === this.character || !this.characters.includes(name)) return;
+  setCharacter(name: string, world = this.world): void {
+    if ((name === this.character && world === this.world) || !this.characters.includes(name)) return;
     if (this.editor.open) return this.changed();
-    this.guard(() => this.install(name));
+    this.guard(() => this.install(name, world));
     this.changed();
   }
 
-  nextCharacter(): void {
-    const names = this.characters;
-    this.setCharacter(names[(names.indexOf(this.character) + 1) % names.length]!);
-  }
+  nextCharacter = (): void => this.setCharacter(this.characters[(this.characters.indexOf(this.character) + 1) % this.characters.length]!);
 
   /** By name, or by 0-based index into `mappings` (keys 1–9). Unknown ones are ignored. */
   selectMapping(which: string | number): boolean {
@@ -327,7 +327,7 @@ export class Session {
    */
   endEditing(mappingsChanged = false): void {
     if (!this.editor.end()) return;
-    if (mappingsChanged) this.guard(() => this.install(this.character));
+    if (mappingsChanged) this.guard(() => this.install(this.character, this.world));
     this.changed();
   }
 
@@ -347,9 +347,9 @@ export class Session {
     if (this.timeline.retake()) this.stepper.forgetApplied();
   }
 
-  private install(name: string): void {
+  private install(name: string, world: string): void {
     // build the new one completely before letting go of the old, so a failure leaves a working session
-    const sim = this.physics.create(name);
+    const sim = this.physics.create(name, world);
     let customs: ReadonlyMap<string, string>;
     try {
       customs = this.options.customMappings?.(sim) ?? new Map<string, string>();

@@ -5,5 +5,6 @@ import type { Physics } from './physics-port';
 export const simPhysics: Physics = {
   characters: () => Sim.characters(),
   characterSpec: (name) => Sim.characterSpec(name),
-  create: (name) => new Sim(name),
+  create: (name, world) => (world === undefined || world === 'flat' ? new Sim(name) : Sim.withWorld(name, world)),
+  worlds: () => Sim.worlds(),
 };

@@ -98,8 +98,6 @@ export interface GlimpseState extends SessionState {
   clutch: ClutchView;
   /** the gamepad performing (its id, null while none is connected) and whether its stick holds the input */
   gamepad: PadState;
-  /** the world the character stands in: one flat ground for every character */
-  world: 'flat';
   /** the challenge taken up on the live screen (its attempt, clock, verdict, best time), null for a free performance */
   challenge: ChallengeState | null;
   /** a study being run: its screen, the participant, the attempt on screen and the rows so far; null without one */
@@ -339,7 +337,6 @@ export function glimpseState(a: AutomationParts): GlimpseState {
     pointerType: a.pointerType(),
     clutch: a.clutch(),
     gamepad: a.gamepad(),
-    world: 'flat',
     challenge: a.challenge(),
     study: a.study(),
     characterBox: a.view.characterBox ? { ...a.view.characterBox } : null,

@@ -12,7 +12,7 @@ import { Player, type PlayerState } from '../core/player';
 import type { DisplayedSet, PredictionDriver } from '../core/predictions/prediction-driver';
 import type { PredictionSettings } from '../core/predictions/prediction-settings';
 import { ReplayPredictions } from '../core/predictions/replay-predictions';
-import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, type Recording } from '../core/recording';
+import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, worldOf, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
 import type { PatternName, Point } from '../core/sampling';
 import { stageLayout } from '../core/stage-layout';
@@ -220,7 +220,7 @@ export class PlayerMode {
   /** Opens the recording in a fragment ("#r=…"); false (and a notice) if it cannot be played. */
   async openFragment(fragment: string, what = 'This link'): Promise<boolean> {
     try {
-      return this.open(await fromFragment(fragment, { characters: this.physics.characters() }), what);
+      return this.open(await fromFragment(fragment, { characters: this.physics.characters(), ...(this.physics.worlds && { worlds: this.physics.worlds() }) }), what);
     } catch (e) {
       this.fail(what, e);
       // the notice says what was wrong with it; left in the address bar, a reload would only fail again
@@ -233,7 +233,7 @@ export class PlayerMode {
   async openBytes(bytes: Uint8Array, what = 'This file'): Promise<boolean> {
     try {
       if (bytes.length > MAX_PACKED_BYTES) throw new RecordingError('size', `It is ${bytes.length} bytes, more than the ${MAX_PACKED_BYTES} a recording can be.`);
-      return this.open(await decode(bytes, { characters: this.physics.characters() }), what);
+      return this.open(await decode(bytes, { characters: this.physics.characters(), ...(this.physics.worlds && { worlds: this.physics.worlds() }) }), what);
     } catch (e) {
       this.fail(what, e);
       return false;
@@ -245,7 +245,7 @@ export class PlayerMode {
     let player: Player;
     let look: { drawing: CharacterDrawing; extent: Extent };
     try {
-      const sim = this.physics.create(rec.character);
+      const sim = this.physics.create(rec.character, worldOf(rec));
       const drawing = parseCharacterDrawing(this.physics.characterSpec(rec.character));
       look = { drawing, extent: characterExtent(drawing, sim.linkPoses()) };
       // the player owns the Sim from here (and frees it if it cannot play the recording)

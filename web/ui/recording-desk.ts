@@ -4,7 +4,7 @@
 import { characterExtent, parseCharacterDrawing } from '../core/character';
 import { fullAppUrl } from '../core/embed';
 import { bodyNames, motionCsv, motionData, motionJson } from '../core/motion-export';
-import { encode, toFragment, type Recording } from '../core/recording';
+import { encode, toFragment, worldOf, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
 import type { Session } from '../core/session';
 import { download, FilePicker, fileStem } from './files';
@@ -107,14 +107,14 @@ export class RecordingDesk implements RecordingActions {
       const rec = this.current();
       const { physics } = this.o;
       const drawing = parseCharacterDrawing(physics.characterSpec(rec.character));
-      const probe = physics.create(rec.character);
+      const probe = physics.create(rec.character, worldOf(rec));
       const extent = characterExtent(drawing, probe.linkPoses());
       const seconds = (rec.endStep - rec.marks.in) * probe.dt;
       probe.free();
       this.exporting = 'video';
       this.o.notice.show('info', `Exporting video: ${seconds.toFixed(1)} s, played in real time…`);
       try {
-        const blob = await exportWebm(rec, physics.create(rec.character), {
+        const blob = await exportWebm(rec, physics.create(rec.character, worldOf(rec)), {
           drawing,
           extent,
           wireframe: this.o.wireframe(),
@@ -134,7 +134,7 @@ export class RecordingDesk implements RecordingActions {
 
   private exportMotion(kind: 'csv' | 'json'): void {
     const rec = this.current();
-    const sim = this.o.physics.create(rec.character);
+    const sim = this.o.physics.create(rec.character, worldOf(rec));
     try {
       const data = motionData(rec, sim, bodyNames(this.o.physics.characterSpec(rec.character)));
       const text = kind === 'csv' ? motionCsv(data) : motionJson(data);

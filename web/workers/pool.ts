@@ -218,6 +218,7 @@ export class RolloutPool {
         type: MessageType.Rollout,
         generation: job.generation,
         character: job.character,
+        ...(job.world !== undefined && { world: job.world }),
         // one copy per worker, transferred: the caller's snapshot stays usable
         snapshot: job.snapshot.slice(),
         seconds: job.seconds,

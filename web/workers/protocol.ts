@@ -33,6 +33,8 @@ export interface RolloutRequest {
   type: typeof MessageType.Rollout;
   generation: number;
   character: string;
+  /** the world the Sims are made in (an id of Sim.worlds()); absent, the flat ground */
+  world?: string;
   snapshot: Uint8Array;
   seconds: number;
   /**
@@ -144,6 +146,7 @@ export function parseRequest(msg: unknown): Request | string {
     case MessageType.Rollout: {
       if (!isId(msg.generation)) return `rollout: generation must be an integer, got ${describe(msg.generation)}`;
       if (typeof msg.character !== 'string') return `rollout: character must be a string, got ${describe(msg.character)}`;
+      if (msg.world !== undefined && typeof msg.world !== 'string') return `rollout: world must be a string, got ${describe(msg.world)}`;
       if (!(msg.snapshot instanceof Uint8Array)) return `rollout: snapshot must be a Uint8Array, got ${describe(msg.snapshot)}`;
       if (!isNum(msg.seconds)) return `rollout: seconds must be a finite number, got ${describe(msg.seconds)}`;
       const verdict = msg.verdictSeconds;
@@ -164,6 +167,7 @@ export function parseRequest(msg: unknown): Request | string {
         id: msg.id, type: MessageType.Rollout, generation: msg.generation, character: msg.character, snapshot: msg.snapshot,
         seconds: msg.seconds, strobeEvery: msg.strobeEvery, samples: samples as WireSample[],
       };
+      if (typeof msg.world === 'string') request.world = msg.world;
       if (verdict !== undefined) request.verdictSeconds = verdict;
       if (custom !== undefined) request.customMappings = custom as string[];
       if (mode !== undefined) request.mode = { ...(mode.mirror !== undefined && { mirror: mode.mirror as boolean }), ...(mode.mapping !== undefined && { mapping: mode.mapping as string }) };

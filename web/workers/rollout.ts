@@ -14,10 +14,10 @@ export const MOTION_STEPS = 9;
 /** The physics as a worker starts it: instantiated once from the posted module, then Sims. */
 export interface RolloutPhysics {
   init(source: WebAssembly.Module | BufferSource): Promise<void>;
-  createSim(character: string): RolloutSim;
+  createSim(character: string, world?: string): RolloutSim;
 }
 
-export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character) => new Sim(character) };
+export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character, world) => (world === undefined || world === 'flat' ? new Sim(character) : Sim.withWorld(character, world)) };
 
 export interface RolloutContext {
   readonly physics: RolloutPhysics;
@@ -71,12 +71,12 @@ export async function handleRequest(msg: unknown, ctx: RolloutContext): Promise<
 }
 
 function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
-  // a Sim per character and set of custom mappings: the snapshot's identity covers the mappings
+  // a Sim per character, world and set of custom mappings: the snapshot's identity covers them all
   const custom = req.customMappings ?? [];
-  const key = [req.character, ...custom].join('\u0000');
+  const key = [req.character, req.world ?? 'flat', ...custom].join('\u0000');
   let sim = ctx.sims.get(key);
   if (!sim) {
-    sim = ctx.physics.createSim(req.character);
+    sim = ctx.physics.createSim(req.character, req.world);
     for (const json of custom) sim.addMapping(json);
     ctx.sims.set(key, sim);
   }

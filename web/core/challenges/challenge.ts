@@ -6,7 +6,7 @@
 import { Judge, Sim } from '../../physics';
 import type { PhysicsSim } from '../physics-port';
 import { Replayer } from '../recording/replay';
-import type { Recording } from '../recording/model';
+import { worldOf, type Recording } from '../recording/model';
 import { messageOf } from '../text';
 
 export interface ChallengeInfo {
@@ -20,6 +20,8 @@ export interface ChallengeInfo {
   goal: string;
   /** a distance goal's finish line, m from the start's centre of mass; null for others */
   finish: number | null;
+  /** the world it is performed in (physics-wasm/worlds), flat unless it says */
+  world: string;
 }
 
 export type ChallengeVerdict = 'running' | 'done' | 'fell' | 'timeUp';
@@ -70,6 +72,7 @@ function infoOf(j: Record<string, unknown>): ChallengeInfo {
     seconds: Number(j.seconds),
     goal: str('goal'),
     finish: typeof finish === 'number' ? finish : null,
+    world: typeof j.world === 'string' ? j.world : 'flat',
   };
 }
 
@@ -138,7 +141,8 @@ export function judgeRecording(rec: Recording): Judged | null {
   const info = challengeInfo(rec.challenge);
   if (!info) return { error: `This link names a challenge this version does not have (${rec.challenge}).` };
   if (info.character !== rec.character) return { error: `The challenge ${info.title} is for ${info.character}; this recording is of ${rec.character}.` };
-  const sim = new Sim(rec.character);
+  if (info.world !== worldOf(rec)) return { error: `The challenge ${info.title} is in the world ${info.world}; this recording was performed in ${worldOf(rec)}.` };
+  const sim = Sim.withWorld(rec.character, info.world);
   let attempt: Attempt | null = null;
   try {
     const player = new Replayer(rec, sim);

@@ -13,6 +13,8 @@ export interface ChallengeState {
   id: string;
   title: string;
   goal: string;
+  /** the world it is performed in */
+  world: string;
   /** attempts at it since it was chosen, this one included; 0 before the first begins */
   attempt: number;
   /** simulated s of the attempt judged so far */
@@ -62,7 +64,7 @@ export class LiveChallenge {
     return this.best[id] ?? null;
   }
 
-  /** Takes up challenge `id` (null leaves it): its character, in its mapping, from a reset. */
+  /** Takes up challenge `id` (null leaves it): its character in its world, in its mapping, from a reset. */
   choose(id: string | null): void {
     this.end();
     this.attempts = 0;
@@ -76,7 +78,7 @@ export class LiveChallenge {
     // they report on the way (the character before its mapping) is not a performer's change
     this.choosing = true;
     try {
-      this.session.setCharacter(info.character);
+      this.session.setCharacter(info.character, info.world);
       this.session.selectMapping(info.mapping);
       this.session.reset();
     } finally {
@@ -100,6 +102,7 @@ export class LiveChallenge {
       id: info.id,
       title: info.title,
       goal: info.goal,
+      world: info.world,
       attempt: this.attempts,
       elapsed: s?.seconds ?? 0,
       limit: info.seconds,
@@ -117,14 +120,14 @@ export class LiveChallenge {
   }
 
   // after every change the session reports: a fresh take at step 0 in the challenge's character and
-  // mapping is the next attempt; another character or mapping leaves the challenge; a take taken
+  // mapping is the next attempt; another character, world or mapping leaves the challenge; a take taken
   // up or scrubbed back is no longer judged live
   private follow(): void {
     const info = this.info;
     if (!info || this.choosing) return;
     const { session } = this;
     const sim = session.liveSim;
-    if (sim.character !== info.character || (sim.stepCount() === 0 && sim.mapping() !== info.mapping)) {
+    if (sim.character !== info.character || session.world !== info.world || (sim.stepCount() === 0 && sim.mapping() !== info.mapping)) {
       this.end();
       this.info = null;
       return;

@@ -36,6 +36,8 @@ export interface FrameQuestion {
    */
   epoch: string;
   character: string;
+  /** the world the main simulation is in (absent: flat); the rollouts' Sims are made in it */
+  world?: string;
   /** the main simulation's state hash now; equal hashes have equal futures */
   stateHash: string;
   /** the main simulation's step count now (for the oracle check) */
@@ -266,7 +268,7 @@ export class PredictionDriver {
 
   private issue(q: FrameQuestion, asked: ReturnType<PredictionDriver['prepare']>, nowMs: number, replace: boolean): void {
     const { pattern, samples, key, fixedSize } = asked;
-    const job = this.scheduler.issue({ character: q.character, snapshot: q.snapshot(), samples, lookahead: q.lookahead, verdictSeconds: q.verdictSeconds, customMappings: q.customMappings, mode: q.mode }, replace);
+    const job = this.scheduler.issue({ character: q.character, ...(q.world !== undefined && { world: q.world }), snapshot: q.snapshot(), samples, lookahead: q.lookahead, verdictSeconds: q.verdictSeconds, customMappings: q.customMappings, mode: q.mode }, replace);
     const spacing = pattern === 'fixed' ? q.square.size / (fixedSize - 1) : q.spacing;
     const source: GenerationSource = { generation: job.generation, pattern, spacing, stateHash: q.stateHash, steps: q.steps, issuedAt: nowMs, key, exact: false };
     this.sources.set(job.generation, source);

@@ -15,6 +15,8 @@ export interface RolloutJob {
   /** increases with every job; answers carry it back */
   generation: number;
   character: string;
+  /** the main simulation's world (absent: flat): a snapshot restores only into a Sim in its world */
+  world?: string;
   /** `Sim.snapshot()` of the main simulation; mapping, mirror and gain scale are in it */
   snapshot: Uint8Array;
   samples: readonly { u: number; v: number }[];
@@ -183,6 +185,7 @@ interface Displayed extends Issued {
 /** What a generation is asked from. */
 export interface IssueFrom {
   character: string;
+  world?: string;
   snapshot: Uint8Array;
   samples: readonly Sample[];
   lookahead: number;
@@ -240,6 +243,7 @@ export class PredictionScheduler {
     return {
       generation: issued.generation,
       character: from.character,
+      ...(from.world !== undefined && from.world !== 'flat' && { world: from.world }),
       snapshot: from.snapshot,
       samples: issued.samples.map(({ u, v }) => ({ u, v })),
       seconds: from.lookahead,

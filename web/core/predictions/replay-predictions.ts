@@ -53,6 +53,7 @@ export class ReplayPredictions {
       on: this.on,
       epoch: `replay|${this.opened}|${p.jumps}|${sim.mapping()}|${sim.mirror()}`,
       character: p.recording.character,
+      world: p.recording.world ?? 'flat',
       stateHash: sim.stateHash(),
       steps: sim.stepCount(),
       snapshot: () => sim.snapshot(),

@@ -16,6 +16,7 @@ import {
   sentence,
   takeNameProblem,
   unknownCharacter,
+  worldIdProblem,
   type MappingRef,
   type RecEvent,
   type Recording,
@@ -25,6 +26,8 @@ import { Reader, Writer, unzigzag, zigzag } from './varint';
 export interface DecodeOptions {
   /** Sim.characters(): when given, a recording of any other character is refused at once */
   readonly characters?: readonly string[];
+  /** Sim.worlds(): when given, a recording set in any other world is refused at once */
+  readonly worlds?: readonly string[];
 }
 
 // event head = step delta · 8 + code
@@ -99,9 +102,10 @@ export function writeBody(rec: Recording): Uint8Array {
   w.string(rec.character);
   w.string(rec.name);
   w.f64(rec.gainScale);
-  // bit 0: the start mirror; bit 1: a challenge id follows
-  w.u8((rec.startMirror ? 1 : 0) | (rec.challenge !== undefined ? 2 : 0));
+  // bit 0: the start mirror; bit 1: a challenge id follows; bit 2: a world id follows (absent: flat)
+  w.u8((rec.startMirror ? 1 : 0) | (rec.challenge !== undefined ? 2 : 0) | (rec.world !== undefined ? 4 : 0));
   if (rec.challenge !== undefined) w.string(rec.challenge);
+  if (rec.world !== undefined) w.string(rec.world);
   w.varint(rec.mappings.length);
   for (const m of rec.mappings) {
     w.string(m.name);
@@ -169,7 +173,7 @@ function bad(message: string, code: 'field' | 'character' | 'mapping' = 'field')
 /** A Recording from an uncompressed body; every field is range-checked as it is read. */
 export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recording {
   const r = new Reader(body);
-  const { character, name, gainScale, flags, challenge } = readHead(r, options);
+  const { character, name, gainScale, flags, challenge, world } = readHead(r, options);
   const mappings = readMappings(r);
   const start = readStart(r, mappings.length);
   const events = readEvents(r, start, mappings.length);
@@ -188,13 +192,23 @@ export function readBody(body: Uint8Array, options: DecodeOptions = {}): Recordi
     marks: { in: start.markIn, out: start.markOut },
     finalHash: start.finalHash,
     ...(challenge !== undefined && { challenge }),
+    ...(world !== undefined && { world }),
   };
   // the same rules the encoder applies, so whatever decodes re-encodes
   checkRecording(rec, 'field', options.characters);
   return rec;
 }
 
-function readHead(r: Reader, options: DecodeOptions): { character: string; name: string; gainScale: number; flags: number; challenge?: string } {
+interface Head {
+  character: string;
+  name: string;
+  gainScale: number;
+  flags: number;
+  challenge?: string;
+  world?: string;
+}
+
+function readHead(r: Reader, options: DecodeOptions): Head {
   const character = r.string(LIMITS.characterChars, 'the character name');
   const cp = characterProblem(character);
   if (cp) bad(cp);
@@ -207,12 +221,24 @@ function readHead(r: Reader, options: DecodeOptions): { character: string; name:
     bad(`the gain scale is ${gainScale}, outside [${LIMITS.gainMin}, ${LIMITS.gainMax}]`);
   }
   const flags = r.u8('the flags');
-  if (flags > 3) bad(`the flags byte is ${flags}; format 1 uses only the lowest two bits`);
-  if ((flags & 2) === 0) return { character, name, gainScale, flags };
-  const challenge = r.string(CHALLENGE_BYTES, 'the challenge');
-  const chp = challengeIdProblem(challenge);
-  if (chp) bad(chp);
-  return { character, name, gainScale, flags, challenge };
+  if (flags > 7) bad(`the flags byte is ${flags}; format 1 uses only the lowest three bits`);
+  const head: Head = { character, name, gainScale, flags };
+  if ((flags & 2) !== 0) {
+    const challenge = r.string(CHALLENGE_BYTES, 'the challenge');
+    const chp = challengeIdProblem(challenge);
+    if (chp) bad(chp);
+    head.challenge = challenge;
+  }
+  if ((flags & 4) !== 0) {
+    const world = r.string(CHALLENGE_BYTES, 'the world');
+    const wp = worldIdProblem(world);
+    if (wp) bad(wp);
+    if (options.worlds && !options.worlds.includes(world)) {
+      throw new RecordingError('world', sentence(`this recording is set in the world ${JSON.stringify(world)}, which this version of Glimpse does not have (it has ${options.worlds.join(', ')})`));
+    }
+    head.world = world;
+  }
+  return head;
 }
 
 function readMappings(r: Reader): MappingRef[] {

@@ -51,6 +51,7 @@ export type RecordingErrorCode =
   | 'field' // a field out of range, a bad string, a bad count
   | 'character'
   | 'mapping'
+  | 'world' // a world this version does not have, or a simulation in another world
   | 'replay' // the physics refused the replay (blew up, or lacks a feature)
   | 'invalid'; // a Recording built in code that could not be encoded
 
@@ -119,6 +120,18 @@ export interface Recording {
    * player re-judges the replay and shows the verdict it gets
    */
   readonly challenge?: string;
+  /** the world it was performed in (an id of Sim.worlds()); absent, the flat ground */
+  readonly world?: string;
+}
+
+/** Why `id` cannot be a recording's world, or null (the ids of physics-wasm/worlds). */
+export function worldIdProblem(id: unknown): string | null {
+  return typeof id === 'string' && CHALLENGE_ID.test(id) && id !== 'flat' ? null : `the world ${JSON.stringify(id)} is not a world id (lowercase letters, digits and dashes, at most 40; the flat ground is no world field)`;
+}
+
+/** The world a recording was performed in. */
+export function worldOf(rec: Pick<Recording, 'world'>): string {
+  return rec.world ?? 'flat';
 }
 
 /** A challenge id: lowercase letters, digits and dashes, 1 to 40 of them. */
@@ -289,6 +302,10 @@ export function checkRecording(rec: Recording, code: RecordingErrorCode = 'inval
   if (rec.challenge !== undefined) {
     const chp = challengeIdProblem(rec.challenge);
     if (chp) fail(chp);
+  }
+  if (rec.world !== undefined) {
+    const wp = worldIdProblem(rec.world);
+    if (wp) fail(wp);
   }
   if (inputIndex(rec.startInput.u) < 0 || inputIndex(rec.startInput.v) < 0) {
     fail(`the start input (${rec.startInput.u}, ${rec.startInput.v}) is not quantised (k / 65535)`);

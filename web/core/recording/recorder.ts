@@ -35,7 +35,7 @@ export class Recorder {
   private events: RecEvent[] = [];
   private readonly mappings: MappingRef[] = [];
   private readonly mappingIndex = new Map<string, number>();
-  private readonly start: Pick<Recording, 'character' | 'gainScale' | 'startMapping' | 'startMirror' | 'startInput'>;
+  private readonly start: Pick<Recording, 'character' | 'gainScale' | 'startMapping' | 'startMirror' | 'startInput' | 'world'>;
   // what the Sim has now, as far as the recording knows
   private ku: number;
   private kv: number;
@@ -60,6 +60,8 @@ export class Recorder {
     this.gainNow = sim.gainScale();
     this.start = {
       character: sim.character,
+      // a Sim in a world says which (a flat one, or a stand-in without worlds, says nothing)
+      ...(sim.world !== undefined && sim.world !== 'flat' && { world: sim.world }),
       gainScale: this.gainNow,
       startMapping: this.mappingNow,
       startMirror: this.mirrorNow,

@@ -18,9 +18,9 @@ export type SimLike = Pick<
 >;
 
 /** What applyStart needs: a Sim just made or reset. */
-export type StartableSim = Pick<SimLike, 'character' | 'mappings' | 'stepCount' | 'setGainScale' | 'setMapping' | 'setMirror' | 'setInput' | 'addMapping'>;
+export type StartableSim = Pick<SimLike, 'character' | 'mappings' | 'stepCount' | 'setGainScale' | 'setMapping' | 'setMirror' | 'setInput' | 'addMapping'> & Partial<Pick<PhysicsSim, 'world'>>;
 
-export type Start = Pick<Recording, 'character' | 'gainScale' | 'mappings' | 'startMapping' | 'startMirror' | 'startInput'>;
+export type Start = Pick<Recording, 'character' | 'gainScale' | 'mappings' | 'startMapping' | 'startMirror' | 'startInput' | 'world'>;
 
 /**
  * Puts a freshly made Sim in a recording's start state. The replayer and the live recorder both
@@ -29,6 +29,10 @@ export type Start = Pick<Recording, 'character' | 'gainScale' | 'mappings' | 'st
 export function applyStart(sim: StartableSim, start: Start): void {
   if (sim.character !== start.character) {
     throw new RecordingError('character', `This recording is of ${JSON.stringify(start.character)}, but the simulation is of ${JSON.stringify(sim.character)}.`);
+  }
+  const world = start.world ?? 'flat';
+  if ((sim.world ?? 'flat') !== world) {
+    throw new RecordingError('world', `This recording was performed in the world ${JSON.stringify(world)}, but the simulation is in ${JSON.stringify(sim.world ?? 'flat')}.`);
   }
   if (sim.stepCount() !== 0) {
     throw new RecordingError('replay', `A replay starts from a fresh simulation; this one is at step ${sim.stepCount()}.`);

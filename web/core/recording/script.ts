@@ -25,6 +25,8 @@ export interface ReplayScript {
   format: number;
   name: string;
   character: string;
+  /** the world, when not the flat ground */
+  world?: string;
   gainScale: number;
   /** IEEE-754 bits, big-endian hex, for an exact value whatever the JSON parser does */
   gainScaleBits: string;
@@ -42,6 +44,8 @@ export function toReplayScript(rec: Recording): ReplayScript {
     format: rec.version,
     name: rec.name,
     character: rec.character,
+    // in a world, the Sim is Sim::with_world(character, world) instead of new Sim(character)
+    ...(rec.world !== undefined && { world: rec.world }),
     gainScale: rec.gainScale,
     gainScaleBits: bits(rec.gainScale),
     mappings: names,

@@ -79,8 +79,8 @@ export interface GhostHost {
   finished(): readonly { id: number; name: string; character: string; steps: number }[];
   /** the recording of take `id`, null when it is gone or is the live one */
   recording(id: number): Recording | null;
-  /** a Sim of `character` for the ghost's own replay */
-  sim(character: string): GhostSim;
+  /** a Sim of `character` in `world` for the ghost's own replay */
+  sim(character: string, world: string): GhostSim;
   /** fixed step of the live take, s (for the labels) */
   dt(): number;
 }
@@ -141,7 +141,7 @@ export class GhostTrack {
       return null;
     }
     try {
-      this.ghost ??= new Ghost(this.choice, rec, this.host.sim(rec.character));
+      this.ghost ??= new Ghost(this.choice, rec, this.host.sim(rec.character, rec.world ?? 'flat'));
       return (this.now = this.ghost.at(liveStep));
     } catch (e) {
       this.choose(null);

@@ -3,7 +3,7 @@
 // scrubbing back (the head), re-takes that keep what they replace as a branch, and the list of
 // takes. The session owns the Sim and decides when; this owns what was performed. No DOM; the
 // clock for the recording's cost figure is given.
-import { LIMITS, Recorder, RecordingError, startRecording, trimToOut, type Recording, type SimLike } from '../recording';
+import { LIMITS, Recorder, RecordingError, startRecording, trimToOut, worldOf, type Recording, type SimLike } from '../recording';
 import type { Physics, PhysicsSim } from '../physics-port';
 import { Keyframes } from './keyframes';
 import { redrive, showPast } from './rewind';
@@ -118,7 +118,7 @@ export class LiveTake {
   resume<S extends TakeSim & Pick<PhysicsSim, 'free'>>(id: number, physics: Physics<S>): { sim: S; customs: ReadonlyMap<string, string> } {
     const rec = this.takes.recording(id);
     if (!rec) throw new RecordingError('invalid', `There is no take ${id}.`);
-    const sim = physics.create(rec.character);
+    const sim = physics.create(rec.character, worldOf(rec));
     let recorder: Recorder;
     const keyframes = new Keyframes({ every: keyframeEvery(sim.dt) });
     try {
@@ -273,7 +273,7 @@ export class LiveTake {
   shareable(id = this.takes.live): Recording {
     const rec = this.recordingOf(id);
     if (rec.marks.out === rec.endStep) return rec;
-    const sim = this.physics.create(rec.character);
+    const sim = this.physics.create(rec.character, worldOf(rec));
     try {
       return trimToOut(rec, sim);
     } finally {

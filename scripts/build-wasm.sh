@@ -15,7 +15,7 @@ plain=pkg/physics_wasm_bg.plain.wasm
 flags="-O3"
 [ "${GLIMPSE_WASM_OPT:-on}" = off ] && flags="off"
 
-if [ ! -f "$plain" ] || [ -n "$(find src characters challenges build.rs Cargo.toml Cargo.lock -newer "$plain" 2>/dev/null | head -n 1)" ]; then
+if [ ! -f "$plain" ] || [ -n "$(find src characters challenges worlds build.rs Cargo.toml Cargo.lock -newer "$plain" 2>/dev/null | head -n 1)" ]; then
   echo "[setup] building physics-wasm (wasm-pack --target web)"
   if ! log=$(wasm-pack build --target web --release --no-opt --no-pack 2>&1); then
     printf '%s\n' "$log" >&2

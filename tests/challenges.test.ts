@@ -39,6 +39,10 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   'luxo-backflip': { balance: false, script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.2], [0.5, 0.0, 0.9], [0.5, 0.5, 1.5]] },
   'biped-five-squats': { balance: true, script: [[0.5, 1.0, 0.8], ...repeat(5, [[0.5, 0.0, 1.4, 1.2], [0.5, 1.0, 1.4, 1.2]] as Hold[]), [0.5, 1.0, 1.0]] },
   'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
+  // three hops, each up one 6 cm step (found by trying hops ahead, as a performer does with predictions), then a stand
+  'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0, 0.5, 0.2], [0.5, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
+  // the right knee raised (Cossack's middle row) over the box, then lowered a little onto it, balanced over the left foot
+  'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.7, 0.5, 1.8, 1.5], [0.7, 0.55, 1.5, 0.8], [0.7, 0.55, 1.5]] },
   'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },
   'cat-bound': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(11, 1.2)] },
   'cat-trot': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(14, 1.2)] },
@@ -47,15 +51,16 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
 function attempt(id: string, stand = false): Recording {
   const info = challenges().find((c) => c.id === id)!;
   const how = ATTEMPTS[id]!;
-  return perform({ file: id, title: info.title, character: info.character, mapping: info.mapping, challenge: id, ...how, script: stand ? [[0.5, 0.5, Math.min(info.seconds, 3)]] : how.script });
+  return perform({ file: id, title: info.title, character: info.character, mapping: info.mapping, world: info.world, challenge: id, ...how, script: stand ? [[0.5, 0.5, Math.min(info.seconds, 3)]] : how.script });
 }
 
 beforeAll(loadWasm);
 
 describe('challenges', () => {
-  it('there are eight, across the three characters, each with an attempt that completes it', () => {
+  it('there are ten, across the three characters, two on terrain, each with an attempt that completes it', () => {
     const list = challenges();
-    expect(list).toHaveLength(8);
+    expect(list).toHaveLength(10);
+    expect(list.filter((c) => c.world !== 'flat').map((c) => [c.id, c.world])).toEqual([['biped-box', 'box'], ['luxo-steps', 'steps']]);
     expect(new Set(list.map((c) => c.character))).toEqual(new Set(['luxo', 'biped', 'cat']));
     expect(Object.keys(ATTEMPTS).sort()).toEqual(list.map((c) => c.id).sort());
     expect(list.map((c) => c.id)).toEqual(IDS);

@@ -7,6 +7,7 @@
 //! wasm, live and in a replay: a verified result cannot be had without performing it.
 
 use crate::model::ContactPoint;
+use crate::world::World;
 use crate::sim::Sim;
 use serde::Deserialize;
 use std::f64::consts::TAU;
@@ -43,6 +44,9 @@ pub enum Cond {
     Lifted { contacts: Vec<String>, ge: f64 },
     /// the first contact point minus the second, height, m
     Above { high: String, low: String, by: f64 },
+    /// every named contact point rests on a piece of the world (a box, a step, a ramp), not the
+    /// ground: within 2 mm of its surface and at least 1 cm above the ground's level
+    OnPiece(Vec<String>),
     Any(Vec<Cond>),
     All(Vec<Cond>),
 }
@@ -100,6 +104,7 @@ enum Check {
     Turn(Bound),
     Lifted(Vec<usize>, f64),
     Above(usize, usize, f64),
+    OnPiece(Vec<usize>),
     Any(Vec<Check>),
     All(Vec<Check>),
 }
@@ -167,6 +172,8 @@ impl Reading<'_> {
 pub struct Judge {
     pub spec: ChallengeSpec,
     contacts: Vec<ContactPoint>,
+    /// the Sim's world, for `onPiece`
+    world: std::rc::Rc<World>,
     leaves: Vec<Leaf>,
     dt: f64,
     limit: u64,
@@ -201,6 +208,7 @@ impl Judge {
             limit: (spec.seconds / dt).round() as u64,
             spec,
             contacts: sim.model.contacts.clone(),
+            world: std::rc::Rc::new(sim.model.world.clone()),
             leaves,
             dt,
             start_com_x: 0.0,
@@ -246,7 +254,8 @@ impl Judge {
             return Ok(self.verdict);
         }
         let contacts = std::mem::take(&mut self.contacts);
-        let met = self.advance(&View { r, contacts: &contacts, start_com_x: self.start_com_x, turn: self.turn });
+        let world = std::rc::Rc::clone(&self.world);
+        let met = self.advance(&View { r, contacts: &contacts, world: &world, start_com_x: self.start_com_x, turn: self.turn });
         self.contacts = contacts;
         if met {
             self.verdict = Verdict::Done(self.steps);
@@ -314,6 +323,7 @@ impl Judge {
 struct View<'a> {
     r: &'a Reading<'a>,
     contacts: &'a [ContactPoint],
+    world: &'a World,
     start_com_x: f64,
     turn: f64,
 }
@@ -325,6 +335,12 @@ impl View<'_> {
         y + libm::sin(a) * cp.point.x + libm::cos(a) * cp.point.y
     }
 
+    fn point(&self, c: usize) -> glam::DVec2 {
+        let cp = &self.contacts[c];
+        let (x, a) = (self.r.poses[3 * cp.link], self.r.poses[3 * cp.link + 2]);
+        glam::DVec2::new(x + libm::cos(a) * cp.point.x - libm::sin(a) * cp.point.y, self.height(c))
+    }
+
     fn check(&self, c: &Check) -> bool {
         match c {
             Check::Good(want) => self.r.good == *want,
@@ -333,6 +349,10 @@ impl View<'_> {
             Check::Turn(b) => b.holds(self.turn),
             Check::Lifted(cs, ge) => cs.iter().all(|&k| self.height(k) >= *ge),
             Check::Above(hi, lo, by) => self.height(*hi) - self.height(*lo) >= *by,
+            Check::OnPiece(cs) => cs.iter().all(|&k| {
+                let p = self.point(k);
+                p.y >= 0.01 && self.world.clearance(p) <= 0.002
+            }),
             Check::Any(cs) => cs.iter().any(|k| self.check(k)),
             Check::All(cs) => cs.iter().all(|k| self.check(k)),
         }
@@ -378,6 +398,7 @@ fn resolve(c: &Cond, sim: &Sim) -> Result<Check, String> {
         Cond::Turn(b) => Check::Turn(b.clone()),
         Cond::Lifted { contacts, ge } => Check::Lifted(contacts.iter().map(|n| contact(sim, n)).collect::<Result<_, _>>()?, *ge),
         Cond::Above { high, low, by } => Check::Above(contact(sim, high)?, contact(sim, low)?, *by),
+        Cond::OnPiece(names) => Check::OnPiece(names.iter().map(|n| contact(sim, n)).collect::<Result<_, _>>()?),
         Cond::Any(cs) => Check::Any(cs.iter().map(|k| resolve(k, sim)).collect::<Result<_, _>>()?),
         Cond::All(cs) => Check::All(cs.iter().map(|k| resolve(k, sim)).collect::<Result<_, _>>()?),
     })

@@ -375,7 +375,7 @@ impl Judge {
     #[wasm_bindgen(constructor)]
     pub fn new(id: &str) -> Result<Judge, JsError> {
         let spec = challenge::challenge_json(id).and_then(challenge::parse_spec).map_err(js)?;
-        let sim = sim::Sim::new(&spec.character).map_err(js)?;
+        let sim = sim::Sim::with_world(&spec.character, &spec.world).map_err(js)?;
         challenge::Judge::new(spec, &sim).map(Judge).map_err(js)
     }
 

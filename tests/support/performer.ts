@@ -25,14 +25,16 @@ export interface Piece {
   mirroredObjective?: string;
   /** the challenge the performance is an attempt at (its recording says so) */
   challenge?: string;
+  /** the world it is performed in (physics-wasm/worlds), flat if not given */
+  world?: string;
   /** holds; a 'tab' entry toggles the mirror */
   script: (Hold | 'tab')[];
 }
 
 /** Performs a piece at one step per frame (tempo ⅓ at 60 Hz); returns its recording. */
 export function perform(piece: Piece): Recording {
-  const sim = new Sim(piece.character);
-  const scout = new Sim(piece.character);
+  const sim = Sim.withWorld(piece.character, piece.world ?? 'flat');
+  const scout = Sim.withWorld(piece.character, piece.world ?? 'flat');
   try {
     if (piece.mapping) sim.setMapping(piece.mapping);
     const rec = new Recorder(sim);

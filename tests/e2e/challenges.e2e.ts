@@ -5,12 +5,14 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
-import { fromFragment } from '../../web/core/recording/link';
+import { fromFragment, toFragment } from '../../web/core/recording/link';
 import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App, textIs, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
-const IDS = ['biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound', 'cat-trot', 'luxo-backflip', 'luxo-high-hop', 'luxo-hop-forward'];
+const IDS = ['biped-box', 'biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound', 'cat-trot', 'luxo-backflip', 'luxo-high-hop', 'luxo-hop-forward', 'luxo-steps'];
+/** the challenges on terrain, and their worlds (the others are on the flat ground) */
+const WORLDS: Record<string, string> = { 'biped-box': 'box', 'luxo-steps': 'steps' };
 
 async function choose(a: App, id: string | null): Promise<void> {
   await (await panelControl(a, 'Challenge')).selectOption(id ?? 'off');
@@ -85,7 +87,9 @@ describe('challenges', () => {
     for (const id of IDS) {
       await choose(a, id);
       const s = await frames(a, 3);
-      expect(s.challenge).toMatchObject({ id, attempt: 1, verdict: 'running' });
+      expect(s.challenge).toMatchObject({ id, attempt: 1, verdict: 'running', world: WORLDS[id] ?? 'flat' });
+      // choosing it put the character in the challenge's world
+      expect(s.world).toBe(WORLDS[id] ?? 'flat');
       expect(s.character).toBe(id.split('-')[0] === 'luxo' ? 'luxo' : id.split('-')[0]);
       await shows(a, '#hud', `${s.challenge!.title} · attempt 1`);
       expect(await (await panelControl(a, 'Challenge')).evaluate((el) => el.closest('details')!.textContent)).toContain(s.challenge!.goal);
@@ -93,6 +97,24 @@ describe('challenges', () => {
     }
     await choose(a, null);
     expect((await a.state()).challenge).toBeNull();
+  });
+
+  test('a terrain challenge: its verified link replays in its world and shows the verdict, on a desktop and on a phone', async () => {
+    const link = readFileSync(`${DIR}luxo-steps.link`, 'utf8').trim();
+    for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
+      const b = await suite.open({ ...size, hash: link });
+      const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
+      expect(opened.playerChallenge).toMatchObject({ id: 'luxo-steps', verdict: 'done', verified: true });
+      await textIs(b, '#player-challenge', `✓ verified: Up three steps in ${opened.playerChallenge!.seconds.toFixed(2)} s`);
+      await b.page.screenshot({ path: screenshotPath(`glimpse-challenge-luxo-steps-verified-${size.width}x${size.height}.png`) });
+    }
+    // the same performance with its world taken out of the link is not a completed attempt
+    const rec = await fromFragment(link);
+    const { world: _world, ...flat } = rec;
+    expect(_world).toBe('steps');
+    const c = await suite.open({ hash: await toFragment(flat) });
+    const j = (await until(c, (x) => x.playerChallenge !== null, 'the judged link')).playerChallenge!;
+    expect(j).toMatchObject({ id: 'luxo-steps', verified: false });
   });
 
   test('on a phone, a distance challenge shows its finish line and its line in the HUD', async () => {

@@ -12,7 +12,7 @@ import { controlPeriod, type Hold, type StepGate } from './step-gate';
 import type { LiveTake } from './takes/live-take';
 
 /** What a session uses of its Sim: the replay's part (a take is replayed into it), and what it shows. */
-export type SessionSim = SimLike & Pick<PhysicsSim, 'dt' | 'time' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed' | 'good' | 'free'> & Partial<Pick<PhysicsSim, 'world'>>;
+export type SessionSim = SimLike & Pick<PhysicsSim, 'dt' | 'time' | 'linkPoses' | 'targetPoses' | 'jointAngles' | 'com' | 'failed' | 'good' | 'free'> & Partial<Pick<PhysicsSim, 'world' | 'worldOutline'>>;
 
 /** What one frame of the session took. */
 export interface SessionTick {

@@ -17,6 +17,7 @@ import type { DrawnRecord, PredictionState } from './automation';
 import type { Surface } from './canvas';
 import { AUTO_DOT_RADIUS } from './auto-dot';
 import { drawAltLabel, drawAlternates, drawMiniatures, type DrawnMiniature } from './miniatures';
+import { worldShape } from '../core/world';
 import { drawOverlays, drawScene, type OverlayLayer } from './presenter';
 
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
@@ -103,6 +104,7 @@ export class LiveView {
       inputSquare: display.inputSquare ? square : null,
       input: session.input(),
       ghost: f.ghost,
+      world: worldShape(session.liveSim),
       held: pointer.held,
       axes: session.catalog.get(session.character).perform?.mappings[session.sim.mapping()] ?? null,
     });

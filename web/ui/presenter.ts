@@ -1,4 +1,4 @@
-// Draws one frame of the play area from plain frame data: sky, ground, the character and its
+// Draws one frame of the play area from plain frame data: sky, ground, the world's pieces, the character and its
 // shadow, the desired pose as a wireframe, and the input square with the current input.
 // Pure with respect to the simulation: everything it shows is in `SceneFrame`. Layers above it,
 // in order: the prediction miniatures (ui/miniatures.ts), then any overlay layers (drawOverlays).
@@ -7,6 +7,8 @@ import { characterExtent, type CharacterDrawing } from '../core/character';
 import { inputToPoint, type Input, type Square } from '../core/input';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
+import { surfaceAt, type WorldShape } from '../core/world';
+import { drawWorld } from './world-painter';
 import { drawCharacter, drawWireframe, mapAround, styleFor, tintStyle, WIRE_STYLE, type ScreenMap } from './character-painter';
 
 export interface SceneFrame {
@@ -29,6 +31,8 @@ export interface SceneFrame {
   axes?: { left: string; right: string; down: string; up: string } | null;
   /** an earlier take in step with this one, drawn faint behind the character; null: none */
   ghost?: { drawing: CharacterDrawing; poses: ArrayLike<number> } | null;
+  /** the world's pieces (core/world.ts); null or absent: the flat ground alone */
+  world?: WorldShape | null;
 }
 
 /** The ghost of an earlier take: pale and see-through, so it never reads as the character. */
@@ -86,9 +90,11 @@ function drawBackdrop(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
 function drawShadow(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   const e = characterExtent(f.drawing, f.poses);
   if (!Number.isFinite(e.minX)) return;
-  const lift = Math.max(0, e.minY);
+  // on the surface under the character: a step's top, a pit's floor, else the ground
+  const under = surfaceAt(f.world ?? null, (e.minX + e.maxX) / 2);
+  const lift = Math.max(0, e.minY - under);
   const fade = Math.max(0, 1 - lift / Math.max(0.05, e.maxY - e.minY));
-  const [cx, gy] = worldToScreen(f.camera, (e.minX + e.maxX) / 2, 0);
+  const [cx, gy] = worldToScreen(f.camera, (e.minX + e.maxX) / 2, under);
   const rx = ((e.maxX - e.minX) / 2) * f.camera.ppm * (0.6 + 0.4 * fade);
   if (rx < 1) return;
   ctx.save();
@@ -164,6 +170,7 @@ function drawHeld(ctx: CanvasRenderingContext2D, p: Point): void {
 
 export function drawScene(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   drawBackdrop(ctx, f);
+  if (f.world) drawWorld(ctx, f.camera, f.world);
   if (f.inputSquare) drawInputSquare(ctx, f.inputSquare, f.input, f.axes ?? null);
   if (f.held) drawHeld(ctx, f.held);
   drawShadow(ctx, f);

@@ -8,9 +8,10 @@ import { characterPpm, stageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene } from './presenter';
 import type { PhysicsSim } from '../core/physics-port';
+import { worldShape, type WorldSource } from '../core/world';
 
 /** What is drawn of the Sim. */
-export type SimFrameSource = Pick<PhysicsSim, 'linkPoses' | 'targetPoses' | 'com' | 'input'>;
+export type SimFrameSource = Pick<PhysicsSim, 'linkPoses' | 'targetPoses' | 'com' | 'input'> & WorldSource;
 
 export interface SimFrameOptions {
   drawing: CharacterDrawing;
@@ -44,7 +45,7 @@ export class SimFramePainter {
       width,
     };
     const { square } = stage;
-    drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input });
+    drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world: worldShape(sim) });
     if (o.auto) {
       const p = { x: square.x + input.u * square.size, y: square.y + (1 - input.v) * square.size };
       drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null });

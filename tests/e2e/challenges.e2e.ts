@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, toFragment } from '../../web/core/recording/link';
-import { advance, browserSuite, frames, manualClock, panelControl, screenshotPath, shows, until, type App, textIs, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, playToEnd, screenshotPath, shows, until, type App, textIs, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
@@ -99,15 +99,22 @@ describe('challenges', () => {
     expect((await a.state()).challenge).toBeNull();
   });
 
-  test('a terrain challenge: its verified link replays in its world and shows the verdict, on a desktop and on a phone', async () => {
-    const link = readFileSync(`${DIR}luxo-steps.link`, 'utf8').trim();
-    for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
-      const b = await suite.open({ ...size, hash: link });
-      const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
-      expect(opened.playerChallenge).toMatchObject({ id: 'luxo-steps', verdict: 'done', verified: true });
-      await textIs(b, '#player-challenge', `✓ verified: Up three steps in ${opened.playerChallenge!.seconds.toFixed(2)} s`);
-      await b.page.screenshot({ path: screenshotPath(`glimpse-challenge-luxo-steps-verified-${size.width}x${size.height}.png`) });
+  test('the terrain challenges: their verified links replay in their worlds and show the verdict, on a desktop and on a phone', async () => {
+    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'A foot up on the box']] as const) {
+      const link = readFileSync(`${DIR}${id}.link`, 'utf8').trim();
+      for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
+        const b = await suite.open({ ...size, hash: link });
+        const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
+        expect(opened.playerChallenge).toMatchObject({ id, verdict: 'done', verified: true });
+        await textIs(b, '#player-challenge', `✓ verified: ${title} in ${opened.playerChallenge!.seconds!.toFixed(2)} s`);
+        // played to its end (on the top step, a heel on the box) the replay reproduced the take
+        const end = await playToEnd(b);
+        expect(end.player!.verdict).toBe('exact');
+        await frames(b, 2);
+        await b.page.screenshot({ path: screenshotPath(`glimpse-challenge-${id}-verified-${size.width}x${size.height}.png`) });
+      }
     }
+    const link = readFileSync(`${DIR}luxo-steps.link`, 'utf8').trim();
     // the same performance with its world taken out of the link is not a completed attempt
     const rec = await fromFragment(link);
     const { world: _world, ...flat } = rec;

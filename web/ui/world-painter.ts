@@ -5,8 +5,8 @@ import { worldToScreen, type Camera } from '../core/camera';
 import type { WorldShape } from '../core/world';
 
 const PIT = '#11141a';
-const STONE = '#3a414d';
-const STONE_EDGE = '#8b93a1';
+const STONE = '#57606e';
+const STONE_EDGE = '#d5dbe4';
 const SLIPPERY = '#9fd4ff';
 
 export function drawWorld(ctx: CanvasRenderingContext2D, cam: Camera, shape: WorldShape): void {
@@ -33,7 +33,7 @@ export function drawWorld(ctx: CanvasRenderingContext2D, cam: Camera, shape: Wor
     pts.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
     ctx.closePath();
     ctx.fill();
-    ctx.strokeStyle = 'rgba(139, 147, 161, 0.55)';
+    ctx.strokeStyle = 'rgba(20, 23, 29, 0.6)';
     ctx.lineWidth = 1;
     ctx.stroke();
     // the surfaces a character stands on: every edge but the bottom, lit

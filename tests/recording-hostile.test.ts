@@ -390,7 +390,8 @@ for (const [what, g] of [
 ] as const) {
   H(`gain scale ${what}`, { gain: g }, /gain scale is .*outside \[0.1, 4\]/);
 }
-H('flags 4', { flags: 4 }, /flags byte is 4/);
+H('flags 8', { flags: 8 }, /flags byte is 8; format 1 uses only the lowest three bits/);
+H('flags 4 without a world id after it', { flags: 4 }, /world/);
 H('flags 2 without a challenge id after it', { flags: 2 }, /challenge/);
 H('flags 255', { flags: 255 }, /flags byte is 255/);
 H('no mappings', { mappings: mappings([]) }, /lists no mappings/);

@@ -213,13 +213,13 @@ pub fn parse(text: &str) -> Result<World, String> {
     for (i, p) in w.pieces.iter().enumerate() {
         piece(p, &format!("pieces[{i}]"), &mut polygons).map_err(err)?;
     }
-    for (what, lo, hi) in polygons.iter().map(|(p, _): &(OutlinePolygon, _)| (p.kind.as_str(), p.points.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min), p.points.iter().map(|q| q[0]).fold(f64::NEG_INFINITY, f64::max))).chain(gaps.iter().map(|g| ("gap", g[0], g[1]))) {
+    for (what, lo, hi) in polygons.iter().map(|p| (p.kind.as_str(), p.points.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min), p.points.iter().map(|q| q[0]).fold(f64::NEG_INFINITY, f64::max))).chain(gaps.iter().map(|g| ("gap", g[0], g[1]))) {
         if lo < START_CLEAR && hi > -START_CLEAR {
             return Err(err(format!("a {what} reaches within {START_CLEAR} m of the start (x = 0), where the character stands")));
         }
     }
     // the identity: everything that shapes contact, as text (not the description)
-    let physics = format!("{}|{ground_mu:?}|{gaps:?}|{:?}", w.id, polygons.iter().map(|(p, _)| (&p.points, p.mu)).collect::<Vec<_>>());
+    let physics = format!("{}|{ground_mu:?}|{gaps:?}|{:?}", w.id, polygons.iter().map(|p| (&p.points, p.mu)).collect::<Vec<_>>());
     let identity = if ground_mu.is_none() && gaps.is_empty() && polygons.is_empty() { 0 } else { hash64(physics.as_bytes()) | 1 };
     Ok(World::build(w.id, w.description, ground_mu, &gaps, polygons, identity))
 }
@@ -229,7 +229,7 @@ fn need<T: Copy>(what: &str, kind: &str, field: &str, v: Option<T>) -> Result<T,
 }
 
 /// One piece's polygons (a flight of steps is several), with the fields its kind does not take refused.
-fn piece(p: &SpecPiece, what: &str, out: &mut Vec<(OutlinePolygon, bool)>) -> Result<(), String> {
+fn piece(p: &SpecPiece, what: &str, out: &mut Vec<OutlinePolygon>) -> Result<(), String> {
     let m = mu(what, p.mu)?;
     let takes: &[&str] = match p.kind.as_str() {
         "box" | "ramp" => &["from", "to"],
@@ -240,7 +240,7 @@ fn piece(p: &SpecPiece, what: &str, out: &mut Vec<(OutlinePolygon, bool)>) -> Re
     if let Some((f, _)) = given.iter().find(|(f, set)| *set && !takes.contains(f)) {
         return Err(format!("{what}: a {} does not take '{f}'", p.kind));
     }
-    let poly = |kind: &str, points: Vec<[f64; 2]>| (OutlinePolygon { kind: kind.into(), points, mu: m }, true);
+    let poly = |kind: &str, points: Vec<[f64; 2]>| OutlinePolygon { kind: kind.into(), points, mu: m };
     match p.kind.as_str() {
         "box" => {
             let (a, b) = (need(what, "box", "from", p.from)?, need(what, "box", "to", p.to)?);
@@ -289,7 +289,7 @@ fn piece(p: &SpecPiece, what: &str, out: &mut Vec<(OutlinePolygon, bool)>) -> Re
 }
 
 impl World {
-    fn build(id: String, description: String, ground_mu: Option<f64>, gaps: &[[f64; 3]], polygons: Vec<(OutlinePolygon, bool)>, identity: u64) -> World {
+    fn build(id: String, description: String, ground_mu: Option<f64>, gaps: &[[f64; 3]], polygons: Vec<OutlinePolygon>, identity: u64) -> World {
         let mut w = World { id: id.clone(), identity, faces: Vec::new(), solids: Vec::new(), outline: Outline { id, description, ground: Vec::new(), pits: Vec::new(), polygons: Vec::new() } };
         let up = DVec2::Y;
         // the ground: y ≤ 0 between the gaps; each gap's pit floor at its depth, walled by the
@@ -316,7 +316,7 @@ impl World {
         w.outline.ground.push([left, MAX_EXTENT]);
         // the pieces: one face per edge of each counter-clockwise polygon
         let first_piece = w.solids.len();
-        for (p, _) in &polygons {
+        for p in &polygons {
             let n = p.points.len();
             let faces = (0..n)
                 .map(|i| {
@@ -331,7 +331,7 @@ impl World {
         // (probed at eight points along it: a riser half hidden by the step below is not buried)
         for s in first_piece..w.solids.len() {
             let Solid { first, count } = w.solids[s];
-            let pts = &polygons[s - first_piece].0.points;
+            let pts = &polygons[s - first_piece].points;
             for i in 0..count {
                 let (a, b) = (DVec2::from(pts[i]), DVec2::from(pts[(i + 1) % pts.len()]));
                 let n = w.faces[first + i].n;
@@ -342,7 +342,7 @@ impl World {
                 w.faces[first + i].buried = covered;
             }
         }
-        w.outline.polygons = polygons.into_iter().map(|(p, _)| p).collect();
+        w.outline.polygons = polygons;
         w
     }
 

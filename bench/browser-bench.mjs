@@ -61,13 +61,15 @@ const browser = await chromium.launch({
 });
 const browserVersion = browser.version();
 
-async function measure(character, { load, pattern, lookahead, fixedSize }, previews = true, adaptive = true, warnWithin = undefined) {
+async function measure(character, { load, pattern, lookahead, fixedSize }, previews = true, adaptive = true, warnWithin = undefined, cores = undefined) {
   // the machine's 1-minute load when the run starts: other work on a 2-core machine shows in the figures
   const loadavg = round(os.loadavg()[0], 2);
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   // options as stored settings: clicking the panel would drag the pointer, and so the input, across the square
   const stored = { adaptiveTempo: adaptive, predictions: { modePreviews: previews, ...(fixedSize ? { fixedSize } : {}), ...(warnWithin !== undefined ? { warnWithin } : {}) } };
   await context.addInitScript((s) => localStorage.setItem('glimpse.settings.v1', JSON.stringify(s)), stored);
+  // the pool sizes itself from navigator.hardwareConcurrency: a page told `cores` sizes it so
+  if (cores !== undefined) await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
@@ -323,6 +325,12 @@ try {
     // over budget: adaptive tempo on (the default) and off
     console.log(JSON.stringify(await measure('biped', FIXED81, true, true)));
     console.log(JSON.stringify(await measure('biped', FIXED81, true, false)));
+  }
+  // the biped's default on the pool sizes of 2 and 3 cores, alternately (BENCH_ONLY=pools)
+  if (ONLY.has('pools')) {
+    for (let round = 0; round < 3; round++) {
+      for (const cores of [2, 3]) console.log(JSON.stringify({ reported_cores: cores, ...(await measure('biped', LOADS[0], true, true, undefined, cores)) }));
+    }
   }
   if (ONLY.has('control')) console.log(JSON.stringify(await control()));
   if (ONLY.has('workers')) for (const line of await workers()) console.log(JSON.stringify(line));

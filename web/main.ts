@@ -51,7 +51,7 @@ async function start(): Promise<void> {
   const notice = new Notice(byId('notice'));
   if (kept.problems.length > 0) notice.show('error', kept.problems.join(' '));
   const { embed, app } = siteShell(notice);
-  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c) => simPhysics.create(c), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
+  const live = new LiveLoop({ session, predictions, alternates, autopilot, ghostSims: (c, w) => simPhysics.create(c, w), now: () => performance.now(), yieldToEvents, onProblem: (m) => (notice.show('error', m), panel.sync()) });
 
   const canvas = byId<HTMLCanvasElement>('stage');
   const { guide, card: coachCard, help, again, keyPoses } = firstMinute(session, catalog, preferences, () => pad.state().id);

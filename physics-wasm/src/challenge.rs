@@ -7,6 +7,7 @@
 //! wasm, live and in a replay: a verified result cannot be had without performing it.
 
 use crate::model::ContactPoint;
+use crate::world::World;
 use crate::sim::Sim;
 use serde::Deserialize;
 use std::f64::consts::TAU;
@@ -43,6 +44,9 @@ pub enum Cond {
     Lifted { contacts: Vec<String>, ge: f64 },
     /// the first contact point minus the second, height, m
     Above { high: String, low: String, by: f64 },
+    /// every named contact point rests on a piece of the world (a box, a step, a ramp), not the
+    /// ground: within 2 mm of its surface and at least 1 cm above the ground's level
+    OnPiece(Vec<String>),
     Any(Vec<Cond>),
     All(Vec<Cond>),
 }
@@ -75,6 +79,13 @@ pub struct ChallengeSpec {
     pub test: Goal,
     /// for a distance goal, the finish line's distance from the start's centre of mass, m (drawn)
     pub finish: Option<f64>,
+    /// the world it is performed in (`worlds/*.json`), flat if not given
+    #[serde(default = "flat")]
+    pub world: String,
+}
+
+fn flat() -> String {
+    "flat".into()
 }
 
 /// The contact points, resolved to indices, of the conditions of one character.
@@ -93,6 +104,7 @@ enum Check {
     Turn(Bound),
     Lifted(Vec<usize>, f64),
     Above(usize, usize, f64),
+    OnPiece(Vec<usize>),
     Any(Vec<Check>),
     All(Vec<Check>),
 }
@@ -135,6 +147,7 @@ pub fn parse_spec(json: &str) -> Result<ChallengeSpec, String> {
     if !(spec.seconds.is_finite() && spec.seconds > 0.0 && spec.seconds <= 120.0) {
         return Err(format!("challenge {}: seconds must be in (0, 120], got {}", spec.id, spec.seconds));
     }
+    crate::world::world_json(&spec.world).map_err(|e| format!("challenge {}: {e}", spec.id))?;
     Ok(spec)
 }
 
@@ -159,6 +172,8 @@ impl Reading<'_> {
 pub struct Judge {
     pub spec: ChallengeSpec,
     contacts: Vec<ContactPoint>,
+    /// the Sim's world, for `onPiece`
+    world: std::rc::Rc<World>,
     leaves: Vec<Leaf>,
     dt: f64,
     limit: u64,
@@ -180,6 +195,9 @@ impl Judge {
         if sim.model.name != spec.character {
             return Err(format!("challenge {} is for {}, not {}", spec.id, spec.character, sim.model.name));
         }
+        if sim.model.world.id != spec.world {
+            return Err(format!("challenge {} is in world '{}', not '{}'", spec.id, spec.world, sim.model.world.id));
+        }
         let dt = sim.dt();
         let mut leaves = Vec::new();
         flatten(&spec.test, sim, dt, &mut leaves)?;
@@ -190,6 +208,7 @@ impl Judge {
             limit: (spec.seconds / dt).round() as u64,
             spec,
             contacts: sim.model.contacts.clone(),
+            world: std::rc::Rc::new(sim.model.world.clone()),
             leaves,
             dt,
             start_com_x: 0.0,
@@ -235,7 +254,8 @@ impl Judge {
             return Ok(self.verdict);
         }
         let contacts = std::mem::take(&mut self.contacts);
-        let met = self.advance(&View { r, contacts: &contacts, start_com_x: self.start_com_x, turn: self.turn });
+        let world = std::rc::Rc::clone(&self.world);
+        let met = self.advance(&View { r, contacts: &contacts, world: &world, start_com_x: self.start_com_x, turn: self.turn });
         self.contacts = contacts;
         if met {
             self.verdict = Verdict::Done(self.steps);
@@ -303,6 +323,7 @@ impl Judge {
 struct View<'a> {
     r: &'a Reading<'a>,
     contacts: &'a [ContactPoint],
+    world: &'a World,
     start_com_x: f64,
     turn: f64,
 }
@@ -314,6 +335,12 @@ impl View<'_> {
         y + libm::sin(a) * cp.point.x + libm::cos(a) * cp.point.y
     }
 
+    fn point(&self, c: usize) -> glam::DVec2 {
+        let cp = &self.contacts[c];
+        let (x, a) = (self.r.poses[3 * cp.link], self.r.poses[3 * cp.link + 2]);
+        glam::DVec2::new(x + libm::cos(a) * cp.point.x - libm::sin(a) * cp.point.y, self.height(c))
+    }
+
     fn check(&self, c: &Check) -> bool {
         match c {
             Check::Good(want) => self.r.good == *want,
@@ -322,6 +349,10 @@ impl View<'_> {
             Check::Turn(b) => b.holds(self.turn),
             Check::Lifted(cs, ge) => cs.iter().all(|&k| self.height(k) >= *ge),
             Check::Above(hi, lo, by) => self.height(*hi) - self.height(*lo) >= *by,
+            Check::OnPiece(cs) => cs.iter().all(|&k| {
+                let p = self.point(k);
+                p.y >= 0.01 && self.world.clearance(p) <= 0.002
+            }),
             Check::Any(cs) => cs.iter().any(|k| self.check(k)),
             Check::All(cs) => cs.iter().all(|k| self.check(k)),
         }
@@ -367,6 +398,7 @@ fn resolve(c: &Cond, sim: &Sim) -> Result<Check, String> {
         Cond::Turn(b) => Check::Turn(b.clone()),
         Cond::Lifted { contacts, ge } => Check::Lifted(contacts.iter().map(|n| contact(sim, n)).collect::<Result<_, _>>()?, *ge),
         Cond::Above { high, low, by } => Check::Above(contact(sim, high)?, contact(sim, low)?, *by),
+        Cond::OnPiece(names) => Check::OnPiece(names.iter().map(|n| contact(sim, n)).collect::<Result<_, _>>()?),
         Cond::Any(cs) => Check::Any(cs.iter().map(|k| resolve(k, sim)).collect::<Result<_, _>>()?),
         Cond::All(cs) => Check::All(cs.iter().map(|k| resolve(k, sim)).collect::<Result<_, _>>()?),
     })

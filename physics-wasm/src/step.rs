@@ -119,19 +119,12 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     mass
 }
 
-/// How many sub-steps this step needs: one unless a contact point strikes the ground in it.
+/// How many sub-steps this step needs: one unless a contact point strikes a surface in it.
 /// `ws` holds the step's start (`derive`).
-fn substeps(model: &Model, ws: &Workspace) -> u32 {
+fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
     let mut n = 1u32;
     for c in 0..model.contacts.len() {
-        let x = ws.contact_point(model, c);
-        let vy = ws.point_velocity(model.contacts[c].link, x).y;
-        let fall = -vy * model.dt;
-        let striking = if x.y > 0.0 { x.y < fall } else { -vy > IMPACT_SPEED };
-        if striking {
-            let need = libm::ceil(fall / IMPACT_DEPTH).clamp(1.0, f64::from(MAX_SUBSTEPS));
-            n = n.max(need as u32);
-        }
+        n = n.max(crate::contact::substeps(model, s, ws, c, IMPACT_DEPTH, IMPACT_SPEED, MAX_SUBSTEPS));
     }
     n
 }
@@ -169,7 +162,7 @@ fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: 
 pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows) -> Result<(), String> {
     // the start's derived stages serve both the impact check and the first sub-step
     let d = derive(model, s, ws).map_err(|e| blown(model, s, &e))?;
-    let n = substeps(model, ws);
+    let n = substeps(model, s, ws);
     let h = model.dt / f64::from(n);
     let mut next = s.clone();
     advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;

@@ -34,10 +34,10 @@ export function characterName(given: string): string {
 export class CharacterFiles<S> implements Physics<S> {
   private readonly files = new Map<string, string>();
 
-  /** `builtIn` the embedded characters; `fromJson` builds a Sim of a JSON character (Sim.fromJson), throwing its reasons. */
+  /** `builtIn` the embedded characters; `fromJson` builds a Sim of a JSON character in a world (Sim.fromJson), throwing its reasons. */
   constructor(
     private readonly builtIn: Physics<S>,
-    private readonly fromJson: (json: string) => S & { free(): void },
+    private readonly fromJson: (json: string, world?: string) => S & { free(): void },
   ) {}
 
   characters(): string[] {
@@ -48,9 +48,13 @@ export class CharacterFiles<S> implements Physics<S> {
     return this.files.get(name) ?? this.builtIn.characterSpec(name);
   }
 
-  create(name: string): S {
+  create(name: string, world?: string): S {
     const json = this.files.get(name);
-    return json === undefined ? this.builtIn.create(name) : this.fromJson(json);
+    return json === undefined ? this.builtIn.create(name, world) : this.fromJson(json, world);
+  }
+
+  worlds(): string[] {
+    return this.builtIn.worlds?.() ?? [];
   }
 
   /** The characters opened from files, in the order they were first opened. */

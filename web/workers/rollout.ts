@@ -14,11 +14,18 @@ export const MOTION_STEPS = 9;
 /** The physics as a worker starts it: instantiated once from the posted module, then Sims. */
 export interface RolloutPhysics {
   init(source: WebAssembly.Module | BufferSource): Promise<void>;
-  /** a built-in character by name, or one given as JSON (opened from a file) */
-  createSim(character: string, json?: string): RolloutSim;
+  /** a character by name (a built-in one, or one given as JSON: opened from a file) in a world (absent: flat) */
+  createSim(character: string, world?: string, json?: string): RolloutSim;
 }
 
-export const wasmPhysics: RolloutPhysics = { init: initPhysics, createSim: (character, json) => (json === undefined ? new Sim(character) : Sim.fromJson(json)) };
+export const wasmPhysics: RolloutPhysics = {
+  init: initPhysics,
+  createSim: (character, world, json) => {
+    const flat = world === undefined || world === 'flat';
+    if (json !== undefined) return flat ? Sim.fromJson(json) : Sim.fromJsonWithWorld(json, Sim.worldSpec(world));
+    return flat ? new Sim(character) : Sim.withWorld(character, world);
+  },
+};
 
 export interface RolloutContext {
   readonly physics: RolloutPhysics;
@@ -72,13 +79,13 @@ export async function handleRequest(msg: unknown, ctx: RolloutContext): Promise<
 }
 
 function rollouts(req: RolloutRequest, ctx: RolloutContext): Reply {
-  // a Sim per character (and its data, for one from a file) and set of custom mappings: the
-  // snapshot's identity covers them all
+  // a Sim per character (and its data, for one from a file), world and set of custom mappings:
+  // the snapshot's identity covers them all
   const custom = req.customMappings ?? [];
-  const key = [req.character, req.characterJson ?? '', ...custom].join('\u0000');
+  const key = [req.character, req.world ?? 'flat', req.characterJson ?? '', ...custom].join('\u0000');
   let sim = ctx.sims.get(key);
   if (!sim) {
-    sim = ctx.physics.createSim(req.character, req.characterJson);
+    sim = ctx.physics.createSim(req.character, req.world, req.characterJson);
     for (const json of custom) sim.addMapping(json);
     ctx.sims.set(key, sim);
   }

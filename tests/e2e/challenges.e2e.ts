@@ -132,4 +132,19 @@ describe('challenges', () => {
     await shows(a, '#hud', 'Bound a metre · attempt 1');
     await a.page.screenshot({ path: screenshotPath('glimpse-challenge-cat-bound-390x844.png') });
   });
+
+  test('a world picked in the panel: the character stands on it, the predictions are rolled out on it, and a challenge elsewhere takes the character back', async () => {
+    const a = await suite.open();
+    const before = await a.state();
+    expect(before.world).toBe('flat');
+    await (await panelControl(a, 'World')).selectOption('ramp-gap');
+    const s = await until(a, (x) => x.world === 'ramp-gap', 'the world ramp-gap');
+    expect(s.character).toBe(before.character);
+    // the workers' Sims are in the same world: their snapshots restore, so predictions answer
+    await until(a, (x) => x.predictionsCurrent && x.predictions.length > 0, 'predictions on the terrain');
+    await a.page.screenshot({ path: screenshotPath('glimpse-world-ramp-gap.png') });
+    await choose(a, 'luxo-steps');
+    expect((await a.state()).world).toBe('steps');
+    expect(await (await panelControl(a, 'World')).inputValue()).toBe('steps');
+  });
 });

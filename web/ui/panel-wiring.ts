@@ -3,6 +3,7 @@ import type { LiveChallenge } from '../core/challenges/live-challenge';
 import type { AutoPilot } from '../core/control/auto-pilot';
 import type { LiveLoop } from '../core/live';
 import type { Session } from '../core/session';
+import { simPhysics } from '../core/sim-physics';
 import { NO_GHOST } from '../core/takes/ghost';
 import type { Tooltip } from './controls';
 import type { Notice } from './notice';
@@ -42,6 +43,7 @@ export function settingsPanel(d: PanelDeps): Panel {
       recording: desk,
       study: () => d.study().openDesigner(),
       characterFile: () => d.characterFile.pick(),
+      worlds: () => ['flat', ...simPhysics.worlds().filter((w) => w !== 'flat')],
       challenge: { list: () => challenge.list(), current: () => challenge.current?.id ?? null, choose: (id) => (challenge.choose(id), panel.sync()), best: (id) => challenge.bestOf(id) },
       player: { get active() { return player.active; }, close: () => player.close(), share: () => desk.share(), download: () => desk.download() },
     },

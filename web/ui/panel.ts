@@ -71,6 +71,8 @@ export interface PanelActions {
   study(): void;
   /** opens a character file of the performer's own */
   characterFile(): void;
+  /** the worlds there are to perform in (physics-wasm/worlds), flat first */
+  worlds(): readonly string[];
   /** the player is showing a recording: the panel shows what applies to it */
   player: { readonly active: boolean; close(): void; share(): void; download(): void };
 }
@@ -157,6 +159,7 @@ export class Panel {
 
     const more = kit.section(this.live, 'More');
     const stiffness = kit.stops(more, 'Stiffness', 'How strongly every joint pulls towards its pose: softer is floppier, stiffer snappier.', gainStops(), (v) => `${v.toFixed(2)}×`, (v) => session.setGainScale(v));
+    const world = kit.select(more, 'World', 'What the character stands on: the flat ground, or terrain (steps, a box, ramps and a gap). A challenge chooses its own.', (v) => session.setCharacter(session.character, v));
     const adaptive = kit.check(more, 'Slow down to keep up', 'When the predictions cannot keep pace on this computer, the world runs slower instead of showing stale futures.', (on) => prefs.setAdaptiveTempo(on));
     const moreButtons = el('div', 'pn-buttons');
     more.append(moreButtons);
@@ -185,7 +188,7 @@ export class Panel {
       details: toggle('details', 'Performance figures', 'Frame rate and what the predictions cost, in the status box.'),
       hash: toggle('hash', 'State hash', 'A fingerprint of the exact simulation state, to check that a replay matches.'),
     };
-    return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, warnWithin, motionCue, showFailed, trails, modePreviews, takeName, ghost, stiffness, adaptive, checks };
+    return { character, mapping, pause, mirror, tempo, lookahead, predictionsOn, auto, pattern, spacing, fixedSize, warnWithin, motionCue, showFailed, trails, modePreviews, takeName, ghost, stiffness, world, adaptive, checks };
   }
 
   // goals to beat: a challenge is chosen here; R is another attempt
@@ -235,6 +238,7 @@ export class Panel {
     this.root.dataset.mode = player ? 'player' : 'live';
     const set = s.settings;
     setOptions(c.character, s.characters.map((n) => ({ value: n, label: n })), s.character);
+    setOptions(c.world, actions.worlds().map((w) => ({ value: w, label: w === 'flat' ? 'flat ground' : w })), s.world);
     // "1 · squat": the label teaches the number keys
     setOptions(c.mapping, s.sim.mappings().map((n, i) => ({ value: n, label: i < 9 ? `${i + 1} · ${n}` : n })), s.sim.mapping());
     c.pause.firstChild!.textContent = s.paused ? 'Play' : 'Pause';

@@ -10,7 +10,8 @@
 // horizon) off. Then the wall-clock figures the browser tests do not assert:
 // automatic control's squat on the real clock (how fast it runs, how often it waits), a crashed and
 // a hung worker's recovery, and what recording costs a frame in the page.
-// BENCH_ONLY=frames,control,workers,recording picks some of them.
+// BENCH_ONLY=frames,control,workers,recording picks some of them; BENCH_ONLY=pools measures the
+// biped's default three times each on a page told it has 2 and 3 cores (the pool sizes itself by that).
 import { createServer } from 'node:net';
 import os from 'node:os';
 import { fileURLToPath } from 'node:url';

@@ -101,7 +101,7 @@ const statuses = (a: GenerationAnswer) => a.answers.map((x: SampleAnswer) => x.s
 
 describe('RolloutPool', () => {
   it('sizes itself from hardwareConcurrency', () => {
-    expect([undefined, 1, 2, 4, 8, 32, NaN].map(poolSize)).toEqual([1, 1, 1, 3, 7, 8, 1]);
+    expect([undefined, 0, 1, 2, 3, 4, 8, 32, NaN].map(poolSize)).toEqual([2, 1, 1, 2, 2, 3, 7, 8, 2]);
   });
 
   it('splits a job round-robin across the workers and answers every sample exactly', async () => {

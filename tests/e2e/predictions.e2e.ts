@@ -3,6 +3,7 @@
 // window.glimpse (state() for what is on screen, glimpse.debug for the test-only hooks).
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
+import { poolSize } from '../../web/workers/pool';
 import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelControl, pause, screenshotPath, sleep, touchDrag, until, type App, settled } from './browser';
 
 const suite = browserSuite();
@@ -87,13 +88,16 @@ describe('predictions', () => {
     expect(s.predictions.every((p) => p.generation === s.generation)).toBe(true);
 
     const hud = (await a.page.textContent('#hud'))!;
-    expect(hud).toMatch(/predict cross5 ×5 · l 0\.35 s · 1 worker/);
+    // the pool's size is the page's (poolSize of its hardwareConcurrency), said in the HUD
+    const cores = await a.page.evaluate(() => navigator.hardwareConcurrency);
+    const workers = poolSize(cores);
+    expect(hud).toContain(`predict cross5 ×5 · l 0.35 s · ${workers} worker${workers === 1 ? '' : 's'}`);
     expect(hud).toMatch(/A 0\.\d+ · K \d+\.\d ms · R 0\.00× · gen \d+\.\d ms/); // paused: the main simulation costs nothing
     // the HUD's running numbers refresh a few times a second
     await a.page.waitForFunction(() => document.getElementById('hud')!.textContent!.includes('age 1 frame'), undefined, { timeout: 2000 });
     // the budget's figures are measured (whether five samples of 0.35 s fit a frame on this
     // machine is the browser bench's figure, not a test's): here, that they are there and sane
-    expect(s.budget).toMatchObject({ n: 5, l: 0.35, workers: 1 });
+    expect(s.budget).toMatchObject({ n: 5, l: 0.35, workers });
     expect(s.budget!.A).toBeGreaterThan(0);
     expect(s.budget!.A).toBeLessThan(0.05);
     expect(s.budget!.generationWall).toBeGreaterThan(0);
@@ -279,13 +283,17 @@ describe('predictions', () => {
     // how soon is the browser bench's figure (npm run bench:browser), not a test's
     console.log(`[e2e] worker crashed mid-run: a complete generation was back ${r.ms.toFixed(1)} ms after the kill`);
     expect(r.killedWhileOut).toBe(true);
-    // the generation that was out came back with its samples errored, and was not drawn
+    // the generation that was out came back with the killed worker's samples errored: drawn for
+    // the samples the other workers answered, not at all when it had the only worker
     const answers = await a.page.evaluate(() => window.glimpse!.debug.answers());
     const killed = answers.find((x) => x.generation === r.killedGen)!;
-    expect(killed.errors).toBeGreaterThan(0);
-    expect(killed.accepted).toBe(false);
     const w = await a.page.evaluate(() => window.glimpse!.debug.workers());
-    expect(w).toMatchObject({ live: 1, poolSize: 1, respawns: 1, crashes: 1 });
+    expect(killed.errors).toBeGreaterThan(0);
+    if (w.poolSize === 1) expect(killed.ok).toBe(0);
+    else expect(killed.ok).toBeGreaterThan(0);
+    expect(killed.accepted).toBe(killed.ok > 0);
+    expect(w).toMatchObject({ respawns: 1, crashes: 1 });
+    expect(w.live).toBe(w.poolSize);
   });
 
   test('a worker that stops answering is timed out and replaced; the frames go on meanwhile', async () => {
@@ -316,7 +324,9 @@ describe('predictions', () => {
     // worker starts and answers. The frames kept coming meanwhile (at what rate is the bench's)
     expect(r.ms).toBeGreaterThan(200);
     expect(r.frames).toBeGreaterThan(3);
-    expect(await a.page.evaluate(() => window.glimpse!.debug.workers())).toMatchObject({ live: 1, timeouts: 1, respawns: 1 });
+    const w = await a.page.evaluate(() => window.glimpse!.debug.workers());
+    expect(w).toMatchObject({ timeouts: 1, respawns: 1 });
+    expect(w.live).toBe(w.poolSize);
   });
 
   test('no stale generation is ever drawn: drawn sets are whole, complete and in order', async () => {
@@ -361,7 +371,7 @@ describe('predictions', () => {
     await a.page.keyboard.press('c'); // the biped: the dearer rollouts
     await moveToInput(a, 0.5, 0.9, 3);
     // the paper's rejected baseline, a fixed grid over the whole square, at its densest: 9 × 9 = 81
-    // rollouts of 1 s are several frames of work for one worker on any machine this runs on
+    // rollouts of 1 s are several frames of work for the workers on any machine this runs on
     await choosePattern(a, 'fixed');
     // the slider's far end: 9 points a side
     await (await panelControl(a, 'Fixed grid size')).press('End');

@@ -24,10 +24,10 @@ export function createRolloutWorker(): WorkerLike {
   return new Worker(new URL('./rollout.worker.ts', import.meta.url), { type: 'module' });
 }
 
-/** One worker per core but one, left for the main thread: clamp(hc − 1, 1, 8). */
+/** clamp(hc − 1, 2, 8), 1 on one core: the main thread's frame is 1–2 ms of 16.7 (bench:browser), so on two cores a core of its own would idle. */
 export function poolSize(hardwareConcurrency: number | undefined): number {
   const hc = hardwareConcurrency !== undefined && Number.isFinite(hardwareConcurrency) ? Math.floor(hardwareConcurrency) : 2;
-  return Math.min(8, Math.max(1, hc - 1));
+  return hc <= 1 ? 1 : Math.min(8, Math.max(2, hc - 1));
 }
 
 export interface PoolOptions {

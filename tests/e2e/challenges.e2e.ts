@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, toFragment } from '../../web/core/recording/link';
-import { advance, browserSuite, frames, manualClock, panelControl, playToEnd, screenshotPath, shows, until, type App, textIs, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, pause, playToEnd, screenshotPath, settled, shows, until, type App, textIs, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
@@ -140,8 +140,12 @@ describe('challenges', () => {
     await (await panelControl(a, 'World')).selectOption('ramp-gap');
     const s = await until(a, (x) => x.world === 'ramp-gap', 'the world ramp-gap');
     expect(s.character).toBe(before.character);
-    // the workers' Sims are in the same world: their snapshots restore, so predictions answer
-    await until(a, (x) => x.predictionsCurrent && x.predictions.length > 0, 'predictions on the terrain');
+    // the workers' Sims are in the same world: their snapshots restore, so a still moment's whole
+    // prediction set answers (paused, so a loaded machine cannot keep it from catching up)
+    await pause(a);
+    const p = await settled(a);
+    expect(p.world).toBe('ramp-gap');
+    expect(p.predictions.some((e) => !e.failed)).toBe(true);
     await a.page.screenshot({ path: screenshotPath('glimpse-world-ramp-gap.png') });
     await choose(a, 'luxo-steps');
     expect((await a.state()).world).toBe('steps');

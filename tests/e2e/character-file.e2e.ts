@@ -36,13 +36,14 @@ describe('a character of your own', () => {
     expect(s.notice).toMatchObject({ kind: 'info' });
     expect(s.notice!.text).toMatch(/Opened the character “Heavy Lamp” from “Heavy Lamp.json” \(as “heavy-lamp”/);
     expect(await (await panelControl(a, 'Character')).locator('option[value="heavy-lamp"]').count()).toBe(1);
-    // the workers build it from the request's JSON: predictions answer, and some stand
+    // the workers build it from the request's JSON: predictions answer, and some stand (under the
+    // manual clock the state holds still, so a loaded machine's set catches up with it)
+    await manualClock(a);
     const p = await settled(a);
     await a.page.screenshot({ path: screenshotPath('character-file.png') });
     expect(p.predictions.length).toBeGreaterThan(0);
     expect(p.predictions.some((e) => !e.failed)).toBe(true);
 
-    await manualClock(a);
     await moveToInput(a, 0.4, 0.2, 3);
     await advance(a, { frames: 30 });
     await moveToInput(a, 0.6, 0.9, 3);

@@ -41,8 +41,9 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
   // three hops, each up one 6 cm step (found by trying hops ahead, as a performer does with predictions), then a stand
   'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0, 0.5, 0.2], [0.5, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
-  // the right knee raised (Cossack's middle row) over the box, then lowered a little onto it, balanced over the left foot
-  'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.7, 0.5, 1.8, 1.5], [0.7, 0.55, 1.5, 0.8], [0.7, 0.55, 1.5]] },
+  // the step mapping walked slowly down its rows (found by trying paces ahead, as a performer does
+  // with predictions): balanced over the left foot while the right one goes up, then over the right
+  'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.8, 1.6, 1.3], [0.5, 0.6, 1.6, 1.3], { objective: 'balanceRight' }, [0.5, 0.4, 1.6, 1.3], [0.5, 0.2, 1.6, 1.3], [0.5, 0.0, 1.6, 1.3], [0.5, 0.0, 1.5]] },
   'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },
   'cat-bound': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(11, 1.2)] },
   'cat-trot': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(14, 1.2)] },

@@ -301,8 +301,9 @@ describe('the store', () => {
   test('a character holds at most 9 mappings, built in and custom', () => {
     const store = new CustomMappings(new MemoryStorage(), specOf);
     const s = spec('biped');
-    expect(store.room('biped')).toBe(maxMappings() - 2);
-    for (let i = 0; i < maxMappings() - 2; i++) {
+    // three built in (squat, cossack, step)
+    expect(store.room('biped')).toBe(maxMappings() - 3);
+    for (let i = 0; i < maxMappings() - 3; i++) {
       const d = MappingDraft.blank(s);
       d.name = `m${i}`;
       store.save(d);
@@ -312,7 +313,7 @@ describe('the store', () => {
     d.name = 'one too many';
     expect(() => store.save(d)).toThrow(/biped holds at most 9 mappings/);
     const b = sim('biped');
-    expect(store.applyTo(b)).toHaveLength(7);
+    expect(store.applyTo(b)).toHaveLength(6);
     expect(b.mappings()).toHaveLength(9);
   });
 
@@ -898,7 +899,7 @@ describe('the panel', () => {
 
   test('with 9 mappings the key poses are still shown and posed; Save says there is no room', () => {
     const { store, editor, live } = setup('biped');
-    for (let i = 0; i < 7; i++) {
+    for (let i = 0; i < 6; i++) {
       const d = MappingDraft.blank(store.spec('biped'));
       d.name = `m${i}`;
       store.save(d);

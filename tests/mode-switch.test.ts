@@ -6,11 +6,12 @@ import { loadWasm } from './support/wasm';
 beforeAll(loadWasm);
 
 describe('which mode switch to preview', () => {
-  it('the biped mirrors its legs in both mappings: Tab', () => {
+  it('the biped mirrors its legs in all three mappings: Tab', () => {
     const mirrored = mirroredMappings(Sim.characterSpec('biped'));
-    expect([...mirrored].sort()).toEqual(['cossack', 'squat']);
+    expect([...mirrored].sort()).toEqual(['cossack', 'squat', 'step']);
     expect(alternateMode(['squat', 'cossack'], 'cossack', false, mirrored)).toEqual({ mode: { mirror: true }, key: 'Tab', label: 'Tab: swap legs' });
     expect(alternateMode(['squat', 'cossack'], 'cossack', true, mirrored)?.mode).toEqual({ mirror: false });
+    expect(alternateMode(['squat', 'cossack', 'step'], 'step', false, mirrored)).toEqual({ mode: { mirror: true }, key: 'Tab', label: 'Tab: swap legs' });
   });
 
   it('Luxo has no mirror and one mapping: nothing to preview; with a custom mapping, the next one', () => {

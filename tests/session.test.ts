@@ -106,7 +106,9 @@ describe('Session with the real physics', () => {
     const { physics } = countingPhysics();
     session = new Session(physics, new Preferences(defaultSettings()));
     session.setCharacter('biped');
-    expect(session.sim.mappings()).toEqual(['squat', 'cossack']);
+    expect(session.sim.mappings()).toEqual(['squat', 'cossack', 'step']);
+    expect(session.selectMapping(2)).toBe(true);
+    expect(session.sim.mapping()).toBe('step');
     expect(session.selectMapping(1)).toBe(true);
     expect(session.sim.mapping()).toBe('cossack');
     expect(session.selectMapping(8)).toBe(false);

@@ -100,14 +100,14 @@ describe('challenges', () => {
   });
 
   test('the terrain challenges: their verified links replay in their worlds and show the verdict, on a desktop and on a phone', async () => {
-    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'A foot up on the box']] as const) {
+    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'Step up onto the box']] as const) {
       const link = readFileSync(`${DIR}${id}.link`, 'utf8').trim();
       for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
         const b = await suite.open({ ...size, hash: link });
         const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
         expect(opened.playerChallenge).toMatchObject({ id, verdict: 'done', verified: true });
         await textIs(b, '#player-challenge', `✓ verified: ${title} in ${opened.playerChallenge!.seconds!.toFixed(2)} s`);
-        // played to its end (on the top step, a heel on the box) the replay reproduced the take
+        // played to its end (on the top step, both feet on the box) the replay reproduced the take
         const end = await playToEnd(b);
         expect(end.player!.verdict).toBe('exact');
         await frames(b, 2);

@@ -7,7 +7,7 @@
 // never saw the mapping. It fits a desktop window and a phone, beside the character.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, playToEnd, screenshotPath, tempoOne, until, textIs, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelControl, playToEnd, screenshotPath, settled, tempoOne, until, textIs, type App } from './browser';
 
 const suite = browserSuite();
 const DEG = Math.PI / 180;
@@ -223,6 +223,30 @@ describe('mapping editor', () => {
     expect(going.steps).toBe(before.steps + 90);
     expect(going.recording.take).toBe(before.recording.take);
     expect(going.recording.takes.length).toBe(before.recording.takes.length);
+  });
+
+  test("the biped's step mapping: in the picker and on key 3, predicted with its mirror, and opened in the editor as its 2 × 6 grid", async () => {
+    const a = await suite.open();
+    await (await panelControl(a, 'Character')).selectOption('biped');
+    await until(a, (s) => s.character === 'biped', 'the biped');
+    await manualClock(a);
+    const picker = await panelControl(a, 'Mapping');
+    expect(await picker.locator('option').allTextContents()).toEqual(['1 · squat', '2 · cossack', '3 · step']);
+    await a.page.keyboard.press('3');
+    await until(a, (s) => s.mapping === 'step', 'the step mapping');
+    await moveToInput(a, 0.5, 0.7);
+    // the ordinary set and Tab's violet set, both of the step mapping's poses
+    const s = await settled(a, (x) => (x.alternates?.current ?? false) && x.alternates!.predictions.length > 0);
+    expect(s.predictions.every((p) => p.verdict !== 'missing')).toBe(true);
+    expect(s.alternates).toMatchObject({ key: 'Tab', mode: { mirror: true } });
+    await a.page.keyboard.press('e');
+    await until(a, (x) => x.editor.open && x.editing, 'the editor open');
+    expect(await a.page.locator('[data-role=grid-point]').count()).toBe(12);
+    await pickKeyPose(a, 1, 3);
+    await panelBesideCharacter(a);
+    await a.page.keyboard.press('Escape');
+    const closed = await until(a, (x) => !x.editor.open && !x.editing, 'the editor closed');
+    expect(closed.mapping).toBe('step');
   });
 
   test('on a phone the editor fits below the character and poses it', async () => {

@@ -27,8 +27,8 @@ export interface Piece {
   challenge?: string;
   /** the world it is performed in (physics-wasm/worlds), flat if not given */
   world?: string;
-  /** holds; a 'tab' entry toggles the mirror */
-  script: (Hold | 'tab')[];
+  /** holds; a 'tab' entry toggles the mirror, an `objective` entry chooses another objective (as the panel does) from then on */
+  script: (Hold | 'tab' | { objective: string })[];
 }
 
 /** Performs a piece at one step per frame (tempo ⅓ at 60 Hz); returns its recording. */
@@ -39,8 +39,9 @@ export function perform(piece: Piece): Recording {
     if (piece.mapping) sim.setMapping(piece.mapping);
     const rec = new Recorder(sim);
     const body = parseControlBody(Sim.characterSpec(piece.character));
+    let chosen = piece.objective ?? 'balance';
     const objective = (mirrored: boolean) => {
-      const id = (mirrored && piece.mirroredObjective) || piece.objective || 'balance';
+      const id = (mirrored && piece.mirroredObjective) || chosen;
       const found = body.objectives.find((o) => o.id === id);
       if (!found) throw new Error(`${piece.character} has no objective "${id}"`);
       return found;
@@ -50,6 +51,10 @@ export function perform(piece: Piece): Recording {
     for (const part of piece.script) {
       if (part === 'tab') {
         rec.mirror(!sim.mirror());
+        continue;
+      }
+      if (!Array.isArray(part)) {
+        chosen = part.objective;
         continue;
       }
       const [tu, tv, seconds, ramp = 0] = part;

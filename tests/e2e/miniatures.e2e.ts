@@ -88,7 +88,7 @@ function settled(a: App, previews: boolean): Promise<GlimpseState> {
   );
 }
 
-const CASES: [string, string][] = [['luxo', 'hop'], ['biped', 'squat'], ['biped', 'cossack'], ['cat', 'bound'], ['cat', 'trot']];
+const CASES: [string, string][] = [['luxo', 'hop'], ['biped', 'squat'], ['biped', 'cossack'], ['biped', 'step'], ['cat', 'bound'], ['cat', 'trot']];
 // at twice the pixels, as most screens now are, so the close-ups show what a person sees
 const SIZES: { width: number; height: number; touch: boolean; deviceScaleFactor: number }[] = [
   { width: 1280, height: 720, touch: false, deviceScaleFactor: 2 },

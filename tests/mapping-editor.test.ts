@@ -674,7 +674,7 @@ class FakeElement {
 }
 
 describe('the panel', () => {
-  const camera = { x: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
+  const camera = { x: 0, y: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
   const toScreen = (x: number, y: number) => [camera.width / 2 + (x - camera.x) * camera.ppm, camera.groundY - y * camera.ppm] as const;
 
   function setup(character = 'luxo') {
@@ -925,7 +925,7 @@ describe('the panel', () => {
 
 describe('while the editor is open the body holds still and nothing is recorded', () => {
   const FRAME_MS = 1000 / 60;
-  const camera = { x: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
+  const camera = { x: 0, y: 0, ppm: 600, groundY: 450, centerX: 400, width: 800 };
   const toScreen = (x: number, y: number) => [camera.centerX + (x - camera.x) * camera.ppm, camera.groundY - y * camera.ppm] as const;
   const sessions: Session[] = [];
   afterEach(() => {

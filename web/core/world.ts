@@ -69,3 +69,18 @@ export function surfaceAt(shape: WorldShape | null, x: number): number {
   const pit = shape.pits.find(([a, b]) => x > a && x < b);
   return pit ? -pit[2] : 0;
 }
+
+/**
+ * The highest surface anywhere between world x `from` and `to`, m. The surface is piecewise linear,
+ * so its highest point is at an end or at a corner of a piece or a pit's edge in between.
+ */
+export function surfaceUnder(shape: WorldShape | null, from: number, to: number): number {
+  if (!shape) return 0;
+  const lo = Math.min(from, to), hi = Math.max(from, to);
+  let top = Math.max(surfaceAt(shape, lo), surfaceAt(shape, hi));
+  const inside = (x: number) => x > lo && x < hi;
+  for (const p of shape.polygons) for (const [x] of p.points) if (inside(x)) top = Math.max(top, surfaceAt(shape, x));
+  // at its edges a pit is ground level (surfaceAt counts only its inside as the floor)
+  for (const [a, b] of shape.pits) for (const x of [a, b]) if (inside(x)) top = Math.max(top, surfaceAt(shape, x));
+  return top;
+}

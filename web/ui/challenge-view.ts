@@ -1,6 +1,7 @@
-// A challenge on the stage: a distance goal's finish line, chequered, standing on the ground where
-// the centre of mass has to reach, with the distance left written over it.
+// A challenge on the stage: a distance goal's finish line, chequered, standing on the ground (or the
+// terrain there) where the centre of mass has to reach, with the distance left written over it.
 import { worldToScreen } from '../core/camera';
+import { surfaceAt } from '../core/world';
 import type { ChallengeState } from '../core/challenges/live-challenge';
 import type { OverlayLayer } from './presenter';
 
@@ -11,8 +12,9 @@ export function finishLine(current: () => ChallengeState | null): OverlayLayer {
   return (ctx, f) => {
     const c = current();
     if (!c || c.finishX === null) return;
-    const [x, ground] = worldToScreen(f.camera, c.finishX, 0);
-    const [, top] = worldToScreen(f.camera, c.finishX, POST_M);
+    const foot = surfaceAt(f.world ?? null, c.finishX);
+    const [x, ground] = worldToScreen(f.camera, c.finishX, foot);
+    const [, top] = worldToScreen(f.camera, c.finishX, foot + POST_M);
     const cell = 6;
     ctx.save();
     // a chequered band: reads as "finish" over the sky and the ground alike

@@ -3,7 +3,7 @@
 // (each miniature where it stood, the last frames' sets), because state() reports what is on
 // screen, not the scheduler's newest set, which may have arrived since.
 import { calloutOffset } from '../core/callout';
-import { CameraRig, worldToScreen, type Camera } from '../core/camera';
+import { CameraRig, followHeight, worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type Extent } from '../core/character';
 import type { FrameData } from '../core/live';
 import { characterPpm, type StageLayout } from '../core/stage-layout';
@@ -84,15 +84,12 @@ export class LiveView {
     const surf = this.surface;
     const display = session.settings.display;
     const p = session.settings.predictions;
-    const camera = {
-      x: this.rig.update(session.generation, f.com[0]!, f.tick.realSeconds),
-      ppm: characterPpm(stage, session.standingExtent),
-      groundY: stage.groundY,
-      centerX: stage.characterX,
-      width: surf.width,
-    };
+    const world = worldShape(session.liveSim);
+    const body = characterExtent(session.drawing, f.poses);
+    const follow = this.rig.update(session.generation, f.com[0]!, f.tick.realSeconds, followHeight(world, body.minX, body.maxX));
+    const camera: Camera = { ...follow, ppm: characterPpm(stage, session.standingExtent), groundY: stage.groundY, centerX: stage.characterX, width: surf.width };
     this.camera = camera;
-    this.characterBox = screenBox(camera, characterExtent(session.drawing, f.poses));
+    this.characterBox = screenBox(camera, body);
     this.ghostDrawn = f.ghost !== null;
     drawScene(surf.ctx, {
       width: surf.width,
@@ -104,11 +101,11 @@ export class LiveView {
       inputSquare: display.inputSquare ? square : null,
       input: session.input(),
       ghost: f.ghost,
-      world: worldShape(session.liveSim),
+      world,
       held: pointer.held,
       axes: session.catalog.get(session.character).perform?.mappings[session.sim.mapping()] ?? null,
     });
-    drawOverlays(surf.ctx, this.underlays, { camera, square, cursor: f.question.cursor, predictions: f.shown });
+    drawOverlays(surf.ctx, this.underlays, { camera, square, cursor: f.question.cursor, predictions: f.shown, world });
     const e = session.standingExtent;
     const alt = f.alternates;
     const ordinary = f.shown && p.on ? f.shown : null;
@@ -125,6 +122,7 @@ export class LiveView {
         standingWidth: e.maxX - e.minX,
         drawing: session.drawing,
         mainRootX: f.poses[0]!,
+        originY: camera.y,
         offset: calloutOffset(pointerType),
         showFailed: p.showFailed,
         paired: alt !== null,
@@ -143,7 +141,7 @@ export class LiveView {
     const drawn = this.onScreen.drawn;
     this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });
     if (this.drawnLog.length > DRAWN_LOG) this.drawnLog.shift();
-    drawOverlays(surf.ctx, this.overlays, { camera, square, cursor: f.question.cursor, predictions: f.shown });
+    drawOverlays(surf.ctx, this.overlays, { camera, square, cursor: f.question.cursor, predictions: f.shown, world });
   }
 
   /** Nothing computed for the live state stays on screen (the player took it). */

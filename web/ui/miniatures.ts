@@ -128,7 +128,7 @@ export function drawCulled(ctx: CanvasRenderingContext2D, marks: readonly Culled
 function drawTrail(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, item: MiniatureItem, layout: MiniatureLayout): void {
   const r = item.prediction.result!;
   if (r.frames === 0) return;
-  const map = mapAround([layout.originX, 0], item.anchor, item.scale);
+  const map = mapAround([layout.originX, layout.originY], item.anchor, item.scale);
   const per = 3 * r.links;
   const color = TINT[item.look].color;
   for (let f = 0; f < r.frames; f++) {
@@ -192,7 +192,7 @@ export function drawMiniatures(ctx: CanvasRenderingContext2D, drawing: Character
     drawGround(ctx, item, tint);
     ctx.globalAlpha = 1;
     if (o.trails) drawTrail(ctx, drawing, item, layout);
-    const map = mapAround([layout.originX, 0], item.anchor, item.scale);
+    const map = mapAround([layout.originX, layout.originY], item.anchor, item.scale);
     const final = item.prediction.result!.final;
     // a dark rim first: the miniature stays readable over the sky, the ground and the main character
     if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, HALO);
@@ -224,7 +224,7 @@ export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: Character
     if (layout.lifted) drawInput(ctx, item, true, tint);
     drawGround(ctx, item, tint);
     ctx.globalAlpha = 1;
-    const map = mapAround([layout.originX, 0], item.anchor, item.scale);
+    const map = mapAround([layout.originX, layout.originY], item.anchor, item.scale);
     const final = item.prediction.result!.final;
     if (item.look !== 'failed') drawCharacter(ctx, drawing, final, map, ALT_HALO);
     drawCharacter(ctx, drawing, final, map, ALT_STYLES[item.look]);

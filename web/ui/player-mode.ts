@@ -306,9 +306,9 @@ export class PlayerMode {
     // a loop back to the start is a cut; otherwise the camera follows in simulated time, so it
     // keeps up at 4× as it does at 1×
     if (p.step < wasAt) this.painter.cut();
-    const { square } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
+    const { square, camera } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
     this.square = square;
-    this.drawPredictions(ctx, p, width, height);
+    this.drawPredictions(ctx, p, width, height, camera.y);
     this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null, this.challenge());
   }
 
@@ -318,7 +318,8 @@ export class PlayerMode {
     r?.predictions.frame(p, square, r.settings(), performance.now());
   }
 
-  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, width: number, height: number): void {
+  // `groundY`: the world height the replay's camera stands on its ground line
+  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, width: number, height: number, groundY: number): void {
     const r = this.replays;
     if (!r || !this.look) return;
     // the stage the replay was just drawn on (SimFramePainter lays it out the same way)
@@ -334,6 +335,7 @@ export class PlayerMode {
       stage,
       extent: this.look.extent,
       rootX: p.sim.linkPoses()[0]!,
+      originY: groundY,
       input: ReplayPredictions.inputOf(p),
       showFailed: s.showFailed,
       trails: s.trails,

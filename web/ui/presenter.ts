@@ -45,7 +45,7 @@ const GROUND_LINE = '#8b93a1';
 
 /** The camera's world → screen as a ScreenMap for the character painter. */
 export function cameraMap(cam: Camera): ScreenMap {
-  return mapAround([cam.x, 0], { x: cam.centerX, y: cam.groundY }, cam.ppm);
+  return mapAround([cam.x, cam.y], { x: cam.centerX, y: cam.groundY }, cam.ppm);
 }
 
 // ground marks at a round spacing that lands 60–150 px apart, so following the character shows motion
@@ -56,13 +56,15 @@ function tickSpacing(ppm: number): number {
 
 function drawBackdrop(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
   const { width: w, height: h, camera: cam } = f;
-  const sky = ctx.createLinearGradient(0, 0, 0, cam.groundY);
+  // the ground (world y = 0) is on the ground line unless the camera follows terrain above or below it
+  const [, gy] = worldToScreen(cam, 0, 0);
+  const sky = ctx.createLinearGradient(0, 0, 0, Math.max(1, gy));
   sky.addColorStop(0, SKY_TOP);
   sky.addColorStop(1, SKY_BOTTOM);
   ctx.fillStyle = sky;
   ctx.fillRect(0, 0, w, h);
   ctx.fillStyle = GROUND;
-  ctx.fillRect(0, cam.groundY, w, h - cam.groundY);
+  ctx.fillRect(0, gy, w, h - gy);
 
   const step = tickSpacing(cam.ppm);
   const left = cam.x - cam.centerX / cam.ppm;
@@ -73,16 +75,16 @@ function drawBackdrop(ctx: CanvasRenderingContext2D, f: SceneFrame): void {
     const [x] = worldToScreen(cam, k * step, 0);
     const major = Math.abs(Math.round(k * step) - k * step) < 1e-9;
     const px = Math.round(x) + 0.5;
-    ctx.moveTo(px, cam.groundY);
-    ctx.lineTo(px, cam.groundY + (major ? 12 : 6));
+    ctx.moveTo(px, gy);
+    ctx.lineTo(px, gy + (major ? 12 : 6));
   }
   ctx.stroke();
 
   ctx.strokeStyle = GROUND_LINE;
   ctx.lineWidth = 2;
   ctx.beginPath();
-  ctx.moveTo(0, cam.groundY);
-  ctx.lineTo(w, cam.groundY);
+  ctx.moveTo(0, gy);
+  ctx.lineTo(w, gy);
   ctx.stroke();
 }
 
@@ -189,6 +191,8 @@ export interface OverlayFrame {
   cursor: Point;
   /** the displayed predictions, null when none */
   predictions: DisplayedSet | null;
+  /** the world's pieces, for a layer that stands something on them; null or absent: the flat ground */
+  world?: WorldShape | null;
 }
 
 /**

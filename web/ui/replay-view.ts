@@ -17,6 +17,8 @@ export interface ReplayDrawOptions {
   extent: Extent;
   /** the replay's root link now, world x: the point every miniature's displacement is measured from */
   rootX: number;
+  /** the world height the player's camera draws on its ground line (Camera.y), 0 on the flat ground */
+  originY?: number;
   /** the recorded input in force */
   input: Input;
   showFailed: boolean;
@@ -41,6 +43,7 @@ export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: Ch
       standingWidth: e.maxX - e.minX,
       drawing,
       mainRootX: o.rootX,
+      originY: o.originY ?? 0,
       offset: { dx: 0, dy: 0 },
       showFailed: o.showFailed,
       keepOut: bodyBox(o.stage, e),

@@ -1,8 +1,8 @@
 // One frame of a simulation that is not the live session — the player's replay, the video export —
 // drawn the way the main screen draws the live one: scene, character, desired pose, input square
 // with the input held, and the red dot when that input came from automatic control.
-import { CameraRig, type Camera } from '../core/camera';
-import type { CharacterDrawing, Extent } from '../core/character';
+import { CameraRig, followHeight, type Camera } from '../core/camera';
+import { characterExtent, type CharacterDrawing, type Extent } from '../core/character';
 import type { Square } from '../core/input';
 import { characterPpm, stageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
@@ -37,18 +37,15 @@ export class SimFramePainter {
     const i = sim.input();
     const input = { u: i[0], v: i[1] };
     const stage = stageLayout(width, height);
-    const camera: Camera = {
-      x: this.rig.update(this.key, sim.com()[0], realSeconds),
-      ppm: characterPpm(stage, o.extent),
-      groundY: stage.groundY,
-      centerX: stage.characterX,
-      width,
-    };
+    const world = worldShape(sim);
+    const body = characterExtent(o.drawing, poses);
+    const at = this.rig.update(this.key, sim.com()[0]!, realSeconds, followHeight(world, body.minX, body.maxX));
+    const camera: Camera = { ...at, ppm: characterPpm(stage, o.extent), groundY: stage.groundY, centerX: stage.characterX, width };
     const { square } = stage;
-    drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world: worldShape(sim) });
+    drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world });
     if (o.auto) {
       const p = { x: square.x + input.u * square.size, y: square.y + (1 - input.v) * square.size };
-      drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null });
+      drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null, world });
     }
     return { camera, square };
   }

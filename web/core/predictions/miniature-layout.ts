@@ -51,7 +51,7 @@ export interface MiniatureItem {
   input: Point;
   /** where the input's miniatures stand: the input point, moved with the set (a pen's lift, clear of the body) */
   at: Point;
-  /** where the world point (originX, 0) is drawn */
+  /** where the world point (originX, originY) is drawn */
   anchor: Point;
   /** the miniature's own bit of ground, through `at` for the ordinary one */
   ground: { x0: number; x1: number; y: number };
@@ -82,6 +82,8 @@ export interface MiniatureLayout {
   altScale: number;
   /** the world x that lands on each anchor: the main character's root link now */
   originX: number;
+  /** the world y that lands on each anchor: the height the main view draws on its ground line */
+  originY: number;
   arrangement: Arrangement;
   /** the set was moved away from its inputs by `shift` (draw leader lines) */
   lifted: boolean;
@@ -113,6 +115,11 @@ export interface LayoutOptions {
   drawing?: CharacterDrawing;
   /** the main character's root link now, world x */
   mainRootX: number;
+  /**
+   * the world height the main view stands on its ground line (Camera.y: the surface it follows),
+   * so on a step a standing prediction stands on its mark as the character stands on the step; 0 by default
+   */
+  originY?: number;
   /** calloutOffset() for the pointer in use */
   offset: { dx: number; dy: number };
   /** draw failed predictions faint instead of culling them */
@@ -137,9 +144,9 @@ export const MOTION_CUE_MAX_SHARE = 0.45;
 /** A culled mark stands this share of the spacing above its input point: in the middle of its cell's figure. */
 export const CULLED_MARK_RISE = 0.4;
 
-/** The box a pose's extent takes when (originX, 0) is drawn at `anchor`, `scale` px per metre. */
-function boxAt(e: Extent, originX: number, anchor: Point, scale: number): Box {
-  return { x: anchor.x + (e.minX - originX) * scale, y: anchor.y - e.maxY * scale, w: (e.maxX - e.minX) * scale, h: (e.maxY - e.minY) * scale };
+/** The box a pose's extent takes when (originX, originY) is drawn at `anchor`, `scale` px per metre. */
+function boxAt(e: Extent, originX: number, originY: number, anchor: Point, scale: number): Box {
+  return { x: anchor.x + (e.minX - originX) * scale, y: anchor.y - (e.maxY - originY) * scale, w: (e.maxX - e.minX) * scale, h: (e.maxY - e.minY) * scale };
 }
 
 /** How far to move `lo..hi` so it lies within `min..max` (it fits: the fit saw to that). */
@@ -170,7 +177,7 @@ function itemsIn(list: Placed[], plan: CellPlan, slot: Slot, setScale: number, p
     const halfStanding = ((o.standingWidth ?? 0) * sc) / 2;
     const home = plan.arrangement !== 'beside' ? slot.x + slot.w / 2 : preview ? slot.x + halfStanding : slot.x + slot.w - halfStanding;
     const feet = { x: q.input.x + home, y: q.input.y + slot.y + slot.h };
-    const raw = boxAt(q.extent, o.mainRootX, feet, sc);
+    const raw = boxAt(q.extent, o.mainRootX, o.originY ?? 0, feet, sc);
     const dx = into(raw.x, raw.x + raw.w, q.input.x + slot.x, q.input.x + slot.x + slot.w);
     const dy = into(raw.y, raw.y + raw.h, q.input.y + slot.y, q.input.y + slot.y + slot.h);
     const box = { ...raw, x: raw.x + dx, y: raw.y + dy };
@@ -187,7 +194,7 @@ function itemsIn(list: Placed[], plan: CellPlan, slot: Slot, setScale: number, p
       box,
       scale: sc,
       look: q.look,
-      motion: motionArrow(q.prediction, { x: feet.x + dx, y: feet.y + dy }, o.mainRootX, sc, o.spacing),
+      motion: motionArrow(q.prediction, { x: feet.x + dx, y: feet.y + dy }, [o.mainRootX, o.originY ?? 0], sc, o.spacing),
     };
   });
 }
@@ -213,10 +220,10 @@ function moveClear(all: MiniatureItem[], o: LayoutOptions): { dx: number; dy: nu
   return shift;
 }
 
-function motionArrow(p: Prediction, anchor: Point, originX: number, scale: number, spacing: number): MiniatureItem['motion'] {
+function motionArrow(p: Prediction, anchor: Point, [originX, originY]: [number, number], scale: number, spacing: number): MiniatureItem['motion'] {
   const m = p.result?.motion;
   if (!m) return null;
-  const from = { x: anchor.x + (m.com[0] - originX) * scale, y: anchor.y - m.com[1] * scale };
+  const from = { x: anchor.x + (m.com[0] - originX) * scale, y: anchor.y - (m.com[1] - originY) * scale };
   let dx = m.velocity[0] * MOTION_CUE_S * scale, dy = -m.velocity[1] * MOTION_CUE_S * scale;
   const len = Math.hypot(dx, dy), most = MOTION_CUE_MAX_SHARE * spacing;
   if (len > most) (dx *= most / len), (dy *= most / len);
@@ -237,7 +244,8 @@ function culledMarks(predictions: readonly Prediction[], o: LayoutOptions, shift
 export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOptions): MiniatureLayout {
   const alts = o.alternates ?? [];
   const paired = (o.paired ?? false) || alts.length > 0;
-  const standing: Extent = { minX: -(o.standingWidth ?? 0) / 2, maxX: (o.standingWidth ?? 0) / 2, minY: 0, maxY: o.standingHeight };
+  const originY = o.originY ?? 0;
+  const standing: Extent = { minX: -(o.standingWidth ?? 0) / 2, maxX: (o.standingWidth ?? 0) / 2, minY: originY, maxY: o.standingHeight + originY };
   const plan = planCell(o.spacing, o.standingWidth ?? 0, o.standingHeight, paired);
   const place = (set: readonly Prediction[]): Placed[] => {
     const out: Placed[] = [];
@@ -276,6 +284,7 @@ export function layoutMiniatures(predictions: readonly Prediction[], o: LayoutOp
     scale,
     altScale,
     originX: o.mainRootX,
+    originY,
     arrangement: plan.arrangement,
     lifted: shift.dx !== 0 || shift.dy !== 0,
     shift,

@@ -37,7 +37,7 @@ export function drawMappingEditorOverlay(
   f: { readonly camera: Camera; readonly square: Square; readonly drawing: CharacterDrawing },
 ): void {
   const cam = f.camera;
-  const map = mapAround([cam.x, 0], { x: cam.centerX, y: cam.groundY }, cam.ppm);
+  const map = mapAround([cam.x, cam.y], { x: cam.centerX, y: cam.groundY }, cam.ppm);
   ctx.save();
   // a try's moment is the physics' pose, not the key pose: no edit wireframe on it
   if (f.drawing.name === o.character && !o.trying) drawWireframe(ctx, f.drawing, o.poses, map, EDIT_WIRE);

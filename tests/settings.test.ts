@@ -91,4 +91,44 @@ describe('a session keeps its settings across page loads', () => {
     expect(s.sim.mapping()).toBe('hop');
     s.dispose();
   });
+
+  test('the world chosen in More → World comes back; a challenge\'s world is not kept', () => {
+    const store = new MemoryStorage();
+    const first = new Session(physics, new Preferences(loadSettings(store)));
+    first.preferences.onChange(() => saveSettings(store, first.settings));
+    expect(first.world).toBe('flat');
+    first.chooseWorld('ramp-gap');
+    expect(first.world).toBe('ramp-gap');
+    // a challenge puts the character in its own world (as LiveChallenge does): the choice stays
+    first.setCharacter('luxo', 'steps');
+    expect(first.world).toBe('steps');
+    first.dispose();
+    const second = new Session(physics, new Preferences(loadSettings(store)));
+    expect(second.world).toBe('ramp-gap');
+    expect(second.liveSim.world).toBe('ramp-gap');
+    // a world that does not exist is not chosen, and the choice before it stays
+    second.chooseWorld('moon');
+    expect(second.world).toBe('ramp-gap');
+    expect(second.settings.world).toBe('ramp-gap');
+    second.dispose();
+  });
+
+  test('a damaged stored world is ignored: the flat ground, and the page goes on', () => {
+    for (const world of [42, '', 'Ramp Gap', 'x'.repeat(41), '../steps', null]) {
+      const store = new MemoryStorage();
+      store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'biped', world }));
+      const settings = loadSettings(store);
+      expect(settings).toMatchObject({ character: 'biped', world: 'flat' });
+      const s = new Session(physics, new Preferences(settings));
+      expect(s.world).toBe('flat');
+      s.dispose();
+    }
+    // well formed, but a world this version does not have (one since removed)
+    const store = new MemoryStorage();
+    store.setItem(SETTINGS_KEY, JSON.stringify({ character: 'biped', world: 'moon' }));
+    const s = new Session(physics, new Preferences(loadSettings(store)));
+    expect(s.state()).toMatchObject({ character: 'biped', world: 'flat' });
+    expect(s.settings.world).toBe('flat');
+    s.dispose();
+  });
 });

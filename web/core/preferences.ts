@@ -3,7 +3,7 @@
 // persisted as one versioned JSON value. Whatever is stored is read defensively: a missing,
 // corrupt or out-of-range value falls back to its default, field by field, so an old or
 // hand-edited entry never breaks the page. The session changes the choices that touch the
-// simulation (character, mapping, tempo, gain) through `remember…`; the rest are set here.
+// simulation (character, world, mapping, tempo, gain) through `remember…`; the rest are set here.
 import {
   cyclePattern,
   defaultPredictionSettings,
@@ -35,6 +35,12 @@ export interface DisplaySettings {
 
 export interface Settings {
   character: string;
+  /**
+   * the world chosen in More → World (physics-wasm/worlds); a challenge's world is the challenge's
+   * and not kept here. Only its form is checked here: the session falls back to flat for a world
+   * this version does not have
+   */
+  world: string;
   /** the mapping last chosen for each character */
   mappings: Record<string, string>;
   /** simulated seconds per real second */
@@ -64,6 +70,7 @@ export const SETTINGS_KEY = 'glimpse.settings.v1';
 export function defaultSettings(): Settings {
   return {
     character: 'luxo',
+    world: 'flat',
     mappings: {},
     tempo: TEMPO_DEFAULT,
     adaptiveTempo: true,
@@ -80,6 +87,9 @@ export function clampGainScale(s: number): number {
   return Math.min(gainScaleMax, Math.max(gainScaleMin, s));
 }
 
+/** A world's id as worlds/README.md allows it: 1 to 40 of a-z, 0-9 and -. */
+const WORLD_ID = /^[a-z0-9-]{1,40}$/;
+
 const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
 /** Keeps the valid fields of `raw` over the defaults. */
@@ -87,6 +97,7 @@ export function sanitiseSettings(raw: unknown): Settings {
   const out = defaultSettings();
   if (!isRecord(raw)) return out;
   if (typeof raw.character === 'string' && raw.character) out.character = raw.character;
+  if (typeof raw.world === 'string' && WORLD_ID.test(raw.world)) out.world = raw.world;
   if (isRecord(raw.mappings)) {
     for (const [k, v] of Object.entries(raw.mappings)) if (typeof v === 'string') out.mappings[k] = v;
   }
@@ -140,6 +151,18 @@ export class Preferences {
     this.settings = sanitiseSettings(structuredClone(settings));
   }
 
+  /**
+   * Stored choices this version does not have (an old or hand-edited entry: a character or world
+   * since removed) give way to the defaults, and the numbers to their ranges.
+   */
+  fitTo(characters: readonly string[], worlds: readonly string[]): void {
+    const s = this.settings;
+    if (!characters.includes(s.character)) this.rememberCharacter(characters.includes('luxo') ? 'luxo' : characters[0]!);
+    if (!worlds.includes(s.world)) this.rememberWorld('flat');
+    this.setTempo(s.tempo);
+    this.rememberGainScale(clampGainScale(s.gainScale));
+  }
+
   /** Called after every change (to persist it, or to bring a panel up to date). */
   onChange(listener: () => void): () => void {
     this.listeners.add(listener);
@@ -151,6 +174,12 @@ export class Preferences {
   rememberCharacter(name: string): void {
     if (this.settings.character === name) return;
     this.settings.character = name;
+    this.changed();
+  }
+
+  rememberWorld(id: string): void {
+    if (this.settings.world === id || !WORLD_ID.test(id)) return;
+    this.settings.world = id;
     this.changed();
   }
 

@@ -58,17 +58,13 @@ export class Session {
   private main!: SessionSim;
   /** the steps and the inputs at control points: its gate, a scripted performer, a step to pause at */
   readonly stepper: Stepper;
-  private readonly physics: Physics<SessionSim>;
-  private readonly options: SessionOptions;
   /** the main Sim's custom mappings, name → JSON, in its order */
   private customs: ReadonlyMap<string, string> = new Map();
   /** the mapping editor's hold on the stage while it is open */
   private readonly editor = new EditorHold();
   private readonly listeners = new Set<() => void>();
 
-  constructor(physics: Physics<SessionSim>, preferences: Preferences, options: SessionOptions = {}) {
-    this.physics = physics;
-    this.options = options;
+  constructor(private readonly physics: Physics<SessionSim>, preferences: Preferences, private readonly options: SessionOptions = {}) {
     this.preferences = preferences;
     this.catalog = options.catalog ?? new CharacterCatalog((n) => physics.characterSpec(n));
     this.timeline = new LiveTake({ physics, takes: options.takes, now: options.now, onChange: () => this.changed() });
@@ -81,12 +77,8 @@ export class Session {
       guard: (action) => this.guard(action),
       stopped: (error) => ((this.error = error ?? this.error), (this.paused = true), this.changed()),
     });
-    const s = preferences.settings;
-    const names = physics.characters();
-    if (!names.includes(s.character)) preferences.rememberCharacter(names.includes('luxo') ? 'luxo' : names[0]!);
-    preferences.setTempo(s.tempo);
-    preferences.rememberGainScale(clampGainScale(s.gainScale));
-    this.install(s.character, 'flat');
+    preferences.fitTo(physics.characters(), physics.worlds?.() ?? ['flat']);
+    this.install(preferences.settings.character, preferences.settings.world);
   }
 
   // ---- reading
@@ -234,6 +226,12 @@ export class Session {
   }
 
   nextCharacter = (): void => this.setCharacter(this.characters[(this.characters.indexOf(this.character) + 1) % this.characters.length]!);
+
+  /** More → World: the character on `world`, kept for next time once it is there (a challenge's world is not). */
+  chooseWorld(world: string): void {
+    this.setCharacter(this.character, world);
+    if (this.world === world) this.preferences.rememberWorld(world);
+  }
 
   /** By name, or by 0-based index into `mappings` (keys 1–9). Unknown ones are ignored. */
   selectMapping(which: string | number): boolean {

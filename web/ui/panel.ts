@@ -159,7 +159,7 @@ export class Panel {
 
     const more = kit.section(this.live, 'More');
     const stiffness = kit.stops(more, 'Stiffness', 'How strongly every joint pulls towards its pose: softer is floppier, stiffer snappier.', gainStops(), (v) => `${v.toFixed(2)}×`, (v) => session.setGainScale(v));
-    const world = kit.select(more, 'World', 'What the character stands on: the flat ground, or terrain (steps, a box, ramps and a gap). A challenge chooses its own.', (v) => session.setCharacter(session.character, v));
+    const world = kit.select(more, 'World', 'What the character stands on: the flat ground, or terrain (steps, a box, ramps and a gap). A challenge chooses its own.', (v) => session.chooseWorld(v));
     const adaptive = kit.check(more, 'Slow down to keep up', 'When the predictions cannot keep pace on this computer, the world runs slower instead of showing stale futures.', (on) => prefs.setAdaptiveTempo(on));
     const moreButtons = el('div', 'pn-buttons');
     more.append(moreButtons);

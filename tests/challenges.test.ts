@@ -28,6 +28,13 @@ function circles(seconds: number, hz: number, r = 0.42, clockwise = true): Hold[
 
 const repeat = <T,>(times: number, parts: T[]): T[] => Array.from({ length: times }, () => parts).flat();
 
+/**
+ * Luxo's hops, each (u, top, flick, landing u): crouch at u, flick up to `top` for `flick` s, land
+ * crouched leaning to the landing u, then stand a moment before the next.
+ */
+const hops = (list: [number, number, number, number][]): Hold[] =>
+  list.flatMap(([u, top, flick, land]): Hold[] => [[u, 0.0, 0.5, 0.2], [u, top, flick], [land, 0.0, 0.45], [0.5, 0.4, 0.8, 0.3]]);
+
 /** A Cossack kick (as the gallery's): sink onto the support leg, the other kicks out, rise. */
 const KICK: Hold[] = [[0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 0.4], [0.5, 1.0, 1.0, 1.0], [0.5, 1.0, 0.4]];
 
@@ -41,6 +48,16 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
   // three hops, each up one 6 cm step (found by trying hops ahead, as a performer does with predictions), then a stand
   'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0, 0.5, 0.2], [0.5, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
+  // ten hops, each chosen from a handful ahead as a performer does with predictions: up the ramp
+  // (one long hop off the plateau's end), down the slippery ramp, over the gap, then a stand
+  'luxo-ramp-gap': {
+    balance: false,
+    script: [
+      [0.5, 0.5, 0.5],
+      ...hops([[0.65, 1, 0.18, 0.5], [0.65, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.8, 1, 0.18, 0.4], [0.7, 0.85, 0.15, 0.4], [0.75, 0.7, 0.18, 0.5], [0.65, 1, 0.18, 0.5], [0.55, 0.7, 0.12, 0.4]]),
+      [0.5, 0.5, 1.5],
+    ],
+  },
   // the right knee raised (Cossack's middle row) over the box, then lowered a little onto it, balanced over the left foot
   'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.7, 0.5, 1.8, 1.5], [0.7, 0.55, 1.5, 0.8], [0.7, 0.55, 1.5]] },
   'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },
@@ -57,10 +74,10 @@ function attempt(id: string, stand = false): Recording {
 beforeAll(loadWasm);
 
 describe('challenges', () => {
-  it('there are ten, across the three characters, two on terrain, each with an attempt that completes it', () => {
+  it('there are eleven, across the three characters, three on terrain, each with an attempt that completes it', () => {
     const list = challenges();
-    expect(list).toHaveLength(10);
-    expect(list.filter((c) => c.world !== 'flat').map((c) => [c.id, c.world])).toEqual([['biped-box', 'box'], ['luxo-steps', 'steps']]);
+    expect(list).toHaveLength(11);
+    expect(list.filter((c) => c.world !== 'flat').map((c) => [c.id, c.world])).toEqual([['biped-box', 'box'], ['luxo-ramp-gap', 'ramp-gap'], ['luxo-steps', 'steps']]);
     expect(new Set(list.map((c) => c.character))).toEqual(new Set(['luxo', 'biped', 'cat']));
     expect(Object.keys(ATTEMPTS).sort()).toEqual(list.map((c) => c.id).sort());
     expect(list.map((c) => c.id)).toEqual(IDS);

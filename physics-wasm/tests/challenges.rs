@@ -35,7 +35,7 @@ fn run(j: &mut Judge, sim: &mut Sim, input: impl Fn(f64) -> (f64, f64), max: u64
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn every_challenge_parses_and_builds_for_its_character_in_its_mapping() {
     let ids = challenge_ids();
-    assert_eq!(ids.len(), 10);
+    assert_eq!(ids.len(), 11);
     for id in ids {
         let spec = parse_spec(challenge_json(&id).unwrap()).unwrap();
         assert_eq!(spec.id, id, "the file's name is its id");

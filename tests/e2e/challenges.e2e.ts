@@ -6,13 +6,13 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, toFragment } from '../../web/core/recording/link';
-import { advance, browserSuite, frames, manualClock, panelControl, pause, playToEnd, screenshotPath, settled, shows, until, type App, textIs, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, pause, playToEnd, screenshotPath, settled, shows, tempoOne, until, type App, textIs, performInputs } from './browser';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
-const IDS = ['biped-box', 'biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound', 'cat-trot', 'luxo-backflip', 'luxo-high-hop', 'luxo-hop-forward', 'luxo-steps'];
+const IDS = ['biped-box', 'biped-cossack', 'biped-five-squats', 'biped-one-foot', 'cat-bound', 'cat-trot', 'luxo-backflip', 'luxo-high-hop', 'luxo-hop-forward', 'luxo-ramp-gap', 'luxo-steps'];
 /** the challenges on terrain, and their worlds (the others are on the flat ground) */
-const WORLDS: Record<string, string> = { 'biped-box': 'box', 'luxo-steps': 'steps' };
+const WORLDS: Record<string, string> = { 'biped-box': 'box', 'luxo-ramp-gap': 'ramp-gap', 'luxo-steps': 'steps' };
 
 async function choose(a: App, id: string | null): Promise<void> {
   await (await panelControl(a, 'Challenge')).selectOption(id ?? 'off');
@@ -100,14 +100,14 @@ describe('challenges', () => {
   });
 
   test('the terrain challenges: their verified links replay in their worlds and show the verdict, on a desktop and on a phone', async () => {
-    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'A foot up on the box']] as const) {
+    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'A foot up on the box'], ['luxo-ramp-gap', 'Over the gap']] as const) {
       const link = readFileSync(`${DIR}${id}.link`, 'utf8').trim();
       for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
         const b = await suite.open({ ...size, hash: link });
         const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
         expect(opened.playerChallenge).toMatchObject({ id, verdict: 'done', verified: true });
         await textIs(b, '#player-challenge', `✓ verified: ${title} in ${opened.playerChallenge!.seconds!.toFixed(2)} s`);
-        // played to its end (on the top step, a heel on the box) the replay reproduced the take
+        // played to its end (on the top step, a heel on the box, past the gap) the replay reproduced the take
         const end = await playToEnd(b);
         expect(end.player!.verdict).toBe('exact');
         await frames(b, 2);
@@ -124,6 +124,49 @@ describe('challenges', () => {
     expect(j).toMatchObject({ id: 'luxo-steps', verified: false });
   });
 
+  test('on top of the steps the view has risen with them: the lamp clear of the status box and of the square, on a desktop and on a phone', async () => {
+    const rec = await fromFragment(readFileSync(`${DIR}luxo-steps.link`, 'utf8').trim());
+    for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
+      const a = await suite.open(size);
+      await manualClock(a);
+      // on the phone the panel is a drawer over half the stage: put away once used
+      const phone = size.width < size.height;
+      const putAway = async () => (phone ? a.page.locator('#panel .pn-close').click() : undefined);
+      await choose(a, 'luxo-steps');
+      // the climb without predictions (a thousand frames; the performer needs none) and at tempo 1:
+      // the performer acts at control points in simulated time, so it is the same climb in a third
+      // of the frames. The predictions are back for the screenshot, drawn from the still landing
+      const show = await panelControl(a, 'Show predictions');
+      await show.click();
+      await putAway();
+      await tempoOne(a);
+      const flat = (await frames(a, 2)).characterBox!;
+      await performInputs(a, rec, 1 / 180);
+      expect((await advance(a, { steps: rec.endStep })).challenge!.verdict).toBe('done');
+      // two seconds on the landing (in the manual clock's frames, which the camera follows in)
+      await advance(a, { frames: 120 });
+      await pause(a);
+      await (await panelControl(a, 'Show predictions')).click();
+      await putAway();
+      const s = await settled(a);
+      expect(s.com.y).toBeGreaterThan(0.3);
+      const box = s.characterBox!;
+      const hud = (await a.page.locator('#hud').boundingBox())!;
+      expect(box.y).toBeGreaterThan(hud.y + hud.height);
+      // where it stood at the foot of the steps, to the pixel or two the stances differ by
+      expect(Math.abs(box.y + box.height - (flat.y + flat.height))).toBeLessThan(3);
+      const sq = s.inputSquare;
+      if (phone) expect(box.y + box.height).toBeLessThan(sq.y);
+      else expect(box.x + box.width).toBeLessThan(sq.x);
+      await a.page.screenshot({ path: screenshotPath(`glimpse-challenge-luxo-steps-top-${size.width}x${size.height}.png`) });
+      // the phone's page is the suite's to close (and check); the desktop's is done with
+      if (!phone) {
+        expect(a.problems).toEqual([]);
+        await a.close();
+      }
+    }
+  }, 240_000);
+
   test('on a phone, a distance challenge shows its finish line and its line in the HUD', async () => {
     const a = await suite.open({ width: 390, height: 844, touch: true });
     await choose(a, 'cat-bound');
@@ -133,7 +176,7 @@ describe('challenges', () => {
     await a.page.screenshot({ path: screenshotPath('glimpse-challenge-cat-bound-390x844.png') });
   });
 
-  test('a world picked in the panel: the character stands on it, the predictions are rolled out on it, and a challenge elsewhere takes the character back', async () => {
+  test('a world picked in the panel: the character stands on it, the predictions are rolled out on it, a challenge elsewhere takes the character back, and a reload keeps the world picked', async () => {
     const a = await suite.open();
     const before = await a.state();
     expect(before.world).toBe('flat');
@@ -150,5 +193,22 @@ describe('challenges', () => {
     await choose(a, 'luxo-steps');
     expect((await a.state()).world).toBe('steps');
     expect(await (await panelControl(a, 'World')).inputValue()).toBe('steps');
+
+    // the performer's pick comes back after a reload; the challenge's world was the challenge's
+    await a.page.reload();
+    await a.page.waitForFunction(() => window.glimpse !== undefined);
+    const back = await a.state();
+    expect(back).toMatchObject({ world: 'ramp-gap', character: before.character, challenge: null });
+    expect(await (await panelControl(a, 'World')).inputValue()).toBe('ramp-gap');
+
+    // a stored world this version does not have is ignored: the flat ground, no error
+    await a.page.evaluate(() => {
+      const stored = JSON.parse(localStorage.getItem('glimpse.settings.v1')!) as Record<string, unknown>;
+      localStorage.setItem('glimpse.settings.v1', JSON.stringify({ ...stored, world: 'moon' }));
+    });
+    await a.page.reload();
+    await a.page.waitForFunction(() => window.glimpse !== undefined);
+    expect(await a.state()).toMatchObject({ world: 'flat', error: null });
+    expect(await (await panelControl(a, 'World')).inputValue()).toBe('flat');
   });
 });

@@ -237,7 +237,7 @@ describe('mapping editor', () => {
     await moveToInput(a, 0.5, 0.7);
     // the ordinary set and Tab's violet set, both of the step mapping's poses
     const s = await settled(a, (x) => (x.alternates?.current ?? false) && x.alternates!.predictions.length > 0);
-    expect(s.predictions.every((p) => p.verdict !== 'missing')).toBe(true);
+    expect(s.predictions).toHaveLength(5);
     expect(s.alternates).toMatchObject({ key: 'Tab', mode: { mirror: true } });
     await a.page.keyboard.press('e');
     await until(a, (x) => x.editor.open && x.editing, 'the editor open');

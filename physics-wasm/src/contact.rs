@@ -76,17 +76,14 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, h: f64, f: &mut Forc
 pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth: f64, impact_speed: f64, max: u32) -> u32 {
     let x = ws.contact_point(model, c);
     let v = ws.point_velocity(model.contacts[c].link, x);
+    let deep = impact_deep(model, s, impact_depth);
     let fall = if model.world.is_flat() {
         let fall = -v.y * model.dt;
-        let striking = if x.y > 0.0 { x.y < fall } else { -v.y > impact_speed };
-        striking.then_some(fall)
+        if x.y > 0.0 { (x.y < fall).then_some(fall) } else { in_impact(-x.y, -v.y, deep, impact_speed, model.dt) }
     } else {
         let held = if s.contact_active[c] == 0.0 { None } else { Some(s.contact_active[c] as usize - 1) };
         match model.world.touch(x, v, held) {
-            Some(t) => {
-                let into = -v.dot(model.world.faces[t.face].n);
-                (into > impact_speed).then_some(into * model.dt)
-            }
+            Some(t) => in_impact(t.depth, -v.dot(model.world.faces[t.face].n), deep, impact_speed, model.dt),
             None => model.world.strike(x, v, model.dt),
         }
     };
@@ -95,6 +92,34 @@ pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth
         None => 1,
     }
 }
+
+/// A touching point `depth` deep, pressing in at `into` (negative: coming out), asks for sub-steps
+/// for the whole of an impact, not only its approach: while it presses in fast, while it is far
+/// deeper than it would rest (`deep`, the bounce's turn), and while it springs back out fast.
+/// The bounce's contact mode is about as fast as the step (ω·dt ≈ 1 for a 2 kg block on three
+/// points), so whole steps around its deepest point made the restitution depend on the phase of
+/// touch-down.
+fn in_impact(depth: f64, into: f64, deep: f64, impact_speed: f64, dt: f64) -> Option<f64> {
+    if into.abs() > impact_speed {
+        Some(into.abs() * dt)
+    } else if depth > deep {
+        Some(f64::INFINITY)
+    } else {
+        None
+    }
+}
+
+/// How deep a touching point must be to be in an impact's turn: IMPACT_DEEP times as deep as the
+/// whole weight would press one point (W/kn), and never less than a sub-step's depth. Only an impact
+/// presses a point that hard (a 2 kg block dropped 0.3 m: 5.7 mm, six times its weight's
+/// depth); a heavy body loading one foot in a crouch does not (the biped's rollouts: +2 % cost).
+fn impact_deep(model: &Model, s: &State, impact_depth: f64) -> f64 {
+    let weight = model.mass * DVec2::new(s.gravity[0], s.gravity[1]).length();
+    (IMPACT_DEEP * weight / model.ground.kn).max(impact_depth)
+}
+
+/// See `impact_deep`.
+const IMPACT_DEEP: f64 = 3.0;
 
 /// Appends a contact row: a force f0 − c·(g·x') along `dir` at the contact point.
 #[allow(clippy::too_many_arguments)]

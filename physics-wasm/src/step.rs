@@ -20,8 +20,10 @@ use glam::DVec2;
 
 /// Sub-steps of an impact step at most. A point striking the ground is first seen inside it up
 /// to |ẏ|·dt deep (13.5 mm at 2.4 m/s for dt = 1/180 s), which made landings depend on the
-/// phase of the step at touch-down; sub-steps bound that to IMPACT_DEPTH.
-pub const MAX_SUBSTEPS: u32 = 8;
+/// phase of the step at touch-down; sub-steps bound that to IMPACT_DEPTH. The impact's turn and
+/// rebound are sub-stepped too (contact.rs); at 8 a dropped block's restitution still varied
+/// ±15 % with the phase, at 16 ±8 %.
+pub const MAX_SUBSTEPS: u32 = 16;
 /// the depth a striking point may gain in one sub-step, m
 const IMPACT_DEPTH: f64 = 0.001;
 /// a touching point pressing in faster than this is still in its impact, m/s

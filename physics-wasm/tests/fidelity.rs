@@ -256,7 +256,8 @@ fn a_block_dropped_from_thirty_centimetres_lands_the_same_at_every_phase_of_the_
     // 12 heights around 0.3 m whose fall times differ by dt/12, so touch-down comes at 12 phases
     // of the step. Found only at a step's start, a point was up to |ẏ|·dt = 13.5 mm deep on its
     // first sight, and depth and bounce depended on the phase (5.0–14.2 mm, restitution 0–0.20);
-    // impact sub-steps (step.rs) make them repeatable.
+    // impact sub-steps (step.rs, contact.rs: the approach, the turn and the rebound) make them
+    // repeatable. The depth is read at step ends, which miss the deepest moment by up to a step.
     let t0 = (2.0 * 0.3 / 9.81f64).sqrt();
     let drops: Vec<(f64, f64)> = (0..12).map(|k| {
         let t = t0 + f64::from(k) * DT / 12.0;
@@ -267,9 +268,6 @@ fn a_block_dropped_from_thirty_centimetres_lands_the_same_at_every_phase_of_the_
     eprintln!("block drop: depth {:.2} mm, restitution {bounce:.3} (means over 12 phases); {drops:?}", depth * 1e3);
     for (k, &(d, e)) in drops.iter().enumerate() {
         assert!((d - depth).abs() <= 0.15 * depth, "phase {k}/12: {:.2} mm deep, the mean {:.2} mm", d * 1e3, depth * 1e3);
-        // Not ±15 % yet (issue 15's aim): 0.080–0.106 around 0.089. Lift-off is not sub-stepped,
-        // and the ground lets go at a step's end, so the bounce still depends on the phase at
-        // which the force reaches 0 (README, fidelity).
-        assert!((e - bounce).abs() <= 0.22 * bounce, "phase {k}/12: restitution {e:.3}, the mean {bounce:.3}");
+        assert!((e - bounce).abs() <= 0.15 * bounce, "phase {k}/12: restitution {e:.3}, the mean {bounce:.3}");
     }
 }

@@ -53,11 +53,13 @@ describe('a character file', () => {
 
   it('of a built-in name is known as <name>-file, and a name Glimpse cannot carry is made one', () => {
     const files = registry();
-    expect(files.add(Sim.characterSpec('biped')).name).toBe('biped-file');
+    expect(files.add(Sim.characterSpec('biped'))).toMatchObject({ name: 'biped-file', given: 'biped', renamed: 'that name is built in' });
     expect(files.create('biped-file').character).toBe('biped-file');
     expect(characterName('My Lamp #2')).toBe('my-lamp-2');
     expect(characterName('42')).toBe('character');
-    expect(files.add(heavyLuxo('Big Lamp')).name).toBe('big-lamp');
+    expect(files.add(heavyLuxo('Big Lamp'))).toMatchObject({ name: 'big-lamp', renamed: 'a character name is lowercase letters, digits, - and _' });
+    expect(files.add(heavyLuxo('Luxo')).renamed).toBe('a character name is lowercase letters, digits, - and _, and that name is built in');
+    expect(files.add(heavyLuxo('lamp')).renamed).toBeUndefined();
   });
 
   it('is refused with the reason: not JSON, no name, too big, or what the physics says is wrong', () => {

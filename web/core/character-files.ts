@@ -17,6 +17,8 @@ export interface Added {
   readonly given: string;
   /** the JSON as registered (its `name` field rewritten to `name`) */
   readonly json: string;
+  /** why `name` is not `given`, in words; absent when it is */
+  readonly renamed?: string;
 }
 
 /** A file's character name made one Glimpse can carry: lowercase letters, digits, - and _. */
@@ -76,12 +78,17 @@ export class CharacterFiles<S> implements Physics<S> {
     const spec = parse(text);
     const given = typeof spec.name === 'string' ? spec.name : '';
     if (!given) throw new Error('This character file has no "name".');
+    const why: string[] = [];
     let name = characterName(given);
-    if (this.builtIn.characters().includes(name)) name = `${name}-file`;
+    if (name !== given) why.push('a character name is lowercase letters, digits, - and _');
+    if (this.builtIn.characters().includes(name)) {
+      name = `${name}-file`;
+      why.push('that name is built in');
+    }
     const json = JSON.stringify({ ...spec, name }, null, 1);
     this.check(json);
     this.files.set(name, json);
-    return { name, given, json };
+    return { name, given, json, ...(why.length > 0 && { renamed: why.join(', and ') }) };
   }
 
   /**
@@ -133,17 +140,22 @@ interface Store {
 export function keepCharacterFiles(store: Store | null, files: CharacterFiles<unknown>): void {
   if (!store) return;
   const names = new Set(files.fileNames());
-  const unread = storedList(store).filter((json) => !names.has(nameIn(json) ?? ''));
+  const stored = storedList(store);
+  const unread = (typeof stored === 'string' ? [] : stored).filter((json) => !names.has(nameIn(json) ?? ''));
   store.setItem(CHARACTER_FILES_KEY, JSON.stringify([...unread, ...files.fileNames().map((n) => files.fileJson(n))]));
 }
 
-function storedList(store: Store): unknown[] {
+/** What the store keeps: the list, or why it cannot be read. */
+function storedList(store: Store | null): unknown[] | string {
+  const text = store?.getItem(CHARACTER_FILES_KEY) ?? null;
+  if (text === null) return [];
+  let list: unknown;
   try {
-    const list: unknown = JSON.parse(store.getItem(CHARACTER_FILES_KEY) ?? '[]');
-    return Array.isArray(list) ? list : [];
+    list = JSON.parse(text);
   } catch {
-    return [];
+    return 'The characters kept from files are damaged; open the files again.';
   }
+  return Array.isArray(list) ? list : 'The characters kept from files are in a form this version does not read; open the files again.';
 }
 
 function nameIn(json: unknown): string | null {
@@ -157,15 +169,8 @@ function nameIn(json: unknown): string | null {
 
 /** Registers the kept characters; returns a sentence for each that could not be (kept in the store all the same). */
 export function restoreCharacterFiles(store: Store | null, files: CharacterFiles<unknown>): string[] {
-  const text = store?.getItem(CHARACTER_FILES_KEY) ?? null;
-  if (text === null) return [];
-  let list: unknown;
-  try {
-    list = JSON.parse(text);
-  } catch {
-    return ['The characters kept from files are damaged; open the files again.'];
-  }
-  if (!Array.isArray(list)) return ['The characters kept from files are in a form this version does not read; open the files again.'];
+  const list = storedList(store);
+  if (typeof list === 'string') return [list];
   const problems: string[] = [];
   for (const json of list) {
     try {

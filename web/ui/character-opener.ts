@@ -34,7 +34,7 @@ export class CharacterOpener {
       const added = this.o.files.add(text);
       keepCharacterFiles(this.o.store, this.o.files);
       this.o.choose(added.name);
-      const renamed = added.name === added.given ? '' : ` (as “${added.name}”: ${this.o.files.characters().includes(added.given) ? 'that name is built in' : 'a character name is lowercase letters, digits, - and _'})`;
+      const renamed = added.renamed === undefined ? '' : ` (as “${added.name}”: ${added.renamed})`;
       notice.show('info', `Opened the character “${added.given}” from “${fileName}”${renamed}. It is kept here, and every take of it carries it in its link.`);
       return true;
     } catch (e) {

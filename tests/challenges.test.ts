@@ -46,8 +46,10 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   'luxo-backflip': { balance: false, script: [[0.5, 0.5, 0.5], [1.0, 0.0, 0.6], [0.0, 1.0, 0.2], [0.5, 0.0, 0.9], [0.5, 0.5, 1.5]] },
   'biped-five-squats': { balance: true, script: [[0.5, 1.0, 0.8], ...repeat(5, [[0.5, 0.0, 1.4, 1.2], [0.5, 1.0, 1.4, 1.2]] as Hold[]), [0.5, 1.0, 1.0]] },
   'biped-cossack': { balance: true, objective: 'balanceLeft', mirroredObjective: 'balanceRight', script: [[0.5, 1.0, 0.8], ...KICK, 'tab', ...KICK, 'tab', ...KICK, 'tab', ...KICK, [0.5, 1.0, 1.0]] },
-  // three hops, each up one 6 cm step (found by trying hops ahead, as a performer does with predictions), then a stand
-  'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.4, 0, 0.5, 0.2], [0.4, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
+  // three hops, each up one 6 cm step (found by trying hops ahead, as a performer does with predictions), then a
+  // stand; each also climbs with its input taken only at the live control points (every 3 steps), as
+  // the browser test of the risen view performs it
+  'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.35, 0, 0.5, 0.2], [0.35, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
   // nine hops, each chosen from a handful ahead as a performer does with predictions: up the
   // ramp, two long hops along the plateau and down the slippery ramp, over the gap, then a stand
   'luxo-ramp-gap': {

@@ -42,6 +42,19 @@ describe('stage layout', () => {
     }
   });
 
+  test('on a phone a standing character stays under the status box and its legend (180 px)', () => {
+    for (const name of Sim.characters()) {
+      const sim = new Sim(name);
+      try {
+        const e = characterExtent(parseCharacterDrawing(Sim.characterSpec(name)), sim.linkPoses());
+        const layout = stageLayout(390, 844);
+        expect(layout.groundY - e.maxY * characterPpm(layout, e), name).toBeGreaterThan(180);
+      } finally {
+        sim.free();
+      }
+    }
+  });
+
   test('a tall stage puts the square under the ground, a wide one beside the character', () => {
     const phone = stageLayout(390, 844);
     expect(phone.square.y).toBeGreaterThan(phone.groundY);

@@ -24,6 +24,8 @@ export const BAR_ROOM = 56;
 /** On a tall stage, room between the square and the bar for the guide's card and the banner. */
 export const CARD_ROOM = 72;
 const EDGE = 16;
+/** On a tall stage, the height the top-left column (status box and legend) takes in a challenge. */
+const HUD_ROOM = 180;
 
 /** The stage is "tall" (the square goes under the ground) when it is this much higher than wide. */
 const TALL = 1.15;
@@ -38,7 +40,10 @@ export function stageLayout(width: number, height: number, bar = BAR_ROOM): Stag
     const groundY = Math.round(h * 0.42);
     const room = h - groundY - barRoom - CARD_ROOM - 2 * EDGE;
     const size = Math.max(1, Math.min(w - 2 * EDGE, room));
-    return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: 0.28, characterRoom: w / 2 - EDGE, height: h };
+    // the status box and the legend stand over the character's place on a phone: the character
+    // standing (Luxo stretched up) stays under them where the stage is tall enough
+    const share = Math.min(0.28, Math.max(0.2, (groundY - HUD_ROOM - EDGE) / h));
+    return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: share, characterRoom: w / 2 - EDGE, height: h };
   }
   // the character in the left part, the square in the right part, the square's foot near the ground
   const groundY = Math.round(h * 0.8);

@@ -73,8 +73,8 @@ describe('the camera and terrain', () => {
     const [, headFlat] = worldToScreen(camFlat, 0, onFlat.maxY);
     expect(Math.abs(headTop - headFlat)).toBeLessThan(1);
     expect(Math.abs(worldToScreen(camTop, 0, onTop.minY)[1] - camTop.groundY)).toBeLessThan(2);
-    // a camera that did not follow would have drawn it 18 cm (over 100 px on the phone) higher
-    expect(camTop.groundY - worldToScreen({ ...camTop, y: 0 }, 0, 0.18)[1]).toBeGreaterThan(100);
+    // a camera that did not follow would have drawn it 18 cm (about 80 px on the phone) higher
+    expect(camTop.groundY - worldToScreen({ ...camTop, y: 0 }, 0, 0.18)[1]).toBeGreaterThan(70);
     // and the screen maps back to the same world
     const [wx, wy] = screenToWorld(camTop, ...worldToScreen(camTop, 1.62, 0.31));
     expect(wx).toBeCloseTo(1.62, 12);

@@ -317,7 +317,7 @@ describe('the store', () => {
     expect(b.mappings()).toHaveLength(9);
   });
 
-  test('corrupt entries are refused with a message, the rest load, and the next save drops them', () => {
+  test('corrupt entries are refused with a message, the rest load, and the next save drops them; one named as a built-in loads under a free name', () => {
     const storage = new MemoryStorage();
     const ok = (name: string, neck = 0) => ({ name, nu: 1, nv: 1, posesDeg: [[[30, -70, neck]]], mirror: [] });
     storage.setItem(
@@ -334,22 +334,42 @@ describe('the store', () => {
     );
     storage.writes = 0;
     const store = new CustomMappings(storage, specOf);
-    expect(store.names('luxo')).toEqual(['first', 'second']);
+    expect(store.names('luxo')).toEqual(['first', 'hop-2', 'second']);
     const problems = store.problems('luxo');
     expect(problems).toHaveLength(5);
     expect(problems[0]).toMatch(/saved mapping "short" of luxo is damaged: .*posesDeg\[0\]\[0\] must have 3 angles/);
-    expect(problems[1]).toMatch(/"hop" of luxo cannot be used: "hop" is a built-in mapping/);
+    // a version that adds a built-in of that name does not take the performer's mapping away
+    expect(problems[1]).toBe('The saved mapping "hop" of luxo has the name of a built-in mapping; it is kept as "hop-2".');
     expect(problems[2]).toMatch(/"first" of luxo cannot be used: A custom mapping named "first" exists/);
     expect(problems[3]).toMatch(/saved mapping number 5 of luxo is damaged: Mapping JSON: is not an object/);
     expect(problems[4]).toMatch(/unknown field "__proto__"/);
-    for (const p of problems) expect(p).toMatch(/dropped from storage at the next save/);
+    for (const p of problems.filter((_, i) => i !== 1)) expect(p).toMatch(/dropped from storage at the next save/);
     // reading writes nothing: the entries are only dropped when the performer next saves
     expect(storage.writes).toBe(0);
     const d = MappingDraft.blank(store.spec('luxo'));
     d.name = 'third';
     store.save(d);
-    expect(JSON.parse(storage.data.get(`${STORAGE_PREFIX}luxo`)!).map((m: { name: string }) => m.name)).toEqual(['first', 'second', 'third']);
+    expect(JSON.parse(storage.data.get(`${STORAGE_PREFIX}luxo`)!).map((m: { name: string }) => m.name)).toEqual(['first', 'hop-2', 'second', 'third']);
     expect(new CustomMappings(storage, specOf).problems('luxo')).toEqual([]);
+  });
+
+  test('a stored mapping that does not fit stays stored through saves, and loads once one is removed', () => {
+    const storage = new MemoryStorage();
+    const room = new CustomMappings(storage, specOf).room('biped');
+    const ok = (name: string) => ({ name, nu: 1, nv: 1, posesDeg: [[[10, -20, 5, 10, -20, 5]]], mirror: [] });
+    const names = Array.from({ length: room + 1 }, (_, i) => `m${i + 1}`);
+    storage.setItem(`${STORAGE_PREFIX}biped`, JSON.stringify(names.map(ok)));
+    const store = new CustomMappings(storage, specOf);
+    expect(store.names('biped')).toEqual(names.slice(0, room));
+    expect(store.problems('biped')).toEqual([`The saved mapping "m${room + 1}" of biped does not fit: biped holds at most 9 mappings. It stays stored, and loads once a custom one is removed.`]);
+    const stored = () => JSON.parse(storage.data.get(`${STORAGE_PREFIX}biped`)!).map((m: { name: string }) => m.name);
+    // changing one that loaded writes the waiting one back too
+    store.save({ character: 'biped', json: JSON.stringify(ok('m1')) }, { replacing: 'm1' });
+    expect(stored()).toEqual(names);
+    expect(store.remove('biped', 'm2')).toBe(true);
+    expect(store.names('biped')).toEqual(names.filter((n) => n !== 'm2'));
+    expect(store.problems('biped')).toEqual([]);
+    expect(stored()).toEqual(names.filter((n) => n !== 'm2'));
   });
 
   test.each([

@@ -28,12 +28,14 @@ export type MappingTarget = Pick<PhysicsSim, 'character' | 'mappings' | 'addMapp
  * identity (and so snapshots and state hashes) the same wherever the same store is applied, and
  * gives them the 1–9 keys after the built-in ones.
  *
- * Reading is defensive: an entry that is corrupt, clashes or does not fit is left out with a
- * message in problems(), and the rest load. Nothing is written until the next save or remove,
- * which writes only what loaded (the message says so).
+ * Reading is defensive: an entry that is corrupt or clashes with another custom one is left out
+ * with a message in problems(), and the rest load. Nothing is written until the next save or
+ * remove, which writes only what loaded (the message says so). Nothing well-formed is lost: one
+ * named as a built-in mapping now is (a version that added the built-in) loads under a free name,
+ * and one that does not fit stays stored until there is room.
  */
 export class CustomMappings {
-  private readonly cache = new Map<string, { list: CustomMapping[]; problems: string[] }>();
+  private readonly cache = new Map<string, Entry>();
   private readonly specs = new Map<string, EditorSpec>();
 
   /**
@@ -184,7 +186,7 @@ export class CustomMappings {
     return STORAGE_PREFIX + character;
   }
 
-  private entry(character: string): { list: CustomMapping[]; problems: string[] } {
+  private entry(character: string): Entry {
     let e = this.cache.get(character);
     if (!e) {
       e = this.read(character);
@@ -193,9 +195,10 @@ export class CustomMappings {
     return e;
   }
 
-  private read(character: string): { list: CustomMapping[]; problems: string[] } {
+  private read(character: string): Entry {
     const spec = this.spec(character);
     const list: CustomMapping[] = [];
+    const waiting: string[] = [];
     const problems: string[] = [];
     const dropped = 'It was left out, and will be dropped from storage at the next save.';
     let text: string | null = null;
@@ -204,7 +207,7 @@ export class CustomMappings {
     } catch (e) {
       problems.push(`The saved mappings of ${character} could not be read (${messageOf(e)}).`);
     }
-    if (text === null) return { list, problems };
+    if (text === null) return { list, problems, waiting };
     let raw: unknown;
     try {
       raw = JSON.parse(text);
@@ -213,7 +216,7 @@ export class CustomMappings {
     }
     if (!Array.isArray(raw)) {
       problems.push(`The saved mappings of ${character} are damaged (not a JSON list). They were left out, and will be replaced at the next save.`);
-      return { list, problems };
+      return { list, problems, waiting };
     }
     const builtIns = spec.builtIns.map((m) => m.name);
     for (const [i, item] of raw.entries()) {
@@ -225,22 +228,31 @@ export class CustomMappings {
         problems.push(`The saved mapping ${label} of ${character} is damaged: ${messageOf(e)} ${dropped}`);
         continue;
       }
+      if (builtIns.some((b) => b.toLowerCase() === d.name.toLowerCase())) {
+        const free = freeName(d.name, builtIns, list.map((m) => m.name));
+        if (free !== null) {
+          problems.push(`The saved mapping ${label} of ${character} has the name of a built-in mapping; it is kept as ${JSON.stringify(free)}.`);
+          d.name = free;
+        }
+      }
       const clash = nameProblem(d.name, { builtIns, customs: list.map((m) => m.name) });
       if (clash) {
         problems.push(`The saved mapping ${label} of ${character} cannot be used: ${clash} ${dropped}`);
         continue;
       }
       if (builtIns.length + list.length >= maxMappings()) {
-        problems.push(`The saved mapping ${label} of ${character} does not fit: ${character} holds at most ${maxMappings()} mappings. ${dropped}`);
+        problems.push(`The saved mapping ${label} of ${character} does not fit: ${character} holds at most ${maxMappings()} mappings. It stays stored, and loads once a custom one is removed.`);
+        waiting.push(d.toJSON());
         continue;
       }
       list.push({ name: d.name, json: d.toJSON() });
     }
-    return { list, problems };
+    return { list, problems, waiting };
   }
 
   private write(character: string, list: CustomMapping[]): void {
-    const text = `[${list.map((m) => m.json).join(',')}]`;
+    const { waiting } = this.entry(character);
+    const text = `[${[...list.map((m) => m.json), ...waiting].join(',')}]`;
     if (this.storage) {
       try {
         this.storage.setItem(this.key(character), text);
@@ -248,8 +260,26 @@ export class CustomMappings {
         throw new Error(`The browser refused to store the mappings (${messageOf(e)}); nothing was saved.`);
       }
     }
-    this.cache.set(character, { list, problems: [] });
+    // what waits for room is read again (it may fit now that one was removed)
+    if (this.storage && waiting.length > 0) this.cache.delete(character);
+    else this.cache.set(character, { list, problems: [], waiting });
   }
+}
+
+interface Entry {
+  list: CustomMapping[];
+  problems: string[];
+  /** the JSON of stored mappings that do not fit yet, written back with the rest */
+  waiting: string[];
+}
+
+/** `name-2`, `name-3`, …: the first that is neither built in nor taken; null if none can be. */
+function freeName(name: string, builtIns: readonly string[], customs: readonly string[]): string | null {
+  for (let k = 2; k < 100; k++) {
+    const candidate = `${name}-${k}`;
+    if (nameProblem(candidate, { builtIns, customs }) === null && !customs.includes(candidate)) return candidate;
+  }
+  return null;
 }
 
 /** What to tell the viewer after keepFrom: the kept ones, and why any were not. */

@@ -6,7 +6,8 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, toFragment } from '../../web/core/recording/link';
-import { advance, browserSuite, frames, manualClock, panelControl, pause, playToEnd, screenshotPath, settled, shows, tempoOne, until, type App, textIs, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelControl, pause, screenshotPath, settled, shows, tempoOne, until, type App, textIs, performInputs } from './browser';
+import type { GlimpseState } from '../../web/ui/automation';
 
 const suite = browserSuite();
 const DIR = fileURLToPath(new URL('../../public/challenges/', import.meta.url));
@@ -17,6 +18,17 @@ const WORLDS: Record<string, string> = { 'biped-box': 'box', 'luxo-ramp-gap': 'r
 async function choose(a: App, id: string | null): Promise<void> {
   await (await panelControl(a, 'Challenge')).selectOption(id ?? 'off');
   await until(a, (s) => (s.challenge?.id ?? null) === id, `the challenge ${id}`);
+}
+
+/** Under the manual clock (the player's once a link is open): plays it to its end, whatever the machine's speed. */
+async function replayToEnd(b: App): Promise<GlimpseState> {
+  await manualClock(b);
+  await b.page.click('#player-play');
+  await until(b, (x) => x.player!.playing, 'playing');
+  const at = (await b.state()).player!;
+  const s = await advance(b, { steps: at.endStep - at.step });
+  if (s.player!.verdict !== null) return s;
+  return until(b, (x) => x.player!.verdict !== null, 'the verdict at the end of the replay');
 }
 
 describe('challenges', () => {
@@ -99,8 +111,9 @@ describe('challenges', () => {
     expect((await a.state()).challenge).toBeNull();
   });
 
-  test('the terrain challenges: their verified links replay in their worlds and show the verdict, on a desktop and on a phone', async () => {
-    for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'Step up onto the box'], ['luxo-ramp-gap', 'Over the gap']] as const) {
+  // one test each: a replay played to its end at both sizes is seconds of simulated time apiece
+  for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'Step up onto the box'], ['luxo-ramp-gap', 'Over the gap']] as const) {
+    test(`the terrain challenge ${id}: its verified link replays in its world and shows the verdict, on a desktop and on a phone`, async () => {
       const link = readFileSync(`${DIR}${id}.link`, 'utf8').trim();
       for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
         const b = await suite.open({ ...size, hash: link });
@@ -108,12 +121,15 @@ describe('challenges', () => {
         expect(opened.playerChallenge).toMatchObject({ id, verdict: 'done', verified: true });
         await textIs(b, '#player-challenge', `✓ verified: ${title} in ${opened.playerChallenge!.seconds!.toFixed(2)} s`);
         // played to its end (on the top step, both feet on the box, past the gap) the replay reproduced the take
-        const end = await playToEnd(b);
+        const end = await replayToEnd(b);
         expect(end.player!.verdict).toBe('exact');
         await frames(b, 2);
         await b.page.screenshot({ path: screenshotPath(`glimpse-challenge-${id}-verified-${size.width}x${size.height}.png`) });
       }
-    }
+    });
+  }
+
+  test('a terrain challenge\'s link with its world taken out is not a completed attempt', async () => {
     const link = readFileSync(`${DIR}luxo-steps.link`, 'utf8').trim();
     // the same performance with its world taken out of the link is not a completed attempt
     const rec = await fromFragment(link);

@@ -72,11 +72,12 @@ pub fn ground(model: &Model, s: &mut State, ws: &Workspace, h: f64, f: &mut Forc
 /// gains at most IMPACT_DEPTH of depth per sub-step. On the flat ground this is the test of before
 /// worlds, exactly; elsewhere it is a swept test of the point's path over the step against every
 /// solid (`World::strike`), so a point at hop speed (3 m/s: 16.7 mm a step) meets a 5 cm step's
-/// side in 2 mm sub-steps and is pushed back by the side, not up through the corner.
-pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth: f64, impact_speed: f64, max: u32) -> u32 {
+/// side in 2 mm sub-steps and is pushed back by the side, not up through the corner. `deep` is
+/// `impact_deep`'s, the same for every point of the step.
+#[allow(clippy::too_many_arguments)]
+pub fn substeps(model: &Model, s: &State, ws: &Workspace, c: usize, impact_depth: f64, deep: f64, impact_speed: f64, max: u32) -> u32 {
     let x = ws.contact_point(model, c);
     let v = ws.point_velocity(model.contacts[c].link, x);
-    let deep = impact_deep(model, s, impact_depth);
     let fall = if model.world.is_flat() {
         let fall = -v.y * model.dt;
         if x.y > 0.0 { (x.y < fall).then_some(fall) } else { in_impact(-x.y, -v.y, deep, impact_speed, model.dt) }
@@ -113,7 +114,7 @@ fn in_impact(depth: f64, into: f64, deep: f64, impact_speed: f64, dt: f64) -> Op
 /// whole weight would press one point (W/kn), and never less than a sub-step's depth. Only an impact
 /// presses a point that hard (a 2 kg block dropped 0.3 m: 5.7 mm, six times its weight's
 /// depth); a heavy body loading one foot in a crouch does not (the biped's rollouts: +2 % cost).
-fn impact_deep(model: &Model, s: &State, impact_depth: f64) -> f64 {
+pub fn impact_deep(model: &Model, s: &State, impact_depth: f64) -> f64 {
     let weight = model.mass * DVec2::new(s.gravity[0], s.gravity[1]).length();
     (IMPACT_DEEP * weight / model.ground.kn).max(impact_depth)
 }

@@ -125,8 +125,9 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
 /// `ws` holds the step's start (`derive`).
 fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
     let mut n = 1u32;
+    let deep = crate::contact::impact_deep(model, s, IMPACT_DEPTH);
     for c in 0..model.contacts.len() {
-        n = n.max(crate::contact::substeps(model, s, ws, c, IMPACT_DEPTH, IMPACT_SPEED, MAX_SUBSTEPS));
+        n = n.max(crate::contact::substeps(model, s, ws, c, IMPACT_DEPTH, deep, IMPACT_SPEED, MAX_SUBSTEPS));
     }
     n
 }

@@ -4,6 +4,8 @@
 // off the part of the stage the layout keeps for it (on a phone, up under the status box). The
 // surface, not the centre of mass, sets the height: a hop then moves the character on the screen
 // while the view holds still, and only a new level moves the view.
+import type { Extent } from './character';
+import { characterPpm, type StageLayout } from './stage-layout';
 import { surfaceUnder, type WorldShape } from './world';
 
 export interface Camera {
@@ -48,6 +50,11 @@ export function followHeight(world: WorldShape | null, minX: number, maxX: numbe
   return Number.isFinite(minX) && Number.isFinite(maxX) ? surfaceUnder(world, minX, maxX) : 0;
 }
 
+/** The frame's camera on `stage`, where the rig followed to, at the scale of a character standing `standing`. */
+export function stageCamera(at: { x: number; y: number }, stage: StageLayout, standing: Extent, width: number): Camera {
+  return { ...at, ppm: characterPpm(stage, standing), groundY: stage.groundY, centerX: stage.characterX, width };
+}
+
 /** Keeps the camera following the character, snapping when the simulation was replaced. */
 export class CameraRig {
   x = 0;
@@ -69,5 +76,10 @@ export class CameraRig {
       if (Number.isFinite(targetY)) this.y = followX(this.y, targetY, realSeconds);
     }
     return { x: this.x, y: this.y };
+  }
+
+  /** update() towards the character: its centre of mass across, the surface under its body `now` up and down. */
+  follow(generation: number, comX: number, now: Extent, world: WorldShape | null, realSeconds: number): { x: number; y: number } {
+    return this.update(generation, comX, realSeconds, followHeight(world, now.minX, now.maxX));
   }
 }

@@ -3,10 +3,10 @@
 // (each miniature where it stood, the last frames' sets), because state() reports what is on
 // screen, not the scheduler's newest set, which may have arrived since.
 import { calloutOffset } from '../core/callout';
-import { CameraRig, followHeight, worldToScreen, type Camera } from '../core/camera';
+import { CameraRig, stageCamera, worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type Extent } from '../core/character';
 import type { FrameData } from '../core/live';
-import { characterPpm, type StageLayout } from '../core/stage-layout';
+import type { StageLayout } from '../core/stage-layout';
 import { inputToPoint } from '../core/input';
 import { bodyBox, layoutMiniatures, type CulledMark, type MiniatureItem } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
@@ -86,8 +86,7 @@ export class LiveView {
     const p = session.settings.predictions;
     const world = worldShape(session.liveSim);
     const body = characterExtent(session.drawing, f.poses);
-    const follow = this.rig.update(session.generation, f.com[0]!, f.tick.realSeconds, followHeight(world, body.minX, body.maxX));
-    const camera: Camera = { ...follow, ppm: characterPpm(stage, session.standingExtent), groundY: stage.groundY, centerX: stage.characterX, width: surf.width };
+    const camera = stageCamera(this.rig.follow(session.generation, f.com[0]!, body, world, f.tick.realSeconds), stage, session.standingExtent, surf.width);
     this.camera = camera;
     this.characterBox = screenBox(camera, body);
     this.ghostDrawn = f.ghost !== null;

@@ -1,10 +1,10 @@
 // One frame of a simulation that is not the live session — the player's replay, the video export —
 // drawn the way the main screen draws the live one: scene, character, desired pose, input square
 // with the input held, and the red dot when that input came from automatic control.
-import { CameraRig, followHeight, type Camera } from '../core/camera';
+import { CameraRig, stageCamera, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing, type Extent } from '../core/character';
 import type { Square } from '../core/input';
-import { characterPpm, stageLayout } from '../core/stage-layout';
+import { stageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene } from './presenter';
 import type { PhysicsSim } from '../core/physics-port';
@@ -39,8 +39,7 @@ export class SimFramePainter {
     const stage = stageLayout(width, height);
     const world = worldShape(sim);
     const body = characterExtent(o.drawing, poses);
-    const at = this.rig.update(this.key, sim.com()[0]!, realSeconds, followHeight(world, body.minX, body.maxX));
-    const camera: Camera = { ...at, ppm: characterPpm(stage, o.extent), groundY: stage.groundY, centerX: stage.characterX, width };
+    const camera = stageCamera(this.rig.follow(this.key, sim.com()[0]!, body, world, realSeconds), stage, o.extent, width);
     const { square } = stage;
     drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world });
     if (o.auto) {

@@ -277,7 +277,7 @@ interface Entry {
 function freeName(name: string, builtIns: readonly string[], customs: readonly string[]): string | null {
   for (let k = 2; k < 100; k++) {
     const candidate = `${name}-${k}`;
-    if (nameProblem(candidate, { builtIns, customs }) === null && !customs.includes(candidate)) return candidate;
+    if (nameProblem(candidate, { builtIns, customs }) === null) return candidate;
   }
   return null;
 }

@@ -6,11 +6,12 @@
 //    its defaults: Euler, 2 ms).
 //  - block: the support block dropped from 0.3 m, touching down at 12 phases of the step: peak
 //    depth and restitution (mean, spread), and the same contact model at a fine step.
-//  - throughput: rollouts (restore, then 0.5 s with a held input, repeated ≥ 3 s; the steps
-//    actually simulated) of the biped and Luxo, against MuJoCo-wasm stepping an equivalent model
-//    (same links, masses, inertias, hinges, limits, PD drives and contact points, built from the
-//    character's JSON) at its default 2 ms step, in the same run.
-// FIDELITY_SECONDS=s changes the ≥ 3 s of each throughput measurement. GLIMPSE_WASM=path measures
+//  - throughput: rollouts (restore, then 0.5 s with a held input; the steps actually simulated)
+//    of the biped and Luxo, against MuJoCo-wasm stepping an equivalent model (same links, masses,
+//    inertias, hinges, limits, PD drives and contact points, built from the character's JSON) at
+//    its default 2 ms step, in the same run: six alternating rounds of each, ≥ 3 s in all per
+//    side, and the median of the rounds' ratios per CPU second.
+// FIDELITY_SECONDS=s changes the ≥ 3 s of each side's throughput measurement. GLIMPSE_WASM=path measures
 // another build of the same crate (an older one, say, against MuJoCo in the same session).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -216,19 +217,33 @@ function characterXml(spec, timestep) {
 }
 
 const seconds = Number(process.env.FIDELITY_SECONDS ?? 3);
-/** runs fn repeatedly for at least `seconds`, returns wall seconds; `cpu.seconds` is this
- *  process's CPU time over the same runs, which other jobs on a shared machine disturb far less */
-const cpu = { seconds: 0 };
-function timed(fn) {
+// The two are timed in alternating rounds, not one after the other: a shared machine's speed
+// drifts by up to 2× within a minute, and a drift between two back-to-back runs would land in
+// the ratio. Each round's ratio is taken over the same stretch of time; the median is reported.
+const ROUNDS = 6;
+/** runs fn repeatedly for at least `s` seconds; returns [wall seconds, CPU seconds of this process] */
+function timed(fn, s) {
   const c0 = process.cpuUsage();
   const t0 = now();
   let t = t0;
-  while (t - t0 < seconds) { fn(); t = now(); }
+  while (t - t0 < s) { fn(); t = now(); }
   const c = process.cpuUsage(c0);
-  cpu.seconds = (c.user + c.system) / 1e6;
-  return t - t0;
+  return [t - t0, (c.user + c.system) / 1e6];
 }
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2; };
 const grid = (k) => [(k % 5) / 4, ((k >> 2) % 5) / 4];
+
+/** a side of the comparison: `run()` does one rollout and returns the steps it simulated; the
+ *  totals and each round's rates are kept */
+function side(dt, run) {
+  return { dt, run, steps: 0, rollouts: 0, wall: 0, cpu: 0, rounds: [] };
+}
+function round(x) {
+  let steps = 0;
+  const [wall, cpu] = timed(() => { steps += x.run(); x.rollouts++; }, seconds / ROUNDS);
+  x.steps += steps; x.wall += wall; x.cpu += cpu;
+  x.rounds.push({ wall: (steps * x.dt) / wall, cpu: (steps * x.dt) / cpu });
+}
 
 for (const name of ['biped', 'luxo']) {
   const spec = JSON.parse(Sim.characterSpec(name));
@@ -237,20 +252,17 @@ for (const name of ['biped', 'luxo']) {
   sim.step(Math.round(1 / sim.dt));
   const from = sim.snapshot();
   const settledPoses = sim.linkPoses(), settledJoints = sim.jointAngles();
-  let k = 0, simulated = 0, stoppedEarly = 0, rollouts = 0;
-  const ourWall = timed(() => {
+  let k = 0, stoppedEarly = 0;
+  const ours = side(sim.dt, () => {
     sim.restore(from);
     const [u, v] = grid(k++);
     const raw = sim.rollout(u, v, 0.5, 12);
-    simulated += raw[0];
     if (raw[0] < 90) stoppedEarly++;
-    rollouts++;
+    return raw[0];
   });
-  const ours = (simulated * sim.dt) / ourWall;
-  const oursCpu = (simulated * sim.dt) / cpu.seconds;
   // each input's PD targets, for MuJoCo's drives
   const targets = Array.from({ length: 25 }, (_, i) => { sim.restore(from); sim.setInput(...grid(i)); return [...sim.targets()]; });
-  sim.free();
+  sim.restore(from);
 
   // MuJoCo: the same pose, settled 1 s under its own contact, then restore + 0.5 s per input
   const [m, d] = mujoco(characterXml(spec, 0.002));
@@ -264,23 +276,32 @@ for (const name of ['biped', 'luxo']) {
   const qpos = Float64Array.from(d.qpos), qvel = Float64Array.from(d.qvel), time = d.time;
   const settledHeight = spec.root.floating ? d.qpos[1] : null;
   const contactsSettled = d.ncon;
-  let mjSteps = 0, mjRollouts = 0; k = 0;
-  const mjWall = timed(() => {
+  let j = 0;
+  const theirs = side(dt, () => {
     d.qpos.set(qpos); d.qvel.set(qvel); d.time = time;
-    d.ctrl.set(targets[k++ % 25]);
+    d.ctrl.set(targets[j++ % 25]);
     for (let s = 0; s < steps; s++) mj.mj_step(m, d);
-    mjSteps += steps;
-    mjRollouts++;
+    return steps;
   });
-  const theirs = (mjSteps * dt) / mjWall;
-  const theirsCpu = (mjSteps * dt) / cpu.seconds;
+  for (let r = 0; r < ROUNDS; r++) {
+    // alternate which goes first, so neither always runs right after the other's warm caches
+    const [a, b] = r % 2 ? [theirs, ours] : [ours, theirs];
+    round(a);
+    round(b);
+  }
   const finite = Array.from(d.qpos).every(Number.isFinite);
+  sim.free();
   free(d, m);
+  const ratios = ours.rounds.map((o, r) => o.cpu / theirs.rounds[r].cpu);
+  const figures = (x) => ({ rollouts: x.rollouts, steps_simulated: x.steps, sim_seconds_per_wall_second: (x.steps * x.dt) / x.wall, sim_seconds_per_cpu_second: (x.steps * x.dt) / x.cpu, us_per_step_cpu: (x.cpu * 1e6) / x.steps, rounds_sim_seconds_per_cpu_second: x.rounds.map((r) => Math.round(r.cpu)) });
+  const ratioCpu = median(ratios);
   emit({
     bench: 'throughput', character: name, links: spec.links.length, joints: dof, contact_points: spec.contacts.length,
-    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, rollouts, stopped_early: stoppedEarly, steps_simulated: simulated, sim_seconds_per_wall_second: ours, sim_seconds_per_cpu_second: oursCpu },
-    mujoco: { timestep: dt, integrator: 'Euler', rollouts: mjRollouts, steps_simulated: mjSteps, sim_seconds_per_wall_second: theirs, sim_seconds_per_cpu_second: theirsCpu, settled_root_height_m: settledHeight, contacts_when_settled: contactsSettled, finite, version: mj.mj_version() },
-    ratio: ours / theirs, ratio_cpu: oursCpu / theirsCpu, at_least_10x: ours / theirs >= 10,
+    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, stopped_early: stoppedEarly, ...figures(ours) },
+    mujoco: { timestep: dt, integrator: 'Euler', ...figures(theirs), settled_root_height_m: settledHeight, contacts_when_settled: contactsSettled, finite, version: mj.mj_version() },
+    rounds: ROUNDS, ratio_cpu: ratioCpu, ratio_cpu_rounds: { min: Math.min(...ratios), max: Math.max(...ratios) },
+    ratio_wall_totals: ((ours.steps * ours.dt) / ours.wall) / ((theirs.steps * theirs.dt) / theirs.wall),
+    at_least_10x: ratioCpu >= 10,
   });
 }
 mj.FS.unmount('/fidelity');

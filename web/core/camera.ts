@@ -27,7 +27,7 @@ export interface Camera {
 export const FOLLOW_SECONDS = 0.4;
 
 /** Moves a camera coordinate towards `target` by one frame of `realSeconds` (exponential follow). */
-export function followX(x: number, target: number, realSeconds: number): number {
+export function followAxis(x: number, target: number, realSeconds: number): number {
   const k = 1 - Math.exp(-Math.max(0, realSeconds) / FOLLOW_SECONDS);
   return x + (target - x) * k;
 }
@@ -72,8 +72,8 @@ export class CameraRig {
       this.x = targetX;
       this.y = Number.isFinite(targetY) ? targetY : 0;
     } else {
-      if (Number.isFinite(targetX)) this.x = followX(this.x, targetX, realSeconds);
-      if (Number.isFinite(targetY)) this.y = followX(this.y, targetY, realSeconds);
+      if (Number.isFinite(targetX)) this.x = followAxis(this.x, targetX, realSeconds);
+      if (Number.isFinite(targetY)) this.y = followAxis(this.y, targetY, realSeconds);
     }
     return { x: this.x, y: this.y };
   }

@@ -115,7 +115,9 @@ fn in_impact(depth: f64, into: f64, deep: f64, impact_speed: f64, dt: f64) -> Op
 /// presses a point that hard (a 2 kg block dropped 0.3 m: 5.7 mm, six times its weight's
 /// depth); a heavy body loading one foot in a crouch does not (the biped's rollouts: +2 % cost).
 pub fn impact_deep(model: &Model, s: &State, impact_depth: f64) -> f64 {
-    let weight = model.mass * DVec2::new(s.gravity[0], s.gravity[1]).length();
+    // |g| by f64::sqrt, which is what glam's length() computes, without libm's software sqrt in wasm
+    let g = DVec2::new(s.gravity[0], s.gravity[1]);
+    let weight = model.mass * g.dot(g).sqrt();
     (IMPACT_DEEP * weight / model.ground.kn).max(impact_depth)
 }
 

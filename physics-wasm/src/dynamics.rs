@@ -7,32 +7,32 @@
 //! (J_i is a gradient, so ∂(J_i q̇)/∂q_k = J̇_i[k]). Planar links have no gyroscopic term.
 
 use crate::kinematics::{perp, Workspace};
-use crate::model::{Model, MAX_COORDS};
+use crate::model::{Model, MAX_COORDS, MAX_LINKS};
 use glam::DVec2;
 
 pub type Matrix = [[f64; MAX_COORDS]; MAX_COORDS];
 
 /// Mass matrix of the rotational coordinates (translation is M·I and decoupled). With the own
 /// (uncorrected) Jacobians, Σ_i m_i (own_i − J_G)[k]·(own_i − J_G)[l] = Σ_i m_i own_i[k]·own_i[l]
-/// − M J_G[k]·J_G[l], so each link only visits the pairs of coordinates that move it.
-pub fn mass_matrix(model: &Model, ws: &Workspace, m: &mut Matrix) {
+/// − M J_G[k]·J_G[l], so each link only visits the pairs of coordinates that move it. Takes the
+/// workspace's Jacobians (`own`, `jac_com`) by field, so it can fill a matrix the workspace holds.
+pub fn mass_matrix(model: &Model, own: &[[DVec2; MAX_COORDS]; MAX_LINKS], jac_com: &[DVec2; MAX_COORDS], m: &mut Matrix) {
     let nc = model.coords();
-    for row in m.iter_mut().take(nc) {
-        row[..nc].fill(0.0);
-    }
+    // zeroed whole: in wasm one memory.fill, where a fill per row is a call each
+    *m = [[0.0; MAX_COORDS]; MAX_COORDS];
     for (i, link) in model.links.iter().enumerate() {
         let moving = &model.moving[i];
         for (a, &k) in moving.iter().enumerate() {
-            let jk = ws.own[i][k];
+            let jk = own[i][k];
             for &l in &moving[..=a] {
-                m[k][l] += link.mass * jk.dot(ws.own[i][l]) + link.inertia;
+                m[k][l] += link.mass * jk.dot(own[i][l]) + link.inertia;
             }
         }
     }
     for k in 0..nc {
         for l in 0..=k {
             if model.floating {
-                m[k][l] -= model.mass * ws.jac_com[k].dot(ws.jac_com[l]);
+                m[k][l] -= model.mass * jac_com[k].dot(jac_com[l]);
             }
             m[l][k] = m[k][l];
         }
@@ -133,7 +133,9 @@ pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N
             return Err(format!("the velocity matrix is singular (column {j})"));
         }
         if p != j {
-            a.swap(p, j);
+            // the leading n entries only, in place (a whole-row swap is three copies)
+            let (upper, lower) = a.split_at_mut(p);
+            upper[j][..n].swap_with_slice(&mut lower[0][..n]);
             b.swap(p, j);
         }
         let d = a[j][j];

@@ -27,7 +27,8 @@ use crate::model::{Model, MAX_COORDS};
 use crate::solve::Big;
 use crate::state::State;
 
-/// The kick's linear system before the active set's forces: `a·x = rhs`.
+/// The kick's linear system before the active set's forces: `a·x = rhs`; scratch that a Sim keeps
+/// between steps, of which a step fills and reads the leading n×n block only (n the rates in use).
 pub struct Kick {
     /// the explicit generalised force on every rate over the step: the smooth forces at the
     /// midpoint, the joint limits' constant part
@@ -36,15 +37,30 @@ pub struct Kick {
     pub a: Big,
     /// p + h·(½·smooth + the limits' constant part)
     pub rhs: [f64; MAX_RATES],
+    /// the velocity solve's factorisation of `a` plus the active set's forces (solve.rs)
+    pub lu: Big,
 }
 
-/// `smooth` is gravity and ∂T/∂q at the midpoint, over the rates (COM translation first).
-pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES], f: &Forces, h: f64) -> Kick {
+impl Kick {
+    pub fn new() -> Kick {
+        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: [[0.0; MAX_RATES]; MAX_RATES] }
+    }
+}
+
+impl Default for Kick {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Fills `kick`'s system anew. `smooth` is gravity and ∂T/∂q at the
+/// midpoint, over the rates (COM translation first).
+pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES], f: &Forces, h: f64, kick: &mut Kick) {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let mut explicit = [0.0; MAX_RATES];
-    let mut a: Big = [[0.0; MAX_RATES]; MAX_RATES];
-    let mut rhs = [0.0; MAX_RATES];
+    let Kick { explicit, a, rhs, .. } = kick;
+    // zeroed whole: in wasm one memory.fill, where a fill per row is a call each
+    *a = [[0.0; MAX_RATES]; MAX_RATES];
     if model.floating {
         for ax in 0..2 {
             explicit[ax] = smooth[ax];
@@ -55,13 +71,10 @@ pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES]
     for k in 0..nc {
         let i = off + k;
         explicit[i] = smooth[i] + f.implicit_r[k];
-        for l in 0..nc {
-            a[i][off + l] = mass[k][l];
-        }
+        a[i][off..off + nc].copy_from_slice(&mass[k][..nc]);
         a[i][i] += h * f.implicit_d[k];
         rhs[i] = s.p[k] + h * (0.5 * smooth[i] + f.implicit_r[k]);
     }
-    Kick { explicit, a, rhs }
 }
 
 /// Kicks the momenta with the forces at the solved rates and drifts the coordinates by them.

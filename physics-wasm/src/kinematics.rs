@@ -36,6 +36,12 @@ pub struct Workspace {
     pub omega: [f64; MAX_LINKS],
     pub qd: [f64; MAX_COORDS],
     pub com_vel: DVec2,
+    /// the mass matrix at the step's start and its Cholesky factor (`step::derive`), and the mass
+    /// matrix at the step's midpoint: held here, as every stage writes in place, so that a step
+    /// neither zeroes nor moves them
+    pub mass: [[f64; MAX_COORDS]; MAX_COORDS],
+    pub chol: [[f64; MAX_COORDS]; MAX_COORDS],
+    pub mid: [[f64; MAX_COORDS]; MAX_COORDS],
     /// the (COM, coordinates) the poses above were computed from, bit for bit, if any: a rollout
     /// reads the poses of the state it then steps from, and a step's first stage is those poses,
     /// so they are computed once (a Workspace serves one model)
@@ -61,6 +67,9 @@ impl Workspace {
             omega: [0.0; MAX_LINKS],
             qd: [0.0; MAX_COORDS],
             com_vel: DVec2::ZERO,
+            mass: [[0.0; MAX_COORDS]; MAX_COORDS],
+            chol: [[0.0; MAX_COORDS]; MAX_COORDS],
+            mid: [[0.0; MAX_COORDS]; MAX_COORDS],
             posed: None,
         }
     }

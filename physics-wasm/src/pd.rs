@@ -48,7 +48,9 @@ pub fn actuators(model: &Model, s: &State, minv: &[f64; MAX_COORDS], h: f64, f: 
 
 /// The actuator's θ: ½ while the step resolves both its modes, towards 1 as it cannot.
 fn theta_for(ks: f64, kd: f64, minv: f64, h: f64) -> f64 {
-    let spring = h * libm::sqrt(ks * minv);
+    // f64::sqrt, not libm's: a square root is correctly rounded either way, so native and wasm
+    // still agree bit for bit, and in wasm it is one instruction, not libm's software loop
+    let spring = h * (ks * minv).sqrt();
     let damper = h * kd * minv;
     let mut theta: f64 = 0.5;
     if spring > 0.0 {

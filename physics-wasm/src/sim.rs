@@ -3,6 +3,7 @@
 //! alike.
 
 use crate::forces::ContactRows;
+use crate::integrate::Kick;
 use crate::kinematics::Workspace;
 use crate::mapping::{MappingTable, MAX_GRID, MAX_NAME_BYTES};
 use crate::model::{Model, MAX_CONTACTS, MAX_COORDS, MAX_LINKS, MAX_MAPPINGS};
@@ -20,6 +21,7 @@ pub struct Sim {
     pub state: State,
     ws: Workspace,
     rows: Box<ContactRows>,
+    kick: Box<Kick>,
     scratch: Vec<u8>,
 }
 
@@ -99,7 +101,7 @@ impl Sim {
         model.world = world;
         let mappings = MappingTable::new(&model, mappings);
         let state = State::zeroed(&model);
-        let mut sim = Sim { model, mappings, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), scratch: Vec::new() };
+        let mut sim = Sim { model, mappings, state, ws: Workspace::new(), rows: Box::new(ContactRows::new()), kick: Box::new(Kick::new()), scratch: Vec::new() };
         sim.reset();
         Ok(sim)
     }
@@ -221,7 +223,7 @@ impl Sim {
     /// n fixed steps; stops at the first step that blows up, keeping the state before it.
     pub fn step(&mut self, n: u32) -> Result<(), String> {
         for _ in 0..n {
-            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows)?;
+            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows, &mut self.kick)?;
         }
         Ok(())
     }
@@ -352,7 +354,7 @@ impl Sim {
             // the mapping is evaluated every step, as the main loop does with a held input
             self.state.input = [u, v];
             self.reapply_input();
-            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows)?;
+            step::step(&self.model, &mut self.state, &mut self.ws, &mut self.rows, &mut self.kick)?;
             taken += 1;
             crate::kinematics::positions(&self.model, &self.state, &mut self.ws);
             if strobe_every != 0 && taken % every == 0 && strobed < frames {
@@ -413,12 +415,12 @@ impl Sim {
     /// momenta are the step's start values, so this is the energy at the state's time.
     pub fn energy(&mut self) -> Result<f64, String> {
         let (qd, com_vel) = self.rates()?;
-        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+        step::derive(&self.model, &self.state, &mut self.ws)?;
         let nc = self.model.coords();
         let mut t = 0.5 * self.model.mass * com_vel.length_squared();
         for k in 0..nc {
             for l in 0..nc {
-                t += 0.5 * qd[k] * d.mass[k][l] * qd[l];
+                t += 0.5 * qd[k] * self.ws.mass[k][l] * qd[l];
             }
         }
         let g = DVec2::new(self.state.gravity[0], self.state.gravity[1]);
@@ -458,12 +460,12 @@ impl Sim {
     fn rates(&mut self) -> Result<([f64; MAX_COORDS], DVec2), String> {
         let s = &self.state;
         let nc = self.model.coords();
-        let d = step::derive(&self.model, s, &mut self.ws)?;
+        step::derive(&self.model, s, &mut self.ws)?;
         let mut qd = [0.0; MAX_COORDS];
         for k in 0..nc {
             qd[k] = s.p[k] + s.lag[k];
         }
-        crate::dynamics::solve(&d.chol, nc, &mut qd);
+        crate::dynamics::solve(&self.ws.chol, nc, &mut qd);
         let com_vel = if self.model.floating { DVec2::new(s.com_momentum[0] + s.com_lag[0], s.com_momentum[1] + s.com_lag[1]) / self.model.mass } else { DVec2::ZERO };
         Ok((qd, com_vel))
     }
@@ -491,9 +493,9 @@ impl Sim {
         if !self.model.floating && com_vel != DVec2::ZERO {
             return Err(format!("setRates: '{}' has a fixed root, so its COM velocity cannot be set", self.model.name));
         }
-        let d = step::derive(&self.model, &self.state, &mut self.ws)?;
+        step::derive(&self.model, &self.state, &mut self.ws)?;
         for k in 0..nc {
-            self.state.p[k] = (0..nc).map(|l| d.mass[k][l] * qd[l]).sum();
+            self.state.p[k] = (0..nc).map(|l| self.ws.mass[k][l] * qd[l]).sum();
         }
         self.state.com_momentum = [self.model.mass * com_vel.x, self.model.mass * com_vel.y];
         self.state.com_lag = [0.0; 2];

@@ -69,7 +69,7 @@ impl ActiveSet {
 /// returns the end-of-step rates of the last solve and the set it was solved with. `start` is
 /// the rates at the step's start: a drive already past its limit there starts saturated, which
 /// saves the biped's held-input rollouts a quarter of their solves.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], start: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Big), start: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
     let mut set = ActiveSet::first_guess(f, rows);
     let off = if model.floating { 2 } else { 0 };
     for k in 0..model.coords() {
@@ -77,7 +77,7 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64;
     }
     let mut rates = [0.0; MAX_RATES];
     for round in 0..MAX_ROUNDS {
-        rates = solve_with(model, f, rows, a, rhs, &set, h)?;
+        rates = solve_with(model, f, rows, (a, rhs, lu), &set, h)?;
         if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, &mut set) {
             break;
         }
@@ -85,18 +85,17 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64;
     Ok((rates, set))
 }
 
-/// One velocity solve: the system matrix with the active set's implicit forces added, the
-/// constants of the rest on the right-hand side. The step's corrector calls it again with the
-/// set the first solve settled on.
-pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &[f64; MAX_RATES], set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
+/// One velocity solve of the kick's system `a·x' = rhs` (integrate.rs) with the active set's
+/// implicit forces added to the matrix (factorised in the scratch `l`), the constants of the rest
+/// on the right-hand side. The step's corrector calls it again with the set the first solve
+/// settled on.
+pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, l): (&Big, &[f64; MAX_RATES], &mut Big), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
     let dt = h;
     let off = if model.floating { 2 } else { 0 };
     let n = off + model.coords();
-    // only the leading n×n block is in use
-    let mut l: Big = [[0.0; MAX_RATES]; MAX_RATES];
-    for (li, ai) in l.iter_mut().zip(a).take(n) {
-        li[..n].copy_from_slice(&ai[..n]);
-    }
+    // only the leading n×n block is in use, but one copy of the whole is cheaper in wasm than a
+    // copy per row (each a call of memory.copy)
+    *l = *a;
     let mut x = *rhs;
     for k in 0..model.coords() {
         // an actuator weighs θ·h in the solve (pd.rs), a saturated one h (θ = 1, pd.rs); the
@@ -114,16 +113,16 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, a: &Big, rhs: &
         match set.mode[i] {
             Mode::Off => {}
             // f = f0 − c·(g·x') along g
-            Mode::Implicit => add_force(&mut l, &mut x, n, dt, &r.g, &r.g, r.f0, r.c),
+            Mode::Implicit => add_force(l, &mut x, n, dt, &r.g, &r.g, r.f0, r.c),
             // f = ±μ·(f0n − cn·(gn·x')) along g, its normal row's force (the row before)
             Mode::Slide(sign) => {
                 let normal = &rows.0[i - 1];
                 let mu = sign * r.mu;
-                add_force(&mut l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c);
+                add_force(l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c);
             }
         }
     }
-    lu_solve(&mut l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
+    lu_solve(l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
     Ok(x)
 }
 

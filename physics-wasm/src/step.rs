@@ -10,6 +10,7 @@
 //! Each stage reads the model and the state only, so two equal states give equal next steps.
 
 use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
+use crate::integrate::Kick;
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
 use crate::kinematics::{jacobians, pose, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
@@ -29,28 +30,23 @@ const IMPACT_DEPTH: f64 = 0.001;
 /// a touching point pressing in faster than this is still in its impact, m/s
 const IMPACT_SPEED: f64 = 0.25;
 
-/// Stages shared by the step and by read-outs that need velocities (energy, momentum).
-pub struct Derived {
-    pub mass: Matrix,
-    /// the Cholesky factor of `mass`
-    pub chol: Matrix,
-}
-
-/// positions → Jacobians → mass matrix → velocities q̇ = M⁻¹ p.
-pub fn derive(model: &Model, s: &State, ws: &mut Workspace) -> Result<Derived, String> {
+/// positions → Jacobians → mass matrix (`ws.mass`, its factor `ws.chol`) → velocities q̇ = M⁻¹ p.
+/// Shared by the step and by read-outs that need velocities (energy, momentum).
+pub fn derive(model: &Model, s: &State, ws: &mut Workspace) -> Result<(), String> {
     positions(model, s, ws);
     jacobians(model, ws);
-    let mut mass: Matrix = [[0.0; MAX_COORDS]; MAX_COORDS];
-    mass_matrix(model, ws, &mut mass);
+    mass_matrix(model, &ws.own, &ws.jac_com, &mut ws.mass);
     let nc = model.coords();
-    let mut l = mass;
-    cholesky(&mut l, nc)?;
+    for (l, m) in ws.chol.iter_mut().zip(&ws.mass).take(nc) {
+        l[..nc].copy_from_slice(&m[..nc]);
+    }
+    cholesky(&mut ws.chol, nc)?;
     let mut qd = s.p;
-    cholesky_solve(&l, nc, &mut qd);
+    cholesky_solve(&ws.chol, nc, &mut qd);
     ws.qd = qd;
     ws.com_vel = if model.floating { DVec2::new(s.com_momentum[0], s.com_momentum[1]) / model.mass } else { DVec2::ZERO };
     velocities(model, ws);
-    Ok(Derived { mass, chol: l })
+    Ok(())
 }
 
 /// Gravity's generalised force on the rotational coordinates. Zero for a floating body (gravity
@@ -88,9 +84,9 @@ fn inverse_diagonal(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
     out
 }
 
-/// The smooth forces (gravity, ∂T/∂q) and the mass matrix at the midpoint q + ½h·x of rates x,
-/// the velocities there being x. Leaves `ws` at the midpoint.
-fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) -> Matrix {
+/// The smooth forces (gravity, ∂T/∂q) and the mass matrix (`ws.mid`) at the midpoint q + ½h·x
+/// of rates x, the velocities there being x. Leaves `ws` at the midpoint.
+fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) {
     let off = if model.floating { 2 } else { 0 };
     let nc = model.coords();
     let mut com = s.com;
@@ -105,8 +101,7 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     }
     pose(model, &com, &q, ws);
     jacobians(model, ws);
-    let mut mass: Matrix = [[0.0; MAX_COORDS]; MAX_COORDS];
-    mass_matrix(model, ws, &mut mass);
+    mass_matrix(model, &ws.own, &ws.jac_com, &mut ws.mid);
     ws.qd[..nc].copy_from_slice(&x[off..off + nc]);
     ws.com_vel = if model.floating { DVec2::new(x[0], x[1]) } else { DVec2::ZERO };
     velocities(model, ws);
@@ -118,7 +113,6 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
         out[1] = model.mass * s.gravity[1];
     }
     out[off..off + nc].copy_from_slice(&q[..nc]);
-    mass
 }
 
 /// How many sub-steps this step needs: one unless a contact point strikes a surface in it.
@@ -132,12 +126,12 @@ fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
     n
 }
 
-/// One (sub-)step of length h: predictor, corrector, kick and drift. `d` and `ws` hold the
-/// sub-step's start (`derive`).
-fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: &mut ContactRows, h: f64) -> Result<(), String> {
+/// One (sub-)step of length h: predictor, corrector, kick and drift. `ws` holds the sub-step's
+/// start (`derive`); `kick` is scratch, filled anew.
+fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick, h: f64) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let minv = inverse_diagonal(&d.chol, nc, usize::from(model.floating));
+    let minv = inverse_diagonal(&ws.chol, nc, usize::from(model.floating));
     let mut f = Forces::zero();
     crate::pd::actuators(model, s, &minv, h, &mut f);
     crate::contact::ground(model, s, ws, h, &mut f, rows);
@@ -148,30 +142,31 @@ fn advance(model: &Model, s: &mut State, d: &Derived, ws: &mut Workspace, rows: 
     }
     x[off..off + nc].copy_from_slice(&ws.qd[..nc]);
     let mut smooth = [0.0; MAX_RATES];
-    let mass = smooth_at(model, s, &x, h, ws, &mut smooth);
-    let kick = integrate::system(model, s, &mass, &smooth, &f, h);
-    let (first, set) = solve::rates(model, &f, rows, &kick.a, &kick.rhs, &x, h)?;
-    let mass = smooth_at(model, s, &first, h, ws, &mut smooth);
-    let kick = integrate::system(model, s, &mass, &smooth, &f, h);
-    let x = solve::solve_with(model, &f, rows, &kick.a, &kick.rhs, &set, h)?;
+    smooth_at(model, s, &x, h, ws, &mut smooth);
+    integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
+    let (first, set) = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &x, h)?;
+    smooth_at(model, s, &first, h, ws, &mut smooth);
+    integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
+    let x = solve::solve_with(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &set, h)?;
     let mut contact = [0.0; MAX_ROWS];
     solve::settle(model, s, &f, rows, &x, &set.mode, &mut contact);
-    integrate::kick_drift(model, s, &kick, &f, rows, &x, &set.drive, &contact, h);
+    integrate::kick_drift(model, s, kick, &f, rows, &x, &set.drive, &contact, h);
     Ok(())
 }
 
 /// Advances `s` by one step. On error (a singular solve, a non-finite or exploding value) `s`
 /// is left exactly as it was.
-pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows) -> Result<(), String> {
+/// `rows` and `kick` are scratch that the caller keeps between steps.
+pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick) -> Result<(), String> {
     // the start's derived stages serve both the impact check and the first sub-step
-    let d = derive(model, s, ws).map_err(|e| blown(model, s, &e))?;
+    derive(model, s, ws).map_err(|e| blown(model, s, &e))?;
     let n = substeps(model, s, ws);
     let h = model.dt / f64::from(n);
     let mut next = s.clone();
-    advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+    advance(model, &mut next, ws, rows, kick, h).map_err(|e| blown(model, s, &e))?;
     for _ in 1..n {
-        let d = derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
-        advance(model, &mut next, &d, ws, rows, h).map_err(|e| blown(model, s, &e))?;
+        derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
+        advance(model, &mut next, ws, rows, kick, h).map_err(|e| blown(model, s, &e))?;
     }
     next.step += 1;
     check(model, &next).map_err(|e| blown(model, s, &e))?;

@@ -23,8 +23,8 @@
 
 use crate::dynamics::Matrix;
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
-use crate::model::{Model, MAX_COORDS};
-use crate::solve::Big;
+use crate::model::Model;
+use crate::solve::{ActiveSet, Big};
 use crate::state::State;
 
 /// The kick's linear system before the active set's forces: `a·x = rhs`; scratch that a Sim keeps
@@ -37,13 +37,16 @@ pub struct Kick {
     pub a: Big,
     /// p + h·(½·smooth + the limits' constant part)
     pub rhs: [f64; MAX_RATES],
-    /// the velocity solve's factorisation of `a` plus the active set's forces (solve.rs)
+    /// the velocity solve's factorisation of `a` plus the active set's forces, the active set it
+    /// settled on, and each contact row's settled force (solve.rs)
     pub lu: Big,
+    pub set: ActiveSet,
+    pub contact: [f64; MAX_ROWS],
 }
 
 impl Kick {
     pub fn new() -> Kick {
-        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: [[0.0; MAX_RATES]; MAX_RATES] }
+        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: [[0.0; MAX_RATES]; MAX_RATES], set: ActiveSet::new(), contact: [0.0; MAX_ROWS] }
     }
 }
 
@@ -77,10 +80,11 @@ pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES]
     }
 }
 
-/// Kicks the momenta with the forces at the solved rates and drifts the coordinates by them.
-/// `drive` is the active set's saturated drives (0: implicit), `contact` each row's settled force.
-#[allow(clippy::too_many_arguments)]
-pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], drive: &[f64; MAX_COORDS], contact: &[f64; MAX_ROWS], h: f64) {
+/// Kicks the momenta with the forces at the solved rates and drifts the coordinates by them, the
+/// forces as the last solve left them in `kick`: its active set's saturated drives (0: implicit)
+/// and each contact row's settled force.
+pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], h: f64) {
+    let (drive, contact) = (&kick.set.drive, &kick.contact);
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
     let n = off + nc;

@@ -54,35 +54,44 @@ pub struct ActiveSet {
 }
 
 impl ActiveSet {
-    /// The first guess: every drive implicit, every contact that pushed at the step's start in
-    /// the solve with its friction sticking.
-    fn first_guess(f: &Forces, rows: &ContactRows) -> ActiveSet {
-        let mut set = ActiveSet { drive: [0.0; MAX_COORDS], mode: [Mode::Off; MAX_ROWS] };
-        for (i, r) in rows.0[..f.rows].iter().enumerate() {
-            set.mode[i] = if r.pushing { Mode::Implicit } else { Mode::Off };
+    pub fn new() -> ActiveSet {
+        ActiveSet { drive: [0.0; MAX_COORDS], mode: [Mode::Off; MAX_ROWS] }
+    }
+
+    /// The first guess, over the rows in use (the rest are never read): every contact that
+    /// pushed at the step's start in the solve with its friction sticking.
+    fn first_guess(&mut self, f: &Forces, rows: &ContactRows) {
+        for (m, r) in self.mode.iter_mut().zip(&rows.0[..f.rows]) {
+            *m = if r.pushing { Mode::Implicit } else { Mode::Off };
         }
-        set
+    }
+}
+
+impl Default for ActiveSet {
+    fn default() -> Self {
+        Self::new()
     }
 }
 
 /// Solves `a·x' = rhs` with the bounded forces of `f` and `rows` sorted out by the active set;
-/// returns the end-of-step rates of the last solve and the set it was solved with. `start` is
+/// returns the end-of-step rates of the last solve, and leaves in `set` the set it was solved
+/// with (scratch, filled anew). `start` is
 /// the rates at the step's start: a drive already past its limit there starts saturated, which
 /// saves the biped's held-input rollouts a quarter of their solves.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Big), start: &[f64; MAX_RATES], h: f64) -> Result<([f64; MAX_RATES], ActiveSet), String> {
-    let mut set = ActiveSet::first_guess(f, rows);
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Big), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
+    set.first_guess(f, rows);
     let off = if model.floating { 2 } else { 0 };
     for k in 0..model.coords() {
         set.drive[k] = saturated(f, k, start[off + k]);
     }
     let mut rates = [0.0; MAX_RATES];
     for round in 0..MAX_ROUNDS {
-        rates = solve_with(model, f, rows, (a, rhs, lu), &set, h)?;
-        if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, &mut set) {
+        rates = solve_with(model, f, rows, (a, rhs, lu), set, h)?;
+        if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, set) {
             break;
         }
     }
-    Ok((rates, set))
+    Ok(rates)
 }
 
 /// One velocity solve of the kick's system `a·x' = rhs` (integrate.rs) with the active set's

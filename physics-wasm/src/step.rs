@@ -11,7 +11,7 @@
 
 use crate::dynamics::{cholesky, mass_matrix, solve as cholesky_solve, velocity_forces, Matrix};
 use crate::integrate::Kick;
-use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
+use crate::forces::{ContactRows, Forces, MAX_RATES};
 use crate::kinematics::{jacobians, pose, positions, velocities, Workspace};
 use crate::model::{Model, MAX_COORDS};
 use crate::snapshot::BOUND;
@@ -144,13 +144,12 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
     let mut smooth = [0.0; MAX_RATES];
     smooth_at(model, s, &x, h, ws, &mut smooth);
     integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
-    let (first, set) = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &x, h)?;
+    let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &mut kick.set, &x, h)?;
     smooth_at(model, s, &first, h, ws, &mut smooth);
     integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
-    let x = solve::solve_with(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &set, h)?;
-    let mut contact = [0.0; MAX_ROWS];
-    solve::settle(model, s, &f, rows, &x, &set.mode, &mut contact);
-    integrate::kick_drift(model, s, kick, &f, rows, &x, &set.drive, &contact, h);
+    let x = solve::solve_with(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &kick.set, h)?;
+    solve::settle(model, s, &f, rows, &x, &kick.set.mode, &mut kick.contact);
+    integrate::kick_drift(model, s, kick, &f, rows, &x, h);
     Ok(())
 }
 

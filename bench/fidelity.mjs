@@ -234,7 +234,7 @@ const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.le
 const grid = (k) => [(k % 5) / 4, ((k >> 2) % 5) / 4];
 
 /** a side of the comparison: `run()` does one rollout and returns the steps it simulated; the
- *  totals and each round's rates are kept */
+ *  totals and each round's sim-s per CPU-s are kept */
 function side(dt, run) {
   return { dt, run, steps: 0, rollouts: 0, wall: 0, cpu: 0, rounds: [] };
 }
@@ -242,7 +242,7 @@ function round(x) {
   let steps = 0;
   const [wall, cpu] = timed(() => { steps += x.run(); x.rollouts++; }, seconds / ROUNDS);
   x.steps += steps; x.wall += wall; x.cpu += cpu;
-  x.rounds.push({ wall: (steps * x.dt) / wall, cpu: (steps * x.dt) / cpu });
+  x.rounds.push((steps * x.dt) / cpu);
 }
 
 for (const name of ['biped', 'luxo']) {
@@ -292,8 +292,8 @@ for (const name of ['biped', 'luxo']) {
   const finite = Array.from(d.qpos).every(Number.isFinite);
   sim.free();
   free(d, m);
-  const ratios = ours.rounds.map((o, r) => o.cpu / theirs.rounds[r].cpu);
-  const figures = (x) => ({ rollouts: x.rollouts, steps_simulated: x.steps, sim_seconds_per_wall_second: (x.steps * x.dt) / x.wall, sim_seconds_per_cpu_second: (x.steps * x.dt) / x.cpu, us_per_step_cpu: (x.cpu * 1e6) / x.steps, rounds_sim_seconds_per_cpu_second: x.rounds.map((r) => Math.round(r.cpu)) });
+  const ratios = ours.rounds.map((o, r) => o / theirs.rounds[r]);
+  const figures = (x) => ({ rollouts: x.rollouts, steps_simulated: x.steps, sim_seconds_per_wall_second: (x.steps * x.dt) / x.wall, sim_seconds_per_cpu_second: (x.steps * x.dt) / x.cpu, us_per_step_cpu: (x.cpu * 1e6) / x.steps, rounds_sim_seconds_per_cpu_second: x.rounds.map(Math.round) });
   const ratioCpu = median(ratios);
   emit({
     bench: 'throughput', character: name, links: spec.links.length, joints: dof, contact_points: spec.contacts.length,

@@ -37,8 +37,8 @@ pub struct Workspace {
     pub qd: [f64; MAX_COORDS],
     pub com_vel: DVec2,
     /// the mass matrix at the step's start and its Cholesky factor (`step::derive`), and the mass
-    /// matrix at the step's midpoint: held here, as every stage writes in place, so that a step
-    /// neither zeroes nor moves them
+    /// matrix at the step's midpoint: held here and written in place, so that a step does not
+    /// build and move them on the stack
     pub mass: [[f64; MAX_COORDS]; MAX_COORDS],
     pub chol: [[f64; MAX_COORDS]; MAX_COORDS],
     pub mid: [[f64; MAX_COORDS]; MAX_COORDS],

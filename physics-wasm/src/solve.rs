@@ -75,9 +75,9 @@ impl Default for ActiveSet {
 
 /// Solves `a·x' = rhs` with the bounded forces of `f` and `rows` sorted out by the active set;
 /// returns the end-of-step rates of the last solve, and leaves in `set` the set it was solved
-/// with (scratch, filled anew). `start` is
-/// the rates at the step's start: a drive already past its limit there starts saturated, which
-/// saves the biped's held-input rollouts a quarter of their solves.
+/// with (scratch, filled anew). `start` is the rates at the step's start: a drive already past
+/// its limit there starts saturated, which saves the biped's held-input rollouts a quarter of
+/// their solves.
 pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Big), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
     set.first_guess(f, rows);
     let off = if model.floating { 2 } else { 0 };

@@ -37,9 +37,9 @@ pub fn derive(model: &Model, s: &State, ws: &mut Workspace) -> Result<(), String
     jacobians(model, ws);
     mass_matrix(model, &ws.own, &ws.jac_com, &mut ws.mass);
     let nc = model.coords();
-    for (l, m) in ws.chol.iter_mut().zip(&ws.mass).take(nc) {
-        l[..nc].copy_from_slice(&m[..nc]);
-    }
+    // the whole matrix in one copy (in wasm a copy per row is a call each); the factorisation
+    // reads and writes the leading block only
+    ws.chol = ws.mass;
     cholesky(&mut ws.chol, nc)?;
     let mut qd = s.p;
     cholesky_solve(&ws.chol, nc, &mut qd);

@@ -122,6 +122,19 @@ pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
 /// unsymmetric velocity solve. The pivot is the first row of largest magnitude, so equal inputs
 /// take equal paths. Fails when A is singular, which it is not unless the state has gone bad.
 pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
+    // the embedded characters' sizes (Luxo, the biped, the cat) as constants, which the compiler
+    // unrolls; the same operations in the same order, so the same bits (bench:ab: 3 % faster)
+    match n {
+        6 => lu_body(a, 6, b),
+        9 => lu_body(a, 9, b),
+        11 => lu_body(a, 11, b),
+        _ => lu_body(a, n, b),
+    }
+}
+
+/// `lu_solve` for one n; inlined into each of its cases.
+#[inline(always)]
+fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
     for j in 0..n {
         let mut p = j;
         for i in (j + 1)..n {

@@ -12,6 +12,23 @@ use glam::DVec2;
 
 pub type Matrix = [[f64; MAX_COORDS]; MAX_COORDS];
 
+/// `at_rates!(n, |n| body)`: body with n a constant when it is one of the embedded characters'
+/// velocity-system sizes (Luxo 6, the biped 9, the cat 11 rates), which the compiler then
+/// unrolls; any other size runs the same body with n as given. The same operations in the same
+/// order, so the same bits (bench:ab: 3 % faster for the velocity solve's LU and contact rows).
+/// A macro, not a function taking a closure: through a closure the sizes were not specialised.
+macro_rules! at_rates {
+    ($n:expr, |$v:ident| $body:expr) => {
+        match $n {
+            6 => { let $v = 6; $body }
+            9 => { let $v = 9; $body }
+            11 => { let $v = 11; $body }
+            $v => $body,
+        }
+    };
+}
+pub(crate) use at_rates;
+
 /// Mass matrix of the rotational coordinates (translation is M·I and decoupled). With the own
 /// (uncorrected) Jacobians, Σ_i m_i (own_i − J_G)[k]·(own_i − J_G)[l] = Σ_i m_i own_i[k]·own_i[l]
 /// − M J_G[k]·J_G[l], so each link only visits the pairs of coordinates that move it. Takes the
@@ -122,14 +139,7 @@ pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
 /// unsymmetric velocity solve. The pivot is the first row of largest magnitude, so equal inputs
 /// take equal paths. Fails when A is singular, which it is not unless the state has gone bad.
 pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
-    // the embedded characters' sizes (Luxo, the biped, the cat) as constants, which the compiler
-    // unrolls; the same operations in the same order, so the same bits (bench:ab: 3 % faster)
-    match n {
-        6 => lu_body(a, 6, b),
-        9 => lu_body(a, 9, b),
-        11 => lu_body(a, 11, b),
-        _ => lu_body(a, n, b),
-    }
+    at_rates!(n, |n| lu_body(a, n, b))
 }
 
 /// `lu_solve` for one n; inlined into each of its cases.

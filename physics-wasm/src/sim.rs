@@ -414,8 +414,8 @@ impl Sim {
     /// Mechanical energy (kinetic + gravitational; contact springs excluded), J. The stored
     /// momenta are the step's start values, so this is the energy at the state's time.
     pub fn energy(&mut self) -> Result<f64, String> {
+        // rates() derived this state, so the workspace holds its mass matrix
         let (qd, com_vel) = self.rates()?;
-        step::derive(&self.model, &self.state, &mut self.ws)?;
         let nc = self.model.coords();
         let mut t = 0.5 * self.model.mass * com_vel.length_squared();
         for k in 0..nc {

@@ -21,7 +21,7 @@
 //! deterministic. `settle` turns the last solve into forces, clamped where the capped rounds left
 //! them out of bounds, and drags the anchors of sliding points.
 
-use crate::dynamics::lu_solve;
+use crate::dynamics::{at_rates, lu_solve};
 use crate::forces::{ContactRows, Forces, Row, MAX_RATES, MAX_ROWS};
 use crate::model::{Model, MAX_COORDS};
 use crate::state::State;
@@ -144,13 +144,7 @@ pub fn pd_theta(f: &Forces, set: &ActiveSet, k: usize) -> f64 {
 /// Adds a force f0 − c·(h·x') acting along g: dt·c·g hᵀ to the matrix, dt·f0·g to the right side.
 #[allow(clippy::too_many_arguments)]
 fn add_force(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64) {
-    // the embedded characters' sizes as constants, as in `lu_solve`
-    match n {
-        6 => add_force_n(l, x, 6, dt, g, h, f0, c),
-        9 => add_force_n(l, x, 9, dt, g, h, f0, c),
-        11 => add_force_n(l, x, 11, dt, g, h, f0, c),
-        _ => add_force_n(l, x, n, dt, g, h, f0, c),
-    }
+    at_rates!(n, |n| add_force_n(l, x, n, dt, g, h, f0, c));
 }
 
 /// `add_force` for one n; inlined into each of its cases.

@@ -13,8 +13,11 @@
 //    side, and the median of the rounds' ratios per CPU second.
 // FIDELITY_SECONDS=s changes the ≥ 3 s of each side's throughput measurement. GLIMPSE_WASM=path measures
 // another build of the same crate (an older one, say, against MuJoCo in the same session).
+// GLIMPSE_ALSO=dir adds a third side to the throughput rounds: the wasm-pack output in dir (its
+// own JS glue and physics_wasm_bg.wasm), e.g. an older commit's build whose glue differs from
+// today's; it is reported as `also`, with its own median ratio to MuJoCo.
 import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import os from 'node:os';
 import loadMujoco from 'mujoco-js';
 import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
@@ -22,6 +25,13 @@ import init, { Sim } from '../physics-wasm/pkg/physics_wasm.js';
 const wasm = readFileSync(process.env.GLIMPSE_WASM || fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm_bg.wasm', import.meta.url)));
 await init({ module_or_path: wasm });
 const mj = await loadMujoco();
+const also = process.env.GLIMPSE_ALSO ? await loadAlso(process.env.GLIMPSE_ALSO) : null;
+/** another build's Sim class, with its own glue (dir is a wasm-pack `pkg`) */
+async function loadAlso(dir) {
+  const glue = await import(pathToFileURL(`${dir}/physics_wasm.js`).href);
+  await glue.default({ module_or_path: readFileSync(`${dir}/physics_wasm_bg.wasm`) });
+  return glue.Sim;
+}
 mj.FS.mkdir('/fidelity');
 mj.FS.mount(mj.MEMFS, { root: '.' }, '/fidelity');
 
@@ -245,21 +255,30 @@ function round(x) {
   x.rounds.push((steps * x.dt) / cpu);
 }
 
-for (const name of ['biped', 'luxo']) {
-  const spec = JSON.parse(Sim.characterSpec(name));
-  // ours, as npm run bench measures it: settle 1 s, then restore + a 0.5 s rollout per input
-  const sim = new Sim(name);
+/** a Glimpse side from a build's Sim class: settled 1 s, then restore + a 0.5 s rollout per input;
+ *  returns the sim, its settled snapshot, the side and a count of the rollouts that stopped early */
+function rollouts(S, name) {
+  const sim = new S(name);
   sim.step(Math.round(1 / sim.dt));
   const from = sim.snapshot();
-  const settledPoses = sim.linkPoses(), settledJoints = sim.jointAngles();
-  let k = 0, stoppedEarly = 0;
-  const ours = side(sim.dt, () => {
+  let k = 0;
+  const early = { count: 0 };
+  const x = side(sim.dt, () => {
     sim.restore(from);
     const [u, v] = grid(k++);
     const raw = sim.rollout(u, v, 0.5, 12);
-    if (raw[0] < 90) stoppedEarly++;
+    if (raw[0] < 90) early.count++;
     return raw[0];
   });
+  return { sim, from, side: x, early };
+}
+
+for (const name of ['biped', 'luxo']) {
+  const spec = JSON.parse(Sim.characterSpec(name));
+  // ours, as npm run bench measures it: settle 1 s, then restore + a 0.5 s rollout per input
+  const { sim, from, side: ours, early: stoppedEarly } = rollouts(Sim, name);
+  const settledPoses = sim.linkPoses(), settledJoints = sim.jointAngles();
+  const { sim: alsoSim, side: alsoSide } = also ? rollouts(also, name) : {};
   // each input's PD targets, for MuJoCo's drives
   const targets = Array.from({ length: 25 }, (_, i) => { sim.restore(from); sim.setInput(...grid(i)); return [...sim.targets()]; });
   sim.restore(from);
@@ -283,25 +302,26 @@ for (const name of ['biped', 'luxo']) {
     for (let s = 0; s < steps; s++) mj.mj_step(m, d);
     return steps;
   });
+  // each round runs every side once, the order rotating, so that none always follows the same one
+  const sides = [ours, theirs, ...(alsoSide ? [alsoSide] : [])];
   for (let r = 0; r < ROUNDS; r++) {
-    // alternate which goes first, so neither always runs right after the other's warm caches
-    const [a, b] = r % 2 ? [theirs, ours] : [ours, theirs];
-    round(a);
-    round(b);
+    for (let i = 0; i < sides.length; i++) round(sides[(r + i) % sides.length]);
   }
   const finite = Array.from(d.qpos).every(Number.isFinite);
   sim.free();
+  alsoSim?.free();
   free(d, m);
   const ratios = ours.rounds.map((o, r) => o / theirs.rounds[r]);
   const figures = (x) => ({ rollouts: x.rollouts, steps_simulated: x.steps, sim_seconds_per_wall_second: (x.steps * x.dt) / x.wall, sim_seconds_per_cpu_second: (x.steps * x.dt) / x.cpu, us_per_step_cpu: (x.cpu * 1e6) / x.steps, rounds_sim_seconds_per_cpu_second: x.rounds.map(Math.round) });
   const ratioCpu = median(ratios);
   emit({
     bench: 'throughput', character: name, links: spec.links.length, joints: dof, contact_points: spec.contacts.length,
-    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, stopped_early: stoppedEarly, ...figures(ours) },
+    ours: { dt: 1 / 180, settled_root_height_m: spec.root.floating ? settledPoses[1] : null, stopped_early: stoppedEarly.count, ...figures(ours) },
     mujoco: { timestep: dt, integrator: 'Euler', ...figures(theirs), settled_root_height_m: settledHeight, contacts_when_settled: contactsSettled, finite, version: mj.mj_version() },
     rounds: ROUNDS, ratio_cpu: ratioCpu, ratio_cpu_rounds: { min: Math.min(...ratios), max: Math.max(...ratios) },
     ratio_wall_totals: ((ours.steps * ours.dt) / ours.wall) / ((theirs.steps * theirs.dt) / theirs.wall),
     at_least_10x: ratioCpu >= 10,
+    ...(alsoSide && { also: { build: process.env.GLIMPSE_ALSO, dt: alsoSide.dt, ratio_cpu: median(alsoSide.rounds.map((o, r) => o / theirs.rounds[r])), ...figures(alsoSide) } }),
   });
 }
 mj.FS.unmount('/fidelity');

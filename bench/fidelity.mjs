@@ -28,9 +28,13 @@ const mj = await loadMujoco();
 const also = process.env.GLIMPSE_ALSO ? await loadAlso(process.env.GLIMPSE_ALSO) : null;
 /** another build's Sim class, with its own glue (dir is a wasm-pack `pkg`) */
 async function loadAlso(dir) {
-  const glue = await import(pathToFileURL(`${dir}/physics_wasm.js`).href);
-  await glue.default({ module_or_path: readFileSync(`${dir}/physics_wasm_bg.wasm`) });
-  return glue.Sim;
+  try {
+    const glue = await import(pathToFileURL(`${dir}/physics_wasm.js`).href);
+    await glue.default({ module_or_path: readFileSync(`${dir}/physics_wasm_bg.wasm`) });
+    return glue.Sim;
+  } catch (e) {
+    throw new Error(`GLIMPSE_ALSO=${dir}: not a loadable wasm-pack build (physics_wasm.js and physics_wasm_bg.wasm): ${e.message}`);
+  }
 }
 mj.FS.mkdir('/fidelity');
 mj.FS.mount(mj.MEMFS, { root: '.' }, '/fidelity');

@@ -315,7 +315,9 @@ for (const name of ['biped', 'luxo']) {
   sim.free();
   alsoSim?.free();
   free(d, m);
-  const ratios = ours.rounds.map((o, r) => o / theirs.rounds[r]);
+  /** a Glimpse side's ratio to MuJoCo in each round */
+  const ratiosOf = (x) => x.rounds.map((o, r) => o / theirs.rounds[r]);
+  const ratios = ratiosOf(ours);
   const figures = (x) => ({ rollouts: x.rollouts, steps_simulated: x.steps, sim_seconds_per_wall_second: (x.steps * x.dt) / x.wall, sim_seconds_per_cpu_second: (x.steps * x.dt) / x.cpu, us_per_step_cpu: (x.cpu * 1e6) / x.steps, rounds_sim_seconds_per_cpu_second: x.rounds.map(Math.round) });
   const ratioCpu = median(ratios);
   emit({
@@ -325,7 +327,7 @@ for (const name of ['biped', 'luxo']) {
     rounds: ROUNDS, ratio_cpu: ratioCpu, ratio_cpu_rounds: { min: Math.min(...ratios), max: Math.max(...ratios) },
     ratio_wall_totals: ((ours.steps * ours.dt) / ours.wall) / ((theirs.steps * theirs.dt) / theirs.wall),
     at_least_10x: ratioCpu >= 10,
-    ...(alsoSide && { also: { build: process.env.GLIMPSE_ALSO, dt: alsoSide.dt, ratio_cpu: median(alsoSide.rounds.map((o, r) => o / theirs.rounds[r])), ...figures(alsoSide) } }),
+    ...(alsoSide && { also: { build: process.env.GLIMPSE_ALSO, dt: alsoSide.dt, ratio_cpu: median(ratiosOf(alsoSide)), ...figures(alsoSide) } }),
   });
 }
 mj.FS.unmount('/fidelity');

@@ -16,7 +16,7 @@
 // GLIMPSE_ALSO=dir adds a third side to the throughput rounds: the wasm-pack output in dir (its
 // own JS glue and physics_wasm_bg.wasm), e.g. an older commit's build whose glue differs from
 // today's; it is reported as `also`, with its own median ratio to MuJoCo.
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync, realpathSync } from 'node:fs';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import os from 'node:os';
 import loadMujoco from 'mujoco-js';
@@ -28,6 +28,12 @@ const mj = await loadMujoco();
 const also = process.env.GLIMPSE_ALSO ? await loadAlso(process.env.GLIMPSE_ALSO) : null;
 /** another build's Sim class, with its own glue (dir is a wasm-pack `pkg`) */
 async function loadAlso(dir) {
+  // the same glue file is the same module instance, already initialised with the current build:
+  // the third side would silently time the current build twice
+  const ownGlue = fileURLToPath(new URL('../physics-wasm/pkg/physics_wasm.js', import.meta.url));
+  if (existsSync(`${dir}/physics_wasm.js`) && realpathSync(`${dir}/physics_wasm.js`) === realpathSync(ownGlue)) {
+    throw new Error(`GLIMPSE_ALSO=${dir} is the current build's own pkg directory: its glue is already loaded with the current build, so the third side would time that build again; name another build's pkg directory`);
+  }
   try {
     const glue = await import(pathToFileURL(`${dir}/physics_wasm.js`).href);
     await glue.default({ module_or_path: readFileSync(`${dir}/physics_wasm_bg.wasm`) });

@@ -52,11 +52,13 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   'luxo-steps': { balance: false, script: [[0.5, 0.5, 0.5], [0.65, 0, 0.5, 0.2], [0.65, 0.7, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.6, 0, 0.5, 0.2], [0.6, 0.7, 0.12], [0.4, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.55, 0, 0.5, 0.2], [0.55, 1, 0.18], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.35, 0, 0.5, 0.2], [0.35, 1, 0.12], [0.5, 0, 0.45], [0.5, 0.4, 0.8, 0.3], [0.5, 0.5, 1.5]] },
   // nine hops, each chosen from a handful ahead as a performer does with predictions: up the
   // ramp, two long hops along the plateau and down the slippery ramp, over the gap, then a stand
+  // (the seventh lands leaning less since the corrector became a re-solve: leaning as the
+  // others, it carried Luxo into the gap)
   'luxo-ramp-gap': {
     balance: false,
     script: [
       [0.5, 0.5, 0.5],
-      ...hops([[0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.4], [0.8, 1, 0.15, 0.4], [0.8, 1, 0.15, 0.4], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.55, 0.7, 0.12, 0.4]]),
+      ...hops([[0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.4], [0.8, 1, 0.15, 0.4], [0.8, 1, 0.15, 0.4], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.5], [0.55, 0.7, 0.12, 0.4]]),
       [0.5, 0.5, 1.5],
     ],
   },

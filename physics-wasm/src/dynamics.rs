@@ -135,16 +135,47 @@ pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
     }
 }
 
-/// Solves A x = b in place by LU factorisation with partial pivoting (A is overwritten), for the
-/// unsymmetric velocity solve. The pivot is the first row of largest magnitude, so equal inputs
-/// take equal paths. Fails when A is singular, which it is not unless the state has gone bad.
-pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
-    at_rates!(n, |n| lu_body(a, n, b))
+/// Solves A x = b in place by LU factorisation with partial pivoting, for the unsymmetric
+/// velocity solve. A is overwritten by its factors (L's multipliers below the diagonal, U on and
+/// above it) and `piv` by the row exchanges, so that `lu_resolve` can solve for another right-hand
+/// side. The pivot is the first row of largest magnitude, so equal inputs take equal paths. Fails
+/// when A is singular, which it is not unless the state has gone bad.
+pub fn lu_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N], piv: &mut [usize; N]) -> Result<(), String> {
+    at_rates!(n, |n| lu_body(a, n, b, piv))
+}
+
+/// Solves A x = b in place with the factors and row exchanges `lu_solve` left. Every exchange
+/// first: a later exchange also moved the multipliers of the columns before it, so L is stored
+/// in the rows' final order.
+pub fn lu_resolve<const N: usize>(lu: &[[f64; N]; N], n: usize, b: &mut [f64; N], piv: &[usize; N]) {
+    at_rates!(n, |n| {
+        for (j, &p) in piv.iter().enumerate().take(n) {
+            b.swap(p, j);
+        }
+        for j in 0..n {
+            for i in (j + 1)..n {
+                b[i] -= lu[i][j] * b[j];
+            }
+        }
+        back_substitute(lu, n, b);
+    });
+}
+
+/// x = U⁻¹ b in place, U the upper triangle of `u`.
+#[inline(always)]
+fn back_substitute<const N: usize>(u: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..n {
+            s -= u[i][k] * b[k];
+        }
+        b[i] = s / u[i][i];
+    }
 }
 
 /// `lu_solve` for one n; inlined into each of its cases.
 #[inline(always)]
-fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
+fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N], piv: &mut [usize; N]) -> Result<(), String> {
     for j in 0..n {
         let mut p = j;
         for i in (j + 1)..n {
@@ -155,6 +186,7 @@ fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) ->
         if !(a[p][j].abs() > 0.0) || !a[p][j].is_finite() {
             return Err(format!("the velocity matrix is singular (column {j})"));
         }
+        piv[j] = p;
         if p != j {
             // the leading n entries only, in place (a whole-row swap is three copies)
             let (upper, lower) = a.split_at_mut(p);
@@ -164,6 +196,7 @@ fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) ->
         let d = a[j][j];
         for i in (j + 1)..n {
             let m = a[i][j] / d;
+            a[i][j] = m;
             if m == 0.0 {
                 continue;
             }
@@ -173,12 +206,6 @@ fn lu_body<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) ->
             b[i] -= m * b[j];
         }
     }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in (i + 1)..n {
-            s -= a[i][k] * b[k];
-        }
-        b[i] = s / a[i][i];
-    }
+    back_substitute(a, n, b);
     Ok(())
 }

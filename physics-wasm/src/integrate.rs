@@ -5,12 +5,14 @@
 //!   p' = p + h·(S(q̄, x) + Σ F(x)),   (c, q)' = (c, q) + h·x
 //!
 //! S are the smooth forces (gravity, ∂T/∂q), taken at the midpoint q̄ with the step's rate x: for
-//! them the step is the implicit midpoint rule, symmetric and second order, and for a mass matrix
+//! them this is the implicit midpoint rule, symmetric and second order, and for a mass matrix
 //! that changes with the configuration too (the double pendulum, a tumbling chain), where the
 //! symplectic Euler before it was first order and let energy drift by 10 % in 10 s. The step
-//! (step.rs) finds q̄ by a predictor and one corrector. F are the stiff forces: PD actuators at
-//! their θ ∈ [½, 1] (pd.rs), joint limits and ground contact at θ = 1 (backward Euler), which
-//! damps modes far faster than the step instead of letting them ring.
+//! (step.rs) solves it linearised once: M and the configuration's terms at q + ½h·q̇ (the start's
+//! rates, O(h²) off q̄, which second order allows), S's velocities at the solved x by one re-solve
+//! with the same factors. F are the stiff forces: PD actuators at their θ ∈ [½, 1] (pd.rs), joint
+//! limits and ground contact at θ = 1 (backward Euler), which damps modes far faster than the
+//! step instead of letting them ring.
 //!
 //! `system` builds the kick's matrix and right-hand side without the bounded forces; the active
 //! set (solve.rs) adds those and solves for x; `kick_drift` then applies exactly the forces that
@@ -24,7 +26,7 @@
 use crate::dynamics::Matrix;
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
 use crate::model::Model;
-use crate::solve::{ActiveSet, Big};
+use crate::solve::{ActiveSet, Big, Lu};
 use crate::state::State;
 
 /// The kick's linear system before the active set's forces: `a·x = rhs`; scratch that a Sim keeps
@@ -39,14 +41,14 @@ pub struct Kick {
     pub rhs: [f64; MAX_RATES],
     /// the velocity solve's factorisation of `a` plus the active set's forces, the active set it
     /// settled on, and each contact row's settled force (solve.rs)
-    pub lu: Big,
+    pub lu: Lu,
     pub set: ActiveSet,
     pub contact: [f64; MAX_ROWS],
 }
 
 impl Kick {
     pub fn new() -> Kick {
-        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: [[0.0; MAX_RATES]; MAX_RATES], set: ActiveSet::new(), contact: [0.0; MAX_ROWS] }
+        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: Lu::new(), set: ActiveSet::new(), contact: [0.0; MAX_ROWS] }
     }
 }
 

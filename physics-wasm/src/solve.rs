@@ -29,6 +29,32 @@ use crate::state::State;
 /// the velocity system's matrix, over x' (COM translation, then the rotational coordinates)
 pub type Big = [[f64; MAX_RATES]; MAX_RATES];
 
+/// The last velocity solve's factors (`dynamics::lu_solve`): its matrix with the active set's
+/// forces in it, factorised, and the row exchanges, so that the step can solve that system again
+/// for another right-hand side.
+pub struct Lu {
+    pub factors: Big,
+    pub piv: [usize; MAX_RATES],
+}
+
+impl Lu {
+    pub fn new() -> Lu {
+        Lu { factors: [[0.0; MAX_RATES]; MAX_RATES], piv: [0; MAX_RATES] }
+    }
+
+    /// Solves the last solve's system for the right-hand side `b`, in place.
+    pub fn resolve(&self, model: &Model, b: &mut [f64; MAX_RATES]) {
+        let n = model.coords() + if model.floating { 2 } else { 0 };
+        crate::dynamics::lu_resolve(&self.factors, n, b, &self.piv);
+    }
+}
+
+impl Default for Lu {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// velocity solves per step at most while sorting out which actuators saturate and which
 /// contact rows push, stick or slide (under random inputs 0.3 % of the biped's steps reach the
 /// last one)
@@ -78,7 +104,7 @@ impl Default for ActiveSet {
 /// with (scratch, filled anew). `start` is the rates at the step's start: a drive already past
 /// its limit there starts saturated, which saves the biped's held-input rollouts a quarter of
 /// their solves.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Big), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Lu), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
     set.first_guess(f, rows);
     let off = if model.floating { 2 } else { 0 };
     for k in 0..model.coords() {
@@ -95,15 +121,15 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big,
 }
 
 /// One velocity solve of the kick's system `a·x' = rhs` (integrate.rs) with the active set's
-/// implicit forces added to the matrix (factorised in the scratch `l`), the constants of the rest
-/// on the right-hand side. The step's corrector calls it again with the set the first solve
-/// settled on.
-pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, l): (&Big, &[f64; MAX_RATES], &mut Big), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
+/// implicit forces added to the matrix (factorised in the scratch `lu`), the constants of the rest
+/// on the right-hand side.
+fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Lu), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
     let dt = h;
     let off = if model.floating { 2 } else { 0 };
     let n = off + model.coords();
     // only the leading n×n block is in use, but one copy of the whole is cheaper in wasm than a
     // copy per row (each a call of memory.copy)
+    let Lu { factors: l, piv } = lu;
     *l = *a;
     let mut x = *rhs;
     for k in 0..model.coords() {
@@ -131,7 +157,7 @@ pub fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, l): (&
             }
         }
     }
-    lu_solve(l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
+    lu_solve(l, n, &mut x, piv).map_err(|e| format!("velocity solve: {e}"))?;
     Ok(x)
 }
 

@@ -3,8 +3,8 @@
 //!   then per (sub-)step of length h:
 //!   derive at the start (positions → Jacobians → mass matrix → q̇ = M⁻¹p → velocities)
 //!   → PD and joint limits → contact rows
-//!   → predictor: the smooth forces at the midpoint q + ½h·q̇ → active-set velocity solve
-//!   → corrector: the smooth forces at the midpoint of the solved rates → re-solve in that set
+//!   → the midpoint q + ½h·q̇: its mass matrix and smooth forces → active-set velocity solve
+//!   → the velocity-product forces at the solved rates → the same factors solved again
 //!   → settle the contact forces → kick and drift
 //!   → check (finite, within BOUND).
 //! Each stage reads the model and the state only, so two equal states give equal next steps.
@@ -102,6 +102,13 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
     pose(model, &com, &q, ws);
     jacobians(model, ws);
     mass_matrix(model, &ws.own, &ws.jac_com, &mut ws.mid);
+    smooth_with_rates(model, s, x, ws, out);
+}
+
+/// The smooth forces at the pose `ws` holds, the velocities there being the rates x.
+fn smooth_with_rates(model: &Model, s: &State, x: &[f64; MAX_RATES], ws: &mut Workspace, out: &mut [f64; MAX_RATES]) {
+    let off = if model.floating { 2 } else { 0 };
+    let nc = model.coords();
     ws.qd[..nc].copy_from_slice(&x[off..off + nc]);
     ws.com_vel = if model.floating { DVec2::new(x[0], x[1]) } else { DVec2::ZERO };
     velocities(model, ws);
@@ -126,8 +133,8 @@ fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
     n
 }
 
-/// One (sub-)step of length h: predictor, corrector, kick and drift. `ws` holds the sub-step's
-/// start (`derive`); `kick` is scratch, filled anew.
+/// One (sub-)step of length h: the velocity solve at the midpoint, its correction, kick and
+/// drift. `ws` holds the sub-step's start (`derive`); `kick` is scratch, filled anew.
 fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick, h: f64) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
@@ -145,12 +152,37 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
     smooth_at(model, s, &x, h, ws, &mut smooth);
     integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
     let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &mut kick.set, &x, h)?;
-    smooth_at(model, s, &first, h, ws, &mut smooth);
-    integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
-    let x = solve::solve_with(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &kick.set, h)?;
+    let x = correct(model, s, ws, kick, &smooth, &first, h);
     solve::settle(model, s, &f, rows, &x, &kick.set.mode, &mut kick.contact);
     integrate::kick_drift(model, s, kick, &f, rows, &x, h);
     Ok(())
+}
+
+/// The velocity solve's rates corrected for the velocity-product forces ∂T/∂q at those rates,
+/// where the solve took them at the start's. The midpoint's configuration stays q + ½h·q̇ (the
+/// start's rates), so the matrix and the active set are the solve's: only the right-hand side
+/// changes, by ½h·ΔS, and the solve's factors give the rates' change. Taking ∂T/∂q at the solved
+/// rates is what keeps the step second order: at the start's rates, O(h) off, the double pendulum
+/// was 6.8° off in 2 s; the configuration at q + ½h·q̇ is O(h²) off the midpoint's, which the
+/// order allows (0.106° in 2 s, where a second derivation at q + ½h·x gave 0.088° for 1.3 times
+/// the cost; a second re-solve gives 0.056° for 8 % more: docs/fidelity.md).
+fn correct(model: &Model, s: &State, ws: &mut Workspace, kick: &mut Kick, smooth: &[f64; MAX_RATES], first: &[f64; MAX_RATES], h: f64) -> [f64; MAX_RATES] {
+    let n = model.coords() + if model.floating { 2 } else { 0 };
+    let mut again = [0.0; MAX_RATES];
+    smooth_with_rates(model, s, first, ws, &mut again);
+    let mut dx = [0.0; MAX_RATES];
+    for i in 0..n {
+        let change = again[i] - smooth[i];
+        kick.explicit[i] += change;
+        dx[i] = 0.5 * h * change;
+        kick.rhs[i] += dx[i];
+    }
+    kick.lu.resolve(model, &mut dx);
+    let mut x = *first;
+    for i in 0..n {
+        x[i] += dx[i];
+    }
+    x
 }
 
 /// Advances `s` by one step. On error (a singular solve, a non-finite or exploding value) `s`

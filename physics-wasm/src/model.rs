@@ -141,6 +141,11 @@ impl Model {
         self.joints.len() + usize::from(self.floating)
     }
 
+    /// the velocity solve's unknowns: the COM translation (floating only), then the coordinates
+    pub fn rates(&self) -> usize {
+        self.coords() + if self.floating { 2 } else { 0 }
+    }
+
     /// coordinate index of joint j
     #[inline]
     pub fn joint_coord(&self, j: usize) -> usize {

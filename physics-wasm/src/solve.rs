@@ -44,7 +44,7 @@ impl Lu {
 
     /// Solves the last solve's system for the right-hand side `b`, in place.
     pub fn resolve(&self, model: &Model, b: &mut [f64; MAX_RATES]) {
-        let n = model.coords() + if model.floating { 2 } else { 0 };
+        let n = model.rates();
         crate::dynamics::lu_resolve(&self.factors, n, b, &self.piv);
     }
 }
@@ -259,7 +259,7 @@ fn friction_mode(model: &Model, r: &Row, rates: &[f64; MAX_RATES], was: Mode, no
 
 /// A row's implicit force at the rates x': f0 − c·(g·x'), unclamped.
 pub fn row_force(model: &Model, r: &Row, rates: &[f64; MAX_RATES]) -> f64 {
-    let n = model.coords() + if model.floating { 2 } else { 0 };
+    let n = model.rates();
     let speed: f64 = (0..n).map(|k| r.g[k] * rates[k]).sum();
     r.f0 - r.c * speed
 }

@@ -167,7 +167,7 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
 /// order allows (0.106° in 2 s, where a second derivation at q + ½h·x gave 0.088° for 1.3 times
 /// the cost; a second re-solve gives 0.056° for 8 % more: docs/fidelity.md).
 fn correct(model: &Model, s: &State, ws: &mut Workspace, kick: &mut Kick, smooth: &[f64; MAX_RATES], first: &[f64; MAX_RATES], h: f64) -> [f64; MAX_RATES] {
-    let n = model.coords() + if model.floating { 2 } else { 0 };
+    let n = model.rates();
     let mut again = [0.0; MAX_RATES];
     smooth_with_rates(model, s, first, ws, &mut again);
     let mut dx = [0.0; MAX_RATES];

@@ -53,18 +53,21 @@ export const ATTEMPTS: Record<string, Omit<Piece, 'file' | 'title' | 'character'
   // nine hops, each chosen from a handful ahead as a performer does with predictions: up the
   // ramp, two long hops along the plateau and down the slippery ramp, over the gap, then a stand
   // (the seventh lands leaning less since the corrector became a re-solve: leaning as the
-  // others, it carried Luxo into the gap)
+  // others, it carried Luxo into the gap; and it crouches at 0.55 since an impact step's
+  // sub-steps became first order in the smooth forces: from 0.6 it fell at 13.24 s)
   'luxo-ramp-gap': {
     balance: false,
     script: [
       [0.5, 0.5, 0.5],
-      ...hops([[0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.4], [0.8, 1, 0.15, 0.4], [0.8, 1, 0.15, 0.4], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.5], [0.55, 0.7, 0.12, 0.4]]),
+      ...hops([[0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.5], [0.6, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.4], [0.8, 1, 0.15, 0.4], [0.8, 1, 0.15, 0.4], [0.55, 1, 0.18, 0.4], [0.6, 1, 0.18, 0.5], [0.55, 0.7, 0.12, 0.4]]),
       [0.5, 0.5, 1.5],
     ],
   },
   // the step mapping walked slowly down its rows (found by trying paces ahead, as a performer does
   // with predictions): balanced over the left foot while the right one goes up, then over the right
-  'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.8, 1.6, 1.3], [0.5, 0.6, 1.6, 1.3], { objective: 'balanceRight' }, [0.5, 0.4, 1.6, 1.3], [0.5, 0.2, 1.6, 1.3], [0.5, 0.0, 1.6, 1.3], [0.5, 0.0, 1.5]] },
+  // (1.7 s a row, moved over 1.5 s, since an impact step's sub-steps became first order in the
+  // smooth forces: at 1.6 s over 1.3 s it fell at 6.84 s, and every pace tried over 1.3 s fell)
+  'biped-box': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.8, 1.7, 1.5], [0.5, 0.6, 1.7, 1.5], { objective: 'balanceRight' }, [0.5, 0.4, 1.7, 1.5], [0.5, 0.2, 1.7, 1.5], [0.5, 0.0, 1.7, 1.5], [0.5, 0.0, 1.5]] },
   'biped-one-foot': { balance: true, objective: 'balanceLeft', script: [[0.5, 1.0, 0.8], [0.5, 0.0, 1.0, 1.0], [0.5, 0.0, 4.0]] },
   'cat-bound': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(11, 1.2)] },
   'cat-trot': { balance: false, script: [[0.5, 0.5, 0.5], ...circles(14, 1.2)] },

@@ -91,13 +91,19 @@ pub fn velocity_forces(model: &Model, ws: &Workspace, out: &mut [f64; MAX_COORDS
 /// Fails when A is not positive definite, which a mass matrix plus damping never is unless the
 /// state has gone bad.
 pub fn cholesky<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<(), String> {
+    cholesky_body(a, n).map_err(|(j, d)| format!("mass matrix is not positive definite (pivot {j} = {d})"))
+}
+
+/// `cholesky` for one n, reading the lower triangle only; the failing pivot and its value.
+#[inline(always)]
+fn cholesky_body<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<(), (usize, f64)> {
     for j in 0..n {
         let mut d = a[j][j];
         for k in 0..j {
             d -= a[j][k] * a[j][k];
         }
         if !(d > 0.0) {
-            return Err(format!("mass matrix is not positive definite (pivot {j} = {d})"));
+            return Err((j, d));
         }
         let d = d.sqrt();
         a[j][j] = d;
@@ -112,12 +118,30 @@ pub fn cholesky<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<(), S
     Ok(())
 }
 
+/// Solves A x = b in place for a symmetric positive definite A given by its lower triangle (the
+/// velocity solve without sliding rows), overwriting it with its Cholesky factor for
+/// `spd_resolve`: half the work of `lu_solve`, and no pivots to search. Fails when A is not
+/// positive definite, which it is not unless the state has gone bad.
+pub fn spd_solve<const N: usize>(a: &mut [[f64; N]; N], n: usize, b: &mut [f64; N]) -> Result<(), String> {
+    at_rates!(n, |n| {
+        cholesky_body(a, n).map_err(|(j, d)| format!("the velocity matrix is not positive definite (pivot {j} = {d})"))?;
+        solve_n(a, n, b);
+        Ok(())
+    })
+}
+
+/// Solves A x = b in place with the Cholesky factor `spd_solve` left.
+pub fn spd_resolve<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
+    at_rates!(n, |n| solve_n(l, n, b));
+}
+
 /// Solves L Lᵀ x = b in place.
 pub fn solve(l: &Matrix, n: usize, b: &mut [f64; MAX_COORDS]) {
     solve_n(l, n, b);
 }
 
 /// Solves L Lᵀ x = b in place, for any array size.
+#[inline(always)]
 pub fn solve_n<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]) {
     for i in 0..n {
         let mut s = b[i];

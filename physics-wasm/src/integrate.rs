@@ -10,9 +10,10 @@
 //! symplectic Euler before it was first order and let energy drift by 10 % in 10 s. The step
 //! (step.rs) solves it linearised once: M and the configuration's terms at q + ½h·q̇ (the start's
 //! rates, O(h²) off q̄, which second order allows), S's velocities at the solved x by one re-solve
-//! with the same factors. F are the stiff forces: PD actuators at their θ ∈ [½, 1] (pd.rs), joint
-//! limits and ground contact at θ = 1 (backward Euler), which damps modes far faster than the
-//! step instead of letting them ring.
+//! with the same factors; an impact's sub-steps (h ≤ dt/2) take M and S at the sub-step's
+//! start, first order in them as they are in the contact forces. F are the stiff forces: PD
+//! actuators at their θ ∈ [½, 1] (pd.rs), joint limits and ground contact at θ = 1 (backward
+//! Euler), which damps modes far faster than the step instead of letting them ring.
 //!
 //! `system` builds the kick's matrix and right-hand side without the bounded forces; the active
 //! set (solve.rs) adds those and solves for x; `kick_drift` then applies exactly the forces that
@@ -26,7 +27,7 @@
 use crate::dynamics::Matrix;
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
 use crate::model::Model;
-use crate::solve::{ActiveSet, Big, Lu};
+use crate::solve::{ActiveSet, Big, Factors};
 use crate::state::State;
 
 /// The kick's linear system before the active set's forces: `a·x = rhs`; scratch that a Sim keeps
@@ -41,14 +42,14 @@ pub struct Kick {
     pub rhs: [f64; MAX_RATES],
     /// the velocity solve's factorisation of `a` plus the active set's forces, the active set it
     /// settled on, and each contact row's settled force (solve.rs)
-    pub lu: Lu,
+    pub factors: Factors,
     pub set: ActiveSet,
     pub contact: [f64; MAX_ROWS],
 }
 
 impl Kick {
     pub fn new() -> Kick {
-        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], lu: Lu::new(), set: ActiveSet::new(), contact: [0.0; MAX_ROWS] }
+        Kick { explicit: [0.0; MAX_RATES], a: [[0.0; MAX_RATES]; MAX_RATES], rhs: [0.0; MAX_RATES], factors: Factors::new(), set: ActiveSet::new(), contact: [0.0; MAX_ROWS] }
     }
 }
 

@@ -8,7 +8,10 @@
 //!   - friction within the cone μ·Fn': sticking friction is the implicit spring-damper to its
 //!     anchor; past the cone it slides, its force ±μ·Fn' at the same end-of-step rates.
 //!
-//! Sliding rows make the matrix unsymmetric, so it is solved by LU with partial pivoting.
+//! Without sliding rows the matrix is symmetric positive definite (the mass matrix, positive
+//! damping on the diagonal, and c·g gᵀ with c > 0 for every row in the solve) and is solved by
+//! Cholesky; a sliding row's force along g follows its normal row's rate, which makes the matrix
+//! unsymmetric, and then it is solved by LU with partial pivoting.
 //!
 //! Whether a point pushes, sticks or slides is decided at the solved rates, not from the explicit
 //! forces at the step's start: those, at an impact (ẏ large and negative), give a cone far wider
@@ -21,7 +24,7 @@
 //! deterministic. `settle` turns the last solve into forces, clamped where the capped rounds left
 //! them out of bounds, and drags the anchors of sliding points.
 
-use crate::dynamics::{at_rates, lu_solve};
+use crate::dynamics::{at_rates, lu_resolve, lu_solve, spd_resolve, spd_solve};
 use crate::forces::{ContactRows, Forces, Row, MAX_RATES, MAX_ROWS};
 use crate::model::{Model, MAX_COORDS};
 use crate::state::State;
@@ -29,27 +32,33 @@ use crate::state::State;
 /// the velocity system's matrix, over x' (COM translation, then the rotational coordinates)
 pub type Big = [[f64; MAX_RATES]; MAX_RATES];
 
-/// The last velocity solve's factors (`dynamics::lu_solve`): its matrix with the active set's
-/// forces in it, factorised, and the row exchanges, so that the step can solve that system again
-/// for another right-hand side.
-pub struct Lu {
+/// The last velocity solve's factors, so that the step can solve that system again for another
+/// right-hand side: its matrix with the active set's forces in it, factorised by Cholesky
+/// (`dynamics::spd_solve`) when it is symmetric, else by LU (`dynamics::lu_solve`) with its row
+/// exchanges.
+pub struct Factors {
     pub factors: Big,
     pub piv: [usize; MAX_RATES],
+    pub symmetric: bool,
 }
 
-impl Lu {
-    pub fn new() -> Lu {
-        Lu { factors: [[0.0; MAX_RATES]; MAX_RATES], piv: [0; MAX_RATES] }
+impl Factors {
+    pub fn new() -> Factors {
+        Factors { factors: [[0.0; MAX_RATES]; MAX_RATES], piv: [0; MAX_RATES], symmetric: true }
     }
 
     /// Solves the last solve's system for the right-hand side `b`, in place.
     pub fn resolve(&self, model: &Model, b: &mut [f64; MAX_RATES]) {
         let n = model.rates();
-        crate::dynamics::lu_resolve(&self.factors, n, b, &self.piv);
+        if self.symmetric {
+            spd_resolve(&self.factors, n, b);
+        } else {
+            lu_resolve(&self.factors, n, b, &self.piv);
+        }
     }
 }
 
-impl Default for Lu {
+impl Default for Factors {
     fn default() -> Self {
         Self::new()
     }
@@ -104,7 +113,7 @@ impl Default for ActiveSet {
 /// with (scratch, filled anew). `start` is the rates at the step's start: a drive already past
 /// its limit there starts saturated, which saves the biped's held-input rollouts a quarter of
 /// their solves.
-pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Lu), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
+pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (&Big, &[f64; MAX_RATES], &mut Factors), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
     set.first_guess(f, rows);
     let off = if model.floating { 2 } else { 0 };
     for k in 0..model.coords() {
@@ -112,7 +121,7 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big,
     }
     let mut rates = [0.0; MAX_RATES];
     for round in 0..MAX_ROUNDS {
-        rates = solve_with(model, f, rows, (a, rhs, lu), set, h)?;
+        rates = solve_with(model, f, rows, (a, rhs, factors), set, h)?;
         if round + 1 == MAX_ROUNDS || !reclassify(model, f, rows, &rates, set) {
             break;
         }
@@ -121,15 +130,16 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big,
 }
 
 /// One velocity solve of the kick's system `a·x' = rhs` (integrate.rs) with the active set's
-/// implicit forces added to the matrix (factorised in the scratch `lu`), the constants of the rest
+/// implicit forces added to the matrix (factorised in the scratch `factors`), the constants of the rest
 /// on the right-hand side.
-fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big, &[f64; MAX_RATES], &mut Lu), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
+fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (&Big, &[f64; MAX_RATES], &mut Factors), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
     let dt = h;
     let off = if model.floating { 2 } else { 0 };
     let n = off + model.coords();
     // only the leading n×n block is in use, but one copy of the whole is cheaper in wasm than a
     // copy per row (each a call of memory.copy)
-    let Lu { factors: l, piv } = lu;
+    let Factors { factors: l, piv, symmetric } = factors;
+    *symmetric = !set.mode[..f.rows].iter().any(|m| matches!(m, Mode::Slide(_)));
     *l = *a;
     let mut x = *rhs;
     for k in 0..model.coords() {
@@ -148,16 +158,20 @@ fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, lu): (&Big
         match set.mode[i] {
             Mode::Off => {}
             // f = f0 − c·(g·x') along g
-            Mode::Implicit => add_force(l, &mut x, n, dt, &r.g, &r.g, r.f0, r.c),
+            Mode::Implicit => add_force(l, &mut x, n, dt, &r.g, &r.g, r.f0, r.c, *symmetric),
             // f = ±μ·(f0n − cn·(gn·x')) along g, its normal row's force (the row before)
             Mode::Slide(sign) => {
                 let normal = &rows.0[i - 1];
                 let mu = sign * r.mu;
-                add_force(l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c);
+                add_force(l, &mut x, n, dt, &r.g, &normal.g, mu * normal.f0, mu * normal.c, false);
             }
         }
     }
-    lu_solve(l, n, &mut x, piv).map_err(|e| format!("velocity solve: {e}"))?;
+    if *symmetric {
+        spd_solve(l, n, &mut x).map_err(|e| format!("velocity solve: {e}"))?;
+    } else {
+        lu_solve(l, n, &mut x, piv).map_err(|e| format!("velocity solve: {e}"))?;
+    }
     Ok(x)
 }
 
@@ -167,16 +181,22 @@ pub fn pd_theta(f: &Forces, set: &ActiveSet, k: usize) -> f64 {
     if set.drive[k] == 0.0 { f.pd_theta[k] } else { 1.0 }
 }
 
-/// Adds a force f0 − c·(h·x') acting along g: dt·c·g hᵀ to the matrix, dt·f0·g to the right side.
+/// Adds a force f0 − c·(h·x') acting along g: dt·c·g hᵀ to the matrix, dt·f0·g to the right side;
+/// with `lower` (h = g, the matrix symmetric) to its lower triangle only, all that `spd_solve` reads.
 #[allow(clippy::too_many_arguments)]
-fn add_force(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64) {
-    at_rates!(n, |n| add_force_n(l, x, n, dt, g, h, f0, c));
+fn add_force(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64, lower: bool) {
+    // LOWER a constant, so that each case of at_rates! unrolls its own loop
+    if lower {
+        at_rates!(n, |n| add_force_n::<true>(l, x, n, dt, g, h, f0, c));
+    } else {
+        at_rates!(n, |n| add_force_n::<false>(l, x, n, dt, g, h, f0, c));
+    }
 }
 
 /// `add_force` for one n; inlined into each of its cases.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn add_force_n(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64) {
+fn add_force_n<const LOWER: bool>(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f64; MAX_RATES], h: &[f64; MAX_RATES], f0: f64, c: f64) {
     let w = dt * c;
     for p in 0..n {
         let gp = g[p];
@@ -184,7 +204,7 @@ fn add_force_n(l: &mut Big, x: &mut [f64; MAX_RATES], n: usize, dt: f64, g: &[f6
             continue;
         }
         x[p] += dt * f0 * gp;
-        for q in 0..n {
+        for q in 0..if LOWER { p + 1 } else { n } {
             l[p][q] += w * gp * h[q];
         }
     }

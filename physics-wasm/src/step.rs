@@ -5,6 +5,7 @@
 //!   → PD and joint limits → contact rows
 //!   → the midpoint q + ½h·q̇: its mass matrix and smooth forces → active-set velocity solve
 //!   → the velocity-product forces at the solved rates → the same factors solved again
+//!     (an impact's sub-steps instead: the start's mass matrix and smooth forces → the solve)
 //!   → settle the contact forces → kick and drift
 //!   → check (finite, within BOUND).
 //! Each stage reads the model and the state only, so two equal states give equal next steps.
@@ -112,6 +113,13 @@ fn smooth_with_rates(model: &Model, s: &State, x: &[f64; MAX_RATES], ws: &mut Wo
     ws.qd[..nc].copy_from_slice(&x[off..off + nc]);
     ws.com_vel = if model.floating { DVec2::new(x[0], x[1]) } else { DVec2::ZERO };
     velocities(model, ws);
+    smooth_here(model, s, ws, out);
+}
+
+/// The smooth forces at the pose and velocities `ws` holds.
+fn smooth_here(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_RATES]) {
+    let off = if model.floating { 2 } else { 0 };
+    let nc = model.coords();
     let mut q = [0.0; MAX_COORDS];
     velocity_forces(model, ws, &mut q);
     gravity(model, s, ws, &mut q);
@@ -133,9 +141,17 @@ fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
     n
 }
 
-/// One (sub-)step of length h: the velocity solve at the midpoint, its correction, kick and
-/// drift. `ws` holds the sub-step's start (`derive`); `kick` is scratch, filled anew.
-fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick, h: f64) -> Result<(), String> {
+/// One (sub-)step of length h: the velocity solve, kick and drift. `ws` holds the sub-step's
+/// start (`derive`); `kick` is scratch, filled anew.
+///
+/// A whole step (`second_order`) solves at the midpoint and corrects ∂T/∂q at the solved rates.
+/// An impact's sub-steps take the mass matrix and the smooth forces at their start instead, which
+/// `derive` has already made: first order in them, as the stiff contact forces are in every step
+/// (backward Euler), over sub-steps of half a step or less (1 mm of depth each, a sixteenth of a
+/// step in the impact's turn) where the contact forces are what changes the motion. It saves 8 %
+/// of the bench's rollouts' instructions (docs/fidelity.md); nothing without an impact (the
+/// pendulums, free flight, the passive tumbling biped) takes these sub-steps.
+fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick, h: f64, second_order: bool) -> Result<(), String> {
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
     let minv = inverse_diagonal(&ws.chol, nc, usize::from(model.floating));
@@ -149,10 +165,16 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
     }
     x[off..off + nc].copy_from_slice(&ws.qd[..nc]);
     let mut smooth = [0.0; MAX_RATES];
-    smooth_at(model, s, &x, h, ws, &mut smooth);
-    integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
-    let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.lu), &mut kick.set, &x, h)?;
-    let x = correct(model, s, ws, kick, &smooth, &first, h);
+    let x = if second_order {
+        smooth_at(model, s, &x, h, ws, &mut smooth);
+        integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
+        let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.factors), &mut kick.set, &x, h)?;
+        correct(model, s, ws, kick, &smooth, &first, h)
+    } else {
+        smooth_here(model, s, ws, &mut smooth);
+        integrate::system(model, s, &ws.mass, &smooth, &f, h, kick);
+        solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.factors), &mut kick.set, &x, h)?
+    };
     solve::settle(model, s, &f, rows, &x, &kick.set.mode, &mut kick.contact);
     integrate::kick_drift(model, s, kick, &f, rows, &x, h);
     Ok(())
@@ -177,7 +199,7 @@ fn correct(model: &Model, s: &State, ws: &mut Workspace, kick: &mut Kick, smooth
         dx[i] = 0.5 * h * change;
         kick.rhs[i] += dx[i];
     }
-    kick.lu.resolve(model, &mut dx);
+    kick.factors.resolve(model, &mut dx);
     let mut x = *first;
     for i in 0..n {
         x[i] += dx[i];
@@ -194,10 +216,11 @@ pub fn step(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut Contact
     let n = substeps(model, s, ws);
     let h = model.dt / f64::from(n);
     let mut next = s.clone();
-    advance(model, &mut next, ws, rows, kick, h).map_err(|e| blown(model, s, &e))?;
+    let whole = n == 1;
+    advance(model, &mut next, ws, rows, kick, h, whole).map_err(|e| blown(model, s, &e))?;
     for _ in 1..n {
         derive(model, &next, ws).map_err(|e| blown(model, s, &e))?;
-        advance(model, &mut next, ws, rows, kick, h).map_err(|e| blown(model, s, &e))?;
+        advance(model, &mut next, ws, rows, kick, h, whole).map_err(|e| blown(model, s, &e))?;
     }
     next.step += 1;
     check(model, &next).map_err(|e| blown(model, s, &e))?;

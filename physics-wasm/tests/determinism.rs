@@ -299,7 +299,8 @@ fn custom_mappings_keep_their_pinned_hashes() {
     // before the move, so they pin that a custom mapping's identity, and with it the snapshot
     // bytes, is what it was (the golden scripts pin it for the characters' own mappings).
     // Re-pinned when the integrator became the implicit midpoint (issue 15): every trajectory moved;
-    // and again when its corrector became a re-solve at the same midpoint.
+    // again when its corrector became a re-solve at the same midpoint; and again when an impact
+    // step's sub-steps became first order in the smooth forces and the velocity solve Cholesky.
     let mut sim = Sim::new("luxo").unwrap();
     sim.step(30).unwrap();
     sim.add_mapping(r#"{"name": "nod", "nu": 2, "nv": 1, "posesDeg": [[[30, -70, -60], [30, -70, 60]]], "mirror": [["hinge", "neck"]]}"#).unwrap();
@@ -308,14 +309,14 @@ fn custom_mappings_keep_their_pinned_hashes() {
     sim.step(180).unwrap();
     let added = physics_wasm::hash::hex(sim.state_hash());
     println!("golden custom mapping added: {added}");
-    assert_eq!(added, "685dbfc669ab3113");
+    assert_eq!(added, "82b0f9f6814e15da");
     // replacing the active mapping re-evaluates the input under the new grid
     sim.add_mapping(r#"{"name": "nod", "nu": 1, "nv": 2, "posesDeg": [[[10, -50, -20]], [[20, -60, 30]]]}"#).unwrap();
     sim.set_input(0.3, 0.7).unwrap();
     sim.step(60).unwrap();
     let replaced = physics_wasm::hash::hex(sim.state_hash());
     println!("golden custom mapping replaced: {replaced}");
-    assert_eq!(replaced, "2ae4f81acb6c3620");
+    assert_eq!(replaced, "f571d9e8e252f9bc");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -221,6 +221,39 @@ fn a_sudden_crouch_at_the_torque_limits_follows_the_fine_step() {
     assert!(dx < 0.04, "the COM drifted {:.1} mm from the fine step's in half a second of a sudden crouch", dx * 1e3);
 }
 
+/// A character at rest in its standing pose dropped from `drop` m above where it stands, input
+/// held: its COM every 1/180 s over `seconds`, at step `dt`.
+fn landing(name: &str, dt: f64, drop: f64, seconds: f64) -> Vec<DVec2> {
+    let mut spec: serde_json::Value = serde_json::from_str(Sim::character_spec(name).unwrap()).unwrap();
+    spec["dt"] = dt.into();
+    let mut sim = Sim::from_json(&spec.to_string()).unwrap();
+    let c = sim.com();
+    sim.place_com(c.x, c.y + drop).unwrap();
+    let per = (DT / dt).round() as u32;
+    (0..(seconds / DT).round() as u32).map(|_| {
+        sim.step(per).unwrap();
+        sim.com()
+    }).collect()
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn an_articulated_landing_follows_the_fine_step() {
+    // An impact's sub-steps take the mass matrix and ∂T/∂q at their start (step.rs), first order
+    // in them; the same model at dt/16 strikes in whole steps (a sixteenth of a step falls less
+    // than a sub-step's 1 mm) at second order. Measured at 0.3 m: Luxo 0.06 mm, the biped 2.8 mm,
+    // the cat 4.3 mm of height, the same to 0.05 mm as when every sub-step took the midpoint; the
+    // bounds are about twice that.
+    for (name, bound) in [("luxo", 0.0005), ("biped", 0.006), ("cat", 0.009)] {
+        let got = landing(name, DT, 0.3, 1.0);
+        let fine = landing(name, DT / 16.0, 0.3, 1.0);
+        let dy = got.iter().zip(&fine).map(|(a, b)| (a.y - b.y).abs()).fold(0.0, f64::max);
+        let dx = got.iter().zip(&fine).map(|(a, b)| (a.x - b.x).abs()).fold(0.0, f64::max);
+        println!("{name} dropped 0.3 m: COM within {:.2} mm (height), {:.2} mm (along) of dt/16's", dy * 1e3, dx * 1e3);
+        assert!(dy < bound && dx < bound, "{name} dropped 0.3 m: its COM strayed {:.2} mm (height), {:.2} mm (along) from the fine step's", dy * 1e3, dx * 1e3);
+    }
+}
+
 /// The support block dropped flat with its underside `height` above the ground, at rest:
 /// (the deepest its contact points go, the restitution v_out / v_in of its first bounce).
 fn block_drop(height: f64) -> (f64, f64) {

@@ -165,16 +165,15 @@ fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactR
     }
     x[off..off + nc].copy_from_slice(&ws.qd[..nc]);
     let mut smooth = [0.0; MAX_RATES];
-    let x = if second_order {
+    if second_order {
         smooth_at(model, s, &x, h, ws, &mut smooth);
         integrate::system(model, s, &ws.mid, &smooth, &f, h, kick);
-        let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.factors), &mut kick.set, &x, h)?;
-        correct(model, s, ws, kick, &smooth, &first, h)
     } else {
         smooth_here(model, s, ws, &mut smooth);
         integrate::system(model, s, &ws.mass, &smooth, &f, h, kick);
-        solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.factors), &mut kick.set, &x, h)?
-    };
+    }
+    let first = solve::rates(model, &f, rows, (&kick.a, &kick.rhs, &mut kick.factors), &mut kick.set, &x, h)?;
+    let x = if second_order { correct(model, s, ws, kick, &smooth, &first, h) } else { first };
     solve::settle(model, s, &f, rows, &x, &kick.set.mode, &mut kick.contact);
     integrate::kick_drift(model, s, kick, &f, rows, &x, h);
     Ok(())

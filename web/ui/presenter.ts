@@ -4,7 +4,7 @@
 // in order: the prediction miniatures (ui/miniatures.ts), then any overlay layers (drawOverlays).
 import { worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing } from '../core/character';
-import { inputToPoint, type Input, type Square } from '../core/input';
+import { axisLabelLines, inputToPoint, type Input, type Square } from '../core/input';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
 import { surfaceAt, type WorldShape } from '../core/world';
@@ -120,18 +120,22 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
   ctx.fillStyle = 'rgba(255, 255, 255, 0.42)';
   ctx.font = '11px system-ui, sans-serif';
   if (axes) {
-    // each direction's meaning at its edge, inside the square
-    const m = 6;
-    ctx.textBaseline = 'middle';
+    // each direction's meaning inside the square: up at the top edge's middle, the rest along
+    // the bottom edge (axisLabelLines says why)
+    const [m, line] = [6, 14];
+    const [left, right, down] = [`← ${axes.left}`, `${axes.right} →`, `↓ ${axes.down}`];
+    const width = (t: string) => ctx.measureText(t).width;
+    const up = axisLabelLines({ left: width(left), right: width(right), down: width(down) }, sq.size - 2 * m, 12);
+    const bottom = sq.y + sq.size - m;
+    ctx.textBaseline = 'bottom';
     ctx.textAlign = 'left';
-    ctx.fillText(`← ${axes.left}`, sq.x + m, sq.y + sq.size / 2);
+    ctx.fillText(left, sq.x + m, bottom - up.left * line);
     ctx.textAlign = 'right';
-    ctx.fillText(`${axes.right} →`, sq.x + sq.size - m, sq.y + sq.size / 2);
+    ctx.fillText(right, sq.x + sq.size - m, bottom - up.right * line);
     ctx.textAlign = 'center';
+    ctx.fillText(down, sq.x + sq.size / 2, bottom);
     ctx.textBaseline = 'top';
     ctx.fillText(`↑ ${axes.up}`, sq.x + sq.size / 2, sq.y + m);
-    ctx.textBaseline = 'bottom';
-    ctx.fillText(`↓ ${axes.down}`, sq.x + sq.size / 2, sq.y + sq.size - m);
   } else {
     ctx.textBaseline = 'top';
     ctx.textAlign = 'right';

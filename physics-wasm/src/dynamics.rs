@@ -29,6 +29,20 @@ macro_rules! at_rates {
 }
 pub(crate) use at_rates;
 
+/// `at_coords!(n, |n| body)`: `at_rates!` for the sizes of the mass matrix, the rotational
+/// coordinates of the embedded characters (Luxo 4, the biped 7, the cat 9).
+macro_rules! at_coords {
+    ($n:expr, |$v:ident| $body:expr) => {
+        match $n {
+            4 => { let $v = 4; $body }
+            7 => { let $v = 7; $body }
+            9 => { let $v = 9; $body }
+            $v => $body,
+        }
+    };
+}
+pub(crate) use at_coords;
+
 /// Mass matrix of the rotational coordinates (translation is M·I and decoupled). With the own
 /// (uncorrected) Jacobians, Σ_i m_i (own_i − J_G)[k]·(own_i − J_G)[l] = Σ_i m_i own_i[k]·own_i[l]
 /// − M J_G[k]·J_G[l], so each link only visits the pairs of coordinates that move it. Takes the
@@ -91,7 +105,7 @@ pub fn velocity_forces(model: &Model, ws: &Workspace, out: &mut [f64; MAX_COORDS
 /// Fails when A is not positive definite, which a mass matrix plus damping never is unless the
 /// state has gone bad.
 pub fn cholesky<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> Result<(), String> {
-    cholesky_body(a, n).map_err(|(j, d)| format!("mass matrix is not positive definite (pivot {j} = {d})"))
+    at_coords!(n, |n| cholesky_body(a, n)).map_err(|(j, d)| format!("mass matrix is not positive definite (pivot {j} = {d})"))
 }
 
 /// `cholesky` for one n, reading the lower triangle only; the failing pivot and its value.
@@ -137,7 +151,7 @@ pub fn spd_resolve<const N: usize>(l: &[[f64; N]; N], n: usize, b: &mut [f64; N]
 
 /// Solves L Lᵀ x = b in place.
 pub fn solve(l: &Matrix, n: usize, b: &mut [f64; MAX_COORDS]) {
-    solve_n(l, n, b);
+    at_coords!(n, |n| solve_n(l, n, b));
 }
 
 /// Solves L Lᵀ x = b in place, for any array size.

@@ -24,7 +24,7 @@
 //! h·M·g per step and the angular momentum about the COM not at all, and the COM runs on the
 //! exact parabola (the midpoint rule is exact for a constant force).
 
-use crate::dynamics::Matrix;
+use crate::dynamics::{at_rates, Matrix};
 use crate::forces::{ContactRows, Forces, MAX_RATES, MAX_ROWS};
 use crate::model::Model;
 use crate::solve::{ActiveSet, Big, Factors};
@@ -103,10 +103,12 @@ pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &
         lag[off + k] = -h * ((theta - 0.5) * pd + 0.5 * limit);
     }
     for (i, r) in rows.0[..f.rows].iter().enumerate() {
-        for k in 0..n {
-            total[k] += r.g[k] * contact[i];
-            lag[k] -= 0.5 * h * r.g[k] * contact[i];
-        }
+        at_rates!(n, |n| {
+            for k in 0..n {
+                total[k] += r.g[k] * contact[i];
+                lag[k] -= 0.5 * h * r.g[k] * contact[i];
+            }
+        });
     }
     if model.floating {
         s.com_lag = [lag[0], lag[1]];

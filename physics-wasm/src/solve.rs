@@ -279,8 +279,7 @@ fn friction_mode(model: &Model, r: &Row, rates: &[f64; MAX_RATES], was: Mode, no
 
 /// A row's implicit force at the rates x': f0 − c·(g·x'), unclamped.
 pub fn row_force(model: &Model, r: &Row, rates: &[f64; MAX_RATES]) -> f64 {
-    let n = model.rates();
-    let speed: f64 = (0..n).map(|k| r.g[k] * rates[k]).sum();
+    let speed: f64 = at_rates!(model.rates(), |n| (0..n).map(|k| r.g[k] * rates[k]).sum());
     r.f0 - r.c * speed
 }
 

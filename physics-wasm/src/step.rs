@@ -70,6 +70,12 @@ pub fn gravity(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_COO
 /// from `first` on (the actuated ones: a floating root's angle has no drive, and its column is
 /// the dearest).
 fn inverse_diagonal(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
+    crate::dynamics::at_coords!(n, |n| inverse_diagonal_n(l, n, first))
+}
+
+/// `inverse_diagonal` for one n; inlined into each of its cases.
+#[inline(always)]
+fn inverse_diagonal_n(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
     let mut out = [0.0; MAX_COORDS];
     for (k, d) in out.iter_mut().enumerate().take(n).skip(first) {
         let mut y = [0.0; MAX_COORDS];

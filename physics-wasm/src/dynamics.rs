@@ -12,33 +12,35 @@ use glam::DVec2;
 
 pub type Matrix = [[f64; MAX_COORDS]; MAX_COORDS];
 
-/// `at_rates!(n, |n| body)`: body with n a constant when it is one of the embedded characters'
-/// velocity-system sizes (Luxo 6, the biped 9, the cat 11 rates), which the compiler then
-/// unrolls; any other size runs the same body with n as given. The same operations in the same
-/// order, so the same bits (bench:ab: 3 % faster for the velocity solve's LU and contact rows).
-/// A macro, not a function taking a closure: through a closure the sizes were not specialised.
-macro_rules! at_rates {
-    ($n:expr, |$v:ident| $body:expr) => {
+/// `at_sizes!([sizes], n, |n| body)`: body with n a constant when it is one of `sizes`, which the
+/// compiler then unrolls; any other size runs the same body with n as given. The same operations
+/// in the same order, so the same bits (bench:ab: 3 % faster for the velocity solve's LU and
+/// contact rows). A macro, not a function taking a closure: through a closure the sizes were not
+/// specialised.
+macro_rules! at_sizes {
+    ([$($size:literal),*], $n:expr, |$v:ident| $body:expr) => {
         match $n {
-            6 => { let $v = 6; $body }
-            9 => { let $v = 9; $body }
-            11 => { let $v = 11; $body }
+            $($size => { let $v = $size; $body })*
             $v => $body,
         }
     };
 }
+pub(crate) use at_sizes;
+
+/// `at_rates!(n, |n| body)`: `at_sizes!` at the embedded characters' velocity-system sizes
+/// (Luxo 6, the biped 9, the cat 11 rates).
+macro_rules! at_rates {
+    ($n:expr, |$v:ident| $body:expr) => {
+        $crate::dynamics::at_sizes!([6, 9, 11], $n, |$v| $body)
+    };
+}
 pub(crate) use at_rates;
 
-/// `at_coords!(n, |n| body)`: `at_rates!` for the sizes of the mass matrix, the rotational
-/// coordinates of the embedded characters (Luxo 4, the biped 7, the cat 9).
+/// `at_coords!(n, |n| body)`: `at_sizes!` at the sizes of the mass matrix, the embedded
+/// characters' rotational coordinates (Luxo 4, the biped 7, the cat 9).
 macro_rules! at_coords {
     ($n:expr, |$v:ident| $body:expr) => {
-        match $n {
-            4 => { let $v = 4; $body }
-            7 => { let $v = 7; $body }
-            9 => { let $v = 9; $body }
-            $v => $body,
-        }
+        $crate::dynamics::at_sizes!([4, 7, 9], $n, |$v| $body)
     };
 }
 pub(crate) use at_coords;

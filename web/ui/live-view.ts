@@ -18,7 +18,7 @@ import type { Surface } from './canvas';
 import { AUTO_DOT_RADIUS } from './auto-dot';
 import { drawAltLabel, drawAlternates, drawMiniatures, type DrawnMiniature } from './miniatures';
 import { worldShape } from '../core/world';
-import { drawOverlays, drawScene, type OverlayLayer } from './presenter';
+import { drawOverlays, drawScene, drawSquareLabels, type OverlayLayer } from './presenter';
 
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
 const DRAWN_LOG = 600;
@@ -90,6 +90,7 @@ export class LiveView {
     this.camera = camera;
     this.characterBox = screenBox(camera, body);
     this.ghostDrawn = f.ghost !== null;
+    const axes = session.catalog.get(session.character).perform?.mappings[session.sim.mapping()] ?? null;
     drawScene(surf.ctx, {
       width: surf.width,
       height: surf.height,
@@ -102,9 +103,10 @@ export class LiveView {
       ghost: f.ghost,
       world,
       held: pointer.held,
-      axes: session.catalog.get(session.character).perform?.mappings[session.sim.mapping()] ?? null,
+      axes,
     });
     drawOverlays(surf.ctx, this.underlays, { camera, square, cursor: f.question.cursor, predictions: f.shown, world });
+    if (display.inputSquare && axes) drawSquareLabels(surf.ctx, square, axes);
     const e = session.standingExtent;
     const alt = f.alternates;
     const ordinary = f.shown && p.on ? f.shown : null;

@@ -119,24 +119,7 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
   ctx.setLineDash([]);
   ctx.fillStyle = 'rgba(255, 255, 255, 0.42)';
   ctx.font = '11px system-ui, sans-serif';
-  if (axes) {
-    // each direction's meaning inside the square: up at the top edge's middle, the rest along
-    // the bottom edge (axisLabelLines says why)
-    const [m, line] = [6, 14];
-    const [left, right, down] = [`← ${axes.left}`, `${axes.right} →`, `↓ ${axes.down}`];
-    const width = (t: string) => ctx.measureText(t).width;
-    const up = axisLabelLines({ left: width(left), right: width(right), down: width(down) }, sq.size - 2 * m, 12);
-    const bottom = sq.y + sq.size - m;
-    ctx.textBaseline = 'bottom';
-    ctx.textAlign = 'left';
-    ctx.fillText(left, sq.x + m, bottom - up.left * line);
-    ctx.textAlign = 'right';
-    ctx.fillText(right, sq.x + sq.size - m, bottom - up.right * line);
-    ctx.textAlign = 'center';
-    ctx.fillText(down, sq.x + sq.size / 2, bottom);
-    ctx.textBaseline = 'top';
-    ctx.fillText(`↑ ${axes.up}`, sq.x + sq.size / 2, sq.y + m);
-  } else {
+  if (!axes) {
     ctx.textBaseline = 'top';
     ctx.textAlign = 'right';
     ctx.fillText('u →', sq.x + sq.size - 4, sq.y + sq.size + 4);
@@ -158,6 +141,40 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
     ctx.lineTo(p.x, p.y + 11);
     ctx.stroke();
   }
+  ctx.restore();
+}
+
+/**
+ * Each direction's meaning inside the input square: up at the top edge's middle, the rest along
+ * the bottom edge (`axisLabelLines` says why). Drawn over the layers under the miniatures, so the
+ * key poses standing in the bottom corners do not hide them, and with a halo of the backdrop's
+ * colour that keeps them legible over those poses' lines.
+ */
+export function drawSquareLabels(ctx: CanvasRenderingContext2D, sq: Square, axes: NonNullable<SceneFrame['axes']>): void {
+  ctx.save();
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.5)';
+  ctx.strokeStyle = 'rgba(26, 30, 38, 0.85)';
+  ctx.lineWidth = 3;
+  ctx.lineJoin = 'round';
+  const text = (t: string, x: number, y: number) => {
+    ctx.strokeText(t, x, y);
+    ctx.fillText(t, x, y);
+  };
+  const [m, line] = [6, 14];
+  const [left, right, down] = [`← ${axes.left}`, `${axes.right} →`, `↓ ${axes.down}`];
+  const width = (t: string) => ctx.measureText(t).width;
+  const up = axisLabelLines({ left: width(left), right: width(right), down: width(down) }, sq.size - 2 * m, 12);
+  const bottom = sq.y + sq.size - m;
+  ctx.textBaseline = 'bottom';
+  ctx.textAlign = 'left';
+  text(left, sq.x + m, bottom - up.left * line);
+  ctx.textAlign = 'right';
+  text(right, sq.x + sq.size - m, bottom - up.right * line);
+  ctx.textAlign = 'center';
+  text(down, sq.x + sq.size / 2, bottom);
+  ctx.textBaseline = 'top';
+  text(`↑ ${axes.up}`, sq.x + sq.size / 2, sq.y + m);
   ctx.restore();
 }
 

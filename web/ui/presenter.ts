@@ -27,7 +27,7 @@ export interface SceneFrame {
   input: Input | null;
   /** the performer's input while the clutch holds it (the ring to take it back at); null while the pointer has it */
   held?: Point | null;
-  /** what each direction of the square does, in the character's words; null: u and v */
+  /** what each direction of the square does, in the character's words, which `drawSquareLabels` draws over the layers under the miniatures; null: the square's u and v, drawn here */
   axes?: { left: string; right: string; down: string; up: string } | null;
   /** an earlier take in step with this one, drawn faint behind the character; null: none */
   ghost?: { drawing: CharacterDrawing; poses: ArrayLike<number> } | null;

@@ -90,7 +90,6 @@ pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &
     let (drive, contact) = (&kick.set.drive, &kick.contact);
     let nc = model.coords();
     let off = if model.floating { 2 } else { 0 };
-    let n = off + nc;
     let mut total = kick.explicit;
     // h·(θ − ½)·F of the stiff forces: what their θ put into p beyond the motion's momenta
     let mut lag = [0.0; MAX_RATES];
@@ -102,14 +101,14 @@ pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &
         total[off + k] += pd - f.implicit_d[k] * rates[off + k];
         lag[off + k] = -h * ((theta - 0.5) * pd + 0.5 * limit);
     }
-    for (i, r) in rows.0[..f.rows].iter().enumerate() {
-        at_rates!(n, |n| {
+    at_rates!(model.rates(), |n| {
+        for (i, r) in rows.0[..f.rows].iter().enumerate() {
             for k in 0..n {
                 total[k] += r.g[k] * contact[i];
                 lag[k] -= 0.5 * h * r.g[k] * contact[i];
             }
-        });
-    }
+        }
+    });
     if model.floating {
         s.com_lag = [lag[0], lag[1]];
     }

@@ -135,7 +135,7 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (
 fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (&Big, &[f64; MAX_RATES], &mut Factors), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
     let dt = h;
     let off = if model.floating { 2 } else { 0 };
-    let n = off + model.coords();
+    let n = model.rates();
     // only the leading n×n block is in use, but one copy of the whole is cheaper in wasm than a
     // copy per row (each a call of memory.copy)
     let Factors { factors: l, piv, symmetric } = factors;

@@ -23,7 +23,7 @@ use glam::DVec2;
 
 /// the Jacobian row of a world point x on `link` along direction `dir`, over x' = (ċ', q̇')
 fn row_jacobian(model: &Model, jac: &[DVec2; MAX_COORDS], dir: DVec2, g: &mut [f64; MAX_RATES]) {
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     if model.floating {
         g[0] = dir.x;
         g[1] = dir.y;

@@ -63,7 +63,7 @@ impl Default for Kick {
 /// midpoint, over the rates (COM translation first).
 pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES], f: &Forces, h: f64, kick: &mut Kick) {
     let nc = model.coords();
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let Kick { explicit, a, rhs, .. } = kick;
     // zeroed whole: in wasm one memory.fill, where a fill per row is a call each
     *a = [[0.0; MAX_RATES]; MAX_RATES];
@@ -89,7 +89,7 @@ pub fn system(model: &Model, s: &State, mass: &Matrix, smooth: &[f64; MAX_RATES]
 pub fn kick_drift(model: &Model, s: &mut State, kick: &Kick, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], h: f64) {
     let (drive, contact) = (&kick.set.drive, &kick.contact);
     let nc = model.coords();
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let mut total = kick.explicit;
     // h·(θ − ½)·F of the stiff forces: what their θ put into p beyond the motion's momenta
     let mut lag = [0.0; MAX_RATES];

@@ -143,7 +143,13 @@ impl Model {
 
     /// the velocity solve's unknowns: the COM translation (floating only), then the coordinates
     pub fn rates(&self) -> usize {
-        self.coords() + if self.floating { 2 } else { 0 }
+        self.coords() + self.coord_offset()
+    }
+
+    /// index of coordinate 0 among the velocity solve's unknowns: after the COM translation's two
+    #[inline]
+    pub fn coord_offset(&self) -> usize {
+        if self.floating { 2 } else { 0 }
     }
 
     /// coordinate index of joint j

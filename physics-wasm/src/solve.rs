@@ -115,7 +115,7 @@ impl Default for ActiveSet {
 /// their solves.
 pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (&Big, &[f64; MAX_RATES], &mut Factors), set: &mut ActiveSet, start: &[f64; MAX_RATES], h: f64) -> Result<[f64; MAX_RATES], String> {
     set.first_guess(f, rows);
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     for k in 0..model.coords() {
         set.drive[k] = saturated(f, k, start[off + k]);
     }
@@ -134,7 +134,7 @@ pub fn rates(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (
 /// on the right-hand side.
 fn solve_with(model: &Model, f: &Forces, rows: &ContactRows, (a, rhs, factors): (&Big, &[f64; MAX_RATES], &mut Factors), set: &ActiveSet, h: f64) -> Result<[f64; MAX_RATES], String> {
     let dt = h;
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let n = model.rates();
     // only the leading n×n block is in use, but one copy of the whole is cheaper in wasm than a
     // copy per row (each a call of memory.copy)
@@ -213,7 +213,7 @@ fn add_force_n<const LOWER: bool>(l: &mut Big, x: &mut [f64; MAX_RATES], n: usiz
 /// Re-sorts the active set at the solved rates; true if anything changed, and then the next
 /// solve follows.
 fn reclassify(model: &Model, f: &Forces, rows: &ContactRows, rates: &[f64; MAX_RATES], set: &mut ActiveSet) -> bool {
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let mut changed = false;
     for k in 0..model.coords() {
         let now = saturated(f, k, rates[off + k]);

@@ -94,7 +94,7 @@ fn inverse_diagonal_n(l: &Matrix, n: usize, first: usize) -> [f64; MAX_COORDS] {
 /// The smooth forces (gravity, ∂T/∂q) and the mass matrix (`ws.mid`) at the midpoint q + ½h·x
 /// of rates x, the velocities there being x. Leaves `ws` at the midpoint.
 fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Workspace, out: &mut [f64; MAX_RATES]) {
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let nc = model.coords();
     let mut com = s.com;
     if model.floating {
@@ -114,7 +114,7 @@ fn smooth_at(model: &Model, s: &State, x: &[f64; MAX_RATES], h: f64, ws: &mut Wo
 
 /// The smooth forces at the pose `ws` holds, the velocities there being the rates x.
 fn smooth_with_rates(model: &Model, s: &State, x: &[f64; MAX_RATES], ws: &mut Workspace, out: &mut [f64; MAX_RATES]) {
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let nc = model.coords();
     ws.qd[..nc].copy_from_slice(&x[off..off + nc]);
     ws.com_vel = if model.floating { DVec2::new(x[0], x[1]) } else { DVec2::ZERO };
@@ -124,7 +124,7 @@ fn smooth_with_rates(model: &Model, s: &State, x: &[f64; MAX_RATES], ws: &mut Wo
 
 /// The smooth forces at the pose and velocities `ws` holds.
 fn smooth_here(model: &Model, s: &State, ws: &Workspace, out: &mut [f64; MAX_RATES]) {
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let nc = model.coords();
     let mut q = [0.0; MAX_COORDS];
     velocity_forces(model, ws, &mut q);
@@ -159,7 +159,7 @@ fn substeps(model: &Model, s: &State, ws: &Workspace) -> u32 {
 /// pendulums, free flight, the passive tumbling biped) takes these sub-steps.
 fn advance(model: &Model, s: &mut State, ws: &mut Workspace, rows: &mut ContactRows, kick: &mut Kick, h: f64, second_order: bool) -> Result<(), String> {
     let nc = model.coords();
-    let off = if model.floating { 2 } else { 0 };
+    let off = model.coord_offset();
     let minv = inverse_diagonal(&ws.chol, nc, usize::from(model.floating));
     let mut f = Forces::zero();
     crate::pd::actuators(model, s, &minv, h, &mut f);

@@ -55,6 +55,30 @@ describe('stage layout', () => {
     }
   });
 
+  test('on a small phone whose status box and legend wrap lower, the ground goes lower so each character stands under them, as far as the square keeps 55 % of the width', () => {
+    for (const name of Sim.characters()) {
+      const sim = new Sim(name);
+      try {
+        const e = characterExtent(parseCharacterDrawing(Sim.characterSpec(name)), sim.linkPoses());
+        const top = (l: ReturnType<typeof stageLayout>) => l.groundY - e.maxY * characterPpm(l, e);
+        // 320 × 640 with the column's bottom at 162 px: under 180 px without it
+        expect(top(stageLayout(320, 640)), name).toBeLessThan(162);
+        const low = stageLayout(320, 640, undefined, 162);
+        expect(top(low), name).toBeGreaterThan(162);
+        expect(low.square.size).toBeGreaterThanOrEqual(0.55 * 320);
+        expect(low.square.y + low.square.size).toBeLessThanOrEqual(640 - BAR_ROOM);
+        // where that would leave too small a square, the square keeps its floor and the ground stops
+        const floor = stageLayout(320, 640, undefined, 400);
+        expect(floor.square.size).toBeCloseTo(0.55 * 320, 0);
+        expect(floor.groundY).toBeLessThan(400);
+        // a column that fits already changes nothing
+        expect(stageLayout(390, 844, undefined, 125)).toEqual(stageLayout(390, 844));
+      } finally {
+        sim.free();
+      }
+    }
+  });
+
   test('a tall stage puts the square under the ground, a wide one beside the character', () => {
     const phone = stageLayout(390, 844);
     expect(phone.square.y).toBeGreaterThan(phone.groundY);

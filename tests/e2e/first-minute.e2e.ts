@@ -278,6 +278,24 @@ describe('the first minute', () => {
     await a.page.screenshot({ path: screenshotPath('first-minute-phone-player.png') });
   });
 
+  test('a small phone (320 × 640): the status box and legend wrap to more lines, and every character stands whole under them, the square under it', async () => {
+    const a = await suite.open({ width: 320, height: 640, touch: true });
+    for (const c of (await a.state()).characters) {
+      await (await panelControl(a, 'Character')).selectOption(c);
+      await a.page.tap('.pn-close');
+      const s = await frames(a, 3);
+      expect(s.panel.open).toBe(false);
+      const column = (await a.page.locator('.top-left').boundingBox())!;
+      const char = s.characterBox!;
+      expect(char.y, `${c}: ${JSON.stringify(char)} under ${JSON.stringify(column)}`).toBeGreaterThan(column.y + column.height);
+      expect(inside(char, 320, 640), c).toBe(true);
+      expect(s.inputSquare.y).toBeGreaterThan(char.y + char.height);
+      expect(s.inputSquare.size).toBeGreaterThanOrEqual(0.55 * 320 - 1);
+      expect(overlap((await a.page.locator('#hud').boundingBox())!, (await a.page.locator('.panel-button').boundingBox())!), c).toBe(0);
+      await a.page.screenshot({ path: screenshotPath(`first-minute-small-phone-${c}.png`) });
+    }
+  });
+
   test('a broken link: its note stands clear of the status box and the banner, the address bar forgets it, and it goes when a good recording opens', async () => {
     const a = await suite.open({ hash: '#r=not-a-recording' });
     const s = await until(a, (x) => x.notice !== null, 'the notice');

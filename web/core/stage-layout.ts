@@ -30,19 +30,30 @@ const HUD_ROOM = 180;
 /** The stage is "tall" (the square goes under the ground) when it is this much higher than wide. */
 const TALL = 1.15;
 
-/** `bar`: px kept clear at the bottom (the bar's height as drawn; BAR_ROOM by default). */
-export function stageLayout(width: number, height: number, bar = BAR_ROOM): StageLayout {
+/** The least share of a tall stage's height the standing character takes. */
+const TALL_SHARE = 0.2;
+/** The least share of a tall stage's width the square keeps when the ground goes lower. */
+const TALL_SQUARE = 0.55;
+
+/**
+ * `bar`: px kept clear at the bottom (the bar's height as drawn; BAR_ROOM by default). `top`: the
+ * bottom of the status box and legend as drawn, px from the stage's top (0: not known).
+ */
+export function stageLayout(width: number, height: number, bar = BAR_ROOM, top = 0): StageLayout {
   const w = Math.max(1, width), h = Math.max(1, height);
   const barRoom = Math.max(BAR_ROOM, bar);
   if (h > TALL * w) {
     // the character in the upper part, the square below the ground line, both centred, and under
-    // the square the guide's card, clear of both
-    const groundY = Math.round(h * 0.42);
+    // the square the guide's card, clear of both. On a small phone the status box and legend wrap
+    // to more lines than the character's least share leaves room for: the ground goes lower, so
+    // the character stands whole under them, as far as the square keeps TALL_SQUARE of the width.
+    const lowest = h - barRoom - CARD_ROOM - 2 * EDGE - TALL_SQUARE * w;
+    const groundY = Math.round(Math.max(h * 0.42, Math.min(top + EDGE + TALL_SHARE * h, lowest)));
     const room = h - groundY - barRoom - CARD_ROOM - 2 * EDGE;
     const size = Math.max(1, Math.min(w - 2 * EDGE, room));
     // the status box and the legend stand over the character's place on a phone: the character
     // standing (Luxo stretched up) stays under them where the stage is tall enough
-    const share = Math.min(0.28, Math.max(0.2, (groundY - HUD_ROOM - EDGE) / h));
+    const share = Math.min(0.28, Math.max(TALL_SHARE, (groundY - HUD_ROOM - EDGE) / h));
     return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: share, characterRoom: w / 2 - EDGE, height: h };
   }
   // the character in the left part, the square in the right part, the square's foot near the ground

@@ -56,6 +56,7 @@ export class Screen {
   private lastNow: number | null = null;
   private playerWasActive = false;
   private cardsAt = '';
+  private statusAt = { size: '', px: 0 };
 
   constructor(private readonly p: ScreenParts) {}
 
@@ -68,7 +69,7 @@ export class Screen {
     fit(p.canvas, p.surf);
     // the bar at the bottom grows a row when it wraps (the player on a phone): keep clear of it as drawn
     const bar = p.canvas.parentElement?.querySelector<HTMLElement>('.bottom');
-    this.stage = stageLayout(p.surf.width, p.surf.height, bar ? bar.offsetHeight + 18 : undefined);
+    this.stage = stageLayout(p.surf.width, p.surf.height, bar ? bar.offsetHeight + 18 : undefined, this.statusRoom());
     p.live.square = this.stage.square;
     this.placeCards();
     p.timeline.visible = !p.player.active;
@@ -76,6 +77,16 @@ export class Screen {
     else this.present(p.live.frame(now, p.pointer().at), began, now);
     if (this.playerWasActive !== p.player.active) p.playerChanged();
     this.playerWasActive = p.player.active;
+  }
+
+  // The bottom of the status box and legend as drawn, the most it has been at this stage size: a
+  // line more (a challenge's goal, a lowered tempo) moves the ground at most once, never back and forth.
+  private statusRoom(): number {
+    const column = this.p.canvas.parentElement?.querySelector<HTMLElement>('.top-left');
+    const size = `${this.p.surf.width}x${this.p.surf.height}`;
+    if (size !== this.statusAt.size) this.statusAt = { size, px: 0 };
+    if (column) this.statusAt.px = Math.max(this.statusAt.px, column.offsetTop + column.offsetHeight);
+    return this.statusAt.px;
   }
 
   // the guide, the banner and the notices stand over the square, where the performer looks

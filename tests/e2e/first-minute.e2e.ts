@@ -283,11 +283,22 @@ describe('the first minute', () => {
     for (const c of (await a.state()).characters) {
       await (await panelControl(a, 'Character')).selectOption(c);
       await a.page.tap('.pn-close');
+      // the legend grows a line when the predictions first show a colour (the biped's "about to
+      // fall"), and the next frame lays the stage out again: both read at one moment, frame by frame
+      const where = () => {
+        const box = window.glimpse!.state().characterBox;
+        const bottom = document.querySelector('.top-left')!.getBoundingClientRect().bottom;
+        return { clear: box !== null && box.y > bottom, box, bottom };
+      };
+      let w = await a.page.evaluate(where);
+      for (let k = 0; k < 60 && !w.clear; k++) {
+        await frames(a, 1);
+        w = await a.page.evaluate(where);
+      }
+      expect(w.clear, `${c} under the status box and legend: ${JSON.stringify(w)}`).toBe(true);
       const s = await frames(a, 3);
       expect(s.panel.open).toBe(false);
-      const column = (await a.page.locator('.top-left').boundingBox())!;
       const char = s.characterBox!;
-      expect(char.y, `${c}: ${JSON.stringify(char)} under ${JSON.stringify(column)}`).toBeGreaterThan(column.y + column.height);
       expect(inside(char, 320, 640), c).toBe(true);
       expect(s.inputSquare.y).toBeGreaterThan(char.y + char.height);
       expect(s.inputSquare.size).toBeGreaterThanOrEqual(0.55 * 320 - 1);

@@ -68,6 +68,9 @@ describe('the gamepad', () => {
 
     // the stick performs: full up stretches the lamp, and the recording has what it did
     await manualClock(a);
+    // steps after the last input, so the stick's next one is an event of its own: inputs within one
+    // step replace each other (a loaded machine can switch the clock before the real one stepped)
+    await advance(a, { frames: 3 });
     const before = await a.state();
     await stick(a, 0, -1);
     await until(a, (s) => near(s.input.u, 0.5) && near(s.input.v, 1), 'the input at the top');

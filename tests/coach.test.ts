@@ -7,11 +7,11 @@ import { loadWasm } from './support/wasm';
 
 beforeAll(loadWasm);
 
-function guide(character = 'luxo') {
+function guide(character = 'luxo', mapping = 'hop') {
   const done: string[] = [];
   const host: CoachHost = {
     character: () => character,
-    mapping: () => 'hop',
+    mapping: () => mapping,
     words: (c) => parsePerform(Sim.characterSpec(c)),
     coached: (c) => done.includes(c),
     done: (c) => done.push(c),
@@ -30,6 +30,26 @@ describe('the guide', () => {
         for (const m of sim.mappings()) expect(Object.keys(w!.mappings), `${c} ${m}`).toContain(m);
       } finally {
         sim.free();
+      }
+    }
+  });
+
+  test('each step says its piece in at most 160 characters, for every character and mapping', () => {
+    // a laptop's card takes two lines of about 90 (at 1280 × 720 a third would reach up over the
+    // square's bottom labels; the first-minute browser test measures the card), a phone's four of 45
+    const still = { u: 0.5, v: 0.5 };
+    for (const c of Sim.characters()) {
+      const words = parsePerform(Sim.characterSpec(c))!;
+      for (const m of Object.keys(words.mappings)) {
+        const { coach } = guide(c, m);
+        const steps = [coach.frame(still, false, 1 / 60, false)!, coach.frame(still, true, 1 / 60, false)!];
+        for (const [du, dv] of [[0, -1], [0, 1], [-1, 0], [1, 0]]) coach.frame({ u: 0.5 + (du! * AXES_SPAN.u) / 2, v: 0.5 + (dv! * AXES_SPAN.v) / 2 }, true, 1 / 60, false);
+        steps.push(coach.frame(still, true, 1 / 60, false)!);
+        expect(steps.map((v) => v.kind), `${c} ${m}`).toEqual(['take', 'axes', 'try']);
+        for (const v of steps) {
+          const text = v.parts.map((p) => p.text).join('');
+          expect(text.length, `${c} ${m} ${v.kind}: ${text}`).toBeLessThanOrEqual(160);
+        }
       }
     }
   });

@@ -24,6 +24,22 @@ async function travel(a: App, from: { x: number; y: number }, to: { x: number; y
   }
 }
 
+/** The bottom labels stand this far above the input square's edge at least (presenter.ts: 6 px, less their halo). */
+const LABELS_ABOVE_EDGE = 4;
+
+/**
+ * The guide's card, at its step `step`, stands under the input square, clear of its bottom labels
+ * (a phone's card may reach up to them, over the square's edge), and over the bar.
+ */
+async function cardUnderSquare(a: App, step: number): Promise<void> {
+  const { inputSquare: sq, coach } = await a.state();
+  const card = (await a.page.locator('#coach').boundingBox())!;
+  const bar = (await a.page.locator('.bottom').boundingBox())!;
+  const where = `step ${step} (${coach?.text}): the card ${JSON.stringify(card)}, the square's bottom ${sq.y + sq.size}`;
+  expect(card.y, where).toBeGreaterThanOrEqual(sq.y + sq.size - LABELS_ABOVE_EDGE);
+  expect(overlap(card, bar), where).toBe(0);
+}
+
 describe('the first minute', () => {
   test('reaching for the tempo slider and coming back: the reach is undone, the lamp has not fallen, and the input waits to be taken again', async () => {
     const a = await suite.open();
@@ -143,6 +159,7 @@ describe('the first minute', () => {
     expect(await a.page.locator('#hud .hud-warn:visible').count()).toBe(0);
     // the colours are explained once the first predictions are drawn (a loaded machine may take a few frames)
     await shows(a, '#legend', 'stays up');
+    await cardUnderSquare(a, 1);
     await a.page.screenshot({ path: screenshotPath(`first-minute-1-${name}.png`) });
     const sq = s.inputSquare;
     const at = (u: number, v: number) => ({ x: sq.x + u * sq.size, y: sq.y + (1 - v) * sq.size });
@@ -151,6 +168,7 @@ describe('the first minute', () => {
     else await takeHold(a);
     s = await advance(a, { frames: 2 });
     expect(s.coach!.text).toMatch(/Up and down: crouch ↔ stretch/);
+    await cardUnderSquare(a, 2);
     await a.page.screenshot({ path: screenshotPath(`first-minute-2-${name}.png`) });
     // 2: down and up, left and right
     if (touch) {
@@ -165,6 +183,7 @@ describe('the first minute', () => {
     }
     s = await advance(a, { frames: 2 });
     expect(s.coach!.text).toMatch(/Hop: dip to the bottom/);
+    await cardUnderSquare(a, 3);
     await a.page.screenshot({ path: screenshotPath(`first-minute-3-${name}.png`) });
     // 3: performing a while (8 s of frames holding the input; a finger holds it down) and the guide takes its leave
     if (touch) await touchPath(a, [p0(at), p0(at), p0(at)], () => advance(a, { frames: 4 * 60 + 5 }));
@@ -188,6 +207,20 @@ describe('the first minute', () => {
     await a.page.keyboard.press('?');
     await a.page.locator('#help button', { hasText: 'guide again' }).click();
     expect((await frames(a, 2)).coach!.text).toMatch(/ring/);
+  });
+
+  test('on laptop and desktop screens the guide\'s card stands under the square, clear of its bottom labels, and over the bar', async () => {
+    for (const [width, height] of [[1366, 768], [1440, 900], [1920, 1080]] as const) {
+      const a = await suite.open({ width, height, firstVisit: true });
+      await frames(a, 3);
+      await cardUnderSquare(a, 1);
+      if (width === 1366) await a.page.screenshot({ path: screenshotPath('first-minute-laptop-card.png') });
+      // the last one the suite closes and checks; the others here
+      if (width !== 1920) {
+        await a.close();
+        expect(a.problems).toEqual([]);
+      }
+    }
   });
 
   test('the panel opens with only the essentials, every control explains itself in words and fits; the player shows only what applies', async () => {

@@ -55,7 +55,7 @@ describe('stage layout', () => {
     }
   });
 
-  test('on a small phone whose status box and legend wrap lower, the ground goes lower so each character stands under them, as far as the square keeps 55 % of the width', () => {
+  test('on a small phone whose status box and legend wrap lower, the ground goes lower so each character stands under them, as far as the square keeps 55 % of the width; past that the character stands smaller', () => {
     for (const name of Sim.characters()) {
       const sim = new Sim(name);
       try {
@@ -73,6 +73,15 @@ describe('stage layout', () => {
         expect(floor.groundY).toBeLessThan(400);
         // a column that fits already changes nothing
         expect(stageLayout(390, 844, undefined, 125)).toEqual(stageLayout(390, 844));
+        // 320 × 568: the ground can go no lower (the square is under 55 % already), so the square
+        // stays as it is and the character stands smaller, under the column
+        const small = stageLayout(320, 568, undefined, 144);
+        expect(small.square).toEqual(stageLayout(320, 568).square);
+        expect(top(small), name).toBeGreaterThan(144);
+        expect(top(stageLayout(320, 568, undefined, 125)), name).toBeGreaterThan(125);
+        expect(small.characterShare).toBeLessThan(stageLayout(320, 568).characterShare);
+        // and no smaller than a seventh of the height, whatever the column
+        expect(stageLayout(320, 568, undefined, 300).characterShare).toBeCloseTo(0.14, 6);
       } finally {
         sim.free();
       }

@@ -1,5 +1,5 @@
 // axe-core's checks (WCAG 2.1 A and AA) on every screen a performer meets, at a desktop's and a
-// phone's size: none of the serious or critical kind may be found.
+// phone's size (and a small phone's live screen): none of the serious or critical kind may be found.
 import AxeBuilder from '@axe-core/playwright';
 import { describe, expect, test } from 'vitest';
 import { readFileSync } from 'node:fs';
@@ -74,4 +74,15 @@ describe.each(SIZES)('accessibility at $name size', ({ name, width, height, touc
     await frames(a, 3);
     expect(await serious(a)).toEqual([]);
   });
+});
+
+test('accessibility on a small phone (320 × 568), where the panel\'s switch is its ☰ alone: the live screen, with the panel open', async () => {
+  const a = await suite.open({ width: 320, height: 568, touch: true, firstVisit: true });
+  await frames(a, 3);
+  expect(await a.page.getByRole('button', { name: 'Settings' }).isVisible()).toBe(true);
+  expect(await serious(a)).toEqual([]);
+  await a.page.tap('#panel-button');
+  await frames(a, 2);
+  expect(await serious(a)).toEqual([]);
+  await a.page.screenshot({ path: screenshotPath('axe-live-small-phone.png') });
 });

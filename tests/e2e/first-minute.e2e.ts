@@ -311,8 +311,8 @@ describe('the first minute', () => {
     await a.page.screenshot({ path: screenshotPath('first-minute-phone-player.png') });
   });
 
-  test('a small phone (320 × 640): the status box and legend wrap to more lines, and every character stands whole under them, the square under it', async () => {
-    const a = await suite.open({ width: 320, height: 640, touch: true });
+  test.each([640, 568])('a small phone (320 × %i): the status box and legend wrap to more lines, and every character stands whole under them, the square under it', async (height) => {
+    const a = await suite.open({ width: 320, height, touch: true });
     for (const c of (await a.state()).characters) {
       await (await panelControl(a, 'Character')).selectOption(c);
       await a.page.tap('.pn-close');
@@ -332,11 +332,14 @@ describe('the first minute', () => {
       const s = await frames(a, 3);
       expect(s.panel.open).toBe(false);
       const char = s.characterBox!;
-      expect(inside(char, 320, 640), c).toBe(true);
+      expect(inside(char, 320, height), c).toBe(true);
       expect(s.inputSquare.y).toBeGreaterThan(char.y + char.height);
-      expect(s.inputSquare.size).toBeGreaterThanOrEqual(0.55 * 320 - 1);
+      // the square keeps 55 % of the width where the ground can go lower for the column, else what the ground leaves it
+      expect(s.inputSquare.size).toBeGreaterThanOrEqual((height >= 640 ? 0.55 * 320 : 160) - 1);
+      // the character stands smaller rather than under the column, but not tiny
+      expect(char.height, c).toBeGreaterThan(0.1 * height);
       expect(overlap((await a.page.locator('#hud').boundingBox())!, (await a.page.locator('.panel-button').boundingBox())!), c).toBe(0);
-      await a.page.screenshot({ path: screenshotPath(`first-minute-small-phone-${c}.png`) });
+      await a.page.screenshot({ path: screenshotPath(`first-minute-small-phone-${height}-${c}.png`) });
     }
   });
 

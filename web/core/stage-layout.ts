@@ -34,6 +34,8 @@ const TALL = 1.15;
 const TALL_SHARE = 0.2;
 /** The least share of a tall stage's width the square keeps when the ground goes lower. */
 const TALL_SQUARE = 0.55;
+/** The least share of a tall stage's height the standing character takes to fit under the status column. */
+const TALL_LEAST = 0.14;
 
 /**
  * `bar`: px kept clear at the bottom (the bar's height as drawn; BAR_ROOM by default). `top`: the
@@ -52,8 +54,11 @@ export function stageLayout(width: number, height: number, bar = BAR_ROOM, top =
     const room = h - groundY - barRoom - CARD_ROOM - 2 * EDGE;
     const size = Math.max(1, Math.min(w - 2 * EDGE, room));
     // the status box and the legend stand over the character's place on a phone: the character
-    // standing (Luxo stretched up) stays under them where the stage is tall enough
-    const share = Math.min(0.28, Math.max(TALL_SHARE, (groundY - HUD_ROOM - EDGE) / h));
+    // standing (Luxo stretched up) stays under them where the stage is tall enough, and where the
+    // ground could go no lower (a small phone's square at its least) it stands smaller, under the
+    // column as drawn, down to TALL_LEAST
+    const under = top > 0 ? (groundY - top - EDGE / 2) / h : Infinity;
+    const share = Math.max(TALL_LEAST, Math.min(0.28, Math.max(TALL_SHARE, (groundY - HUD_ROOM - EDGE) / h), under));
     return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: share, characterRoom: w / 2 - EDGE, height: h };
   }
   // the character in the left part, the square in the right part, the square's foot near the ground

@@ -343,6 +343,26 @@ describe('the first minute', () => {
     }
   });
 
+  test.each([[844, 390], [667, 375]])('a phone held sideways (%i × %i), first visit: the panel starts closed, the character stands whole, clear of the status column and the guide\'s card, which keeps over the square', async (width, height) => {
+    const a = await suite.open({ width, height, touch: true, firstVisit: true });
+    const s = await frames(a, 3);
+    expect(s.panel).toEqual({ open: false, drawer: false });
+    expect(s.coach).not.toBeNull();
+    const char = s.characterBox!;
+    const sq = s.inputSquare;
+    const card = (await a.page.locator('#coach').boundingBox())!;
+    const column = (await a.page.locator('.top-left').boundingBox())!;
+    expect(inside(char, width, height)).toBe(true);
+    expect(overlap(char, card), `the card ${JSON.stringify(card)} over the character ${JSON.stringify(char)}`).toBe(0);
+    expect(overlap(char, column), `the column ${JSON.stringify(column)} over the character ${JSON.stringify(char)}`).toBe(0);
+    expect(overlap(column, { x: sq.x, y: sq.y, width: sq.size, height: sq.size }), 'the column over the square').toBe(0);
+    expect(card.x).toBeGreaterThanOrEqual(Math.min(sq.x, sq.x + sq.size / 2 - 150) - 0.5);
+    await a.page.screenshot({ path: screenshotPath(`first-minute-sideways-${width}.png`) });
+    // the panel opens beside the stage all the same
+    await a.page.tap('#panel-button');
+    expect((await frames(a, 2)).panel.open).toBe(true);
+  });
+
   test('a broken link: its note stands clear of the status box and the banner, the address bar forgets it, and it goes when a good recording opens', async () => {
     const a = await suite.open({ hash: '#r=not-a-recording' });
     const s = await until(a, (x) => x.notice !== null, 'the notice');

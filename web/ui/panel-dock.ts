@@ -1,11 +1,15 @@
-// Where the settings panel is: docked beside the stage on a wide screen (open at first), a drawer
-// under the stage on a narrow one (closed at first, so the character has the whole screen). The
-// button at the top right opens and closes it; Escape closes the drawer.
+// Where the settings panel is: docked beside the stage on a wide screen (open at first, unless the
+// screen is short too: a phone held sideways), a drawer under the stage on a narrow one (closed at
+// first, so the character has the whole screen). The button at the top right opens and closes it;
+// Escape closes the drawer.
 
 import type { Tooltip } from './controls';
 
 /** Narrower than this (CSS px) the panel is a drawer: style.css says the same in its @media rule. */
 export const DRAWER_BELOW_PX = 640;
+/** Lower than this (CSS px) a docked panel starts closed: beside it the stage would leave the
+ * character, the square and the guide's card no room (844 × 390, a phone held sideways). */
+export const SHORT_BELOW_PX = 560;
 
 export class PanelDock {
   private narrow: boolean;
@@ -31,7 +35,7 @@ export class PanelDock {
     head.append(title, close);
     panel.prepend(head);
     tips.attach(close, 'Put the settings away; the button at the top right brings them back.');
-    this.set(!this.narrow);
+    this.set(!this.narrow && window.innerHeight >= SHORT_BELOW_PX);
     button.addEventListener('click', () => {
       this.toggle();
       button.blur();

@@ -97,6 +97,7 @@ export class Screen {
     this.cardsAt = key;
     const area = this.p.canvas.parentElement!;
     area.style.setProperty('--focus-x', `${Math.round(sq.x + sq.size / 2)}px`);
+    area.style.setProperty('--focus-left', `${Math.round(sq.x)}px`);
     area.style.setProperty('--focus-w', `${Math.round(Math.max(300, sq.size))}px`);
   }
 

@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, type Recording } from '../../web/core/recording';
 import type { GlimpseState, PredictionDetail } from '../../web/ui/automation';
-import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, until, type App, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, shows, until, type App, performInputs } from './browser';
 
 const suite = browserSuite();
 
@@ -116,15 +116,20 @@ describe("the player's predictions", () => {
     expect(back.playerPredictions!.sourceHash).toBe(p.sourceHash);
     expect((await details(a, back.playerPredictions!.predictions.length, 'playerPrediction')).map((d) => d.hash)).toEqual(replayed.map((d) => d.hash));
 
-    // the toggle: off draws nothing, on again answers the same moment
+    // the legend says what the colours mean, as on the live screen
+    expect(await a.page.textContent('#legend')).toMatch(/stays up/);
+    // the toggle: off draws nothing (and the legend goes), on again answers the same moment
     await a.page.click('#player-predictions');
     await until(a, (s) => s.playerPredictions?.on === false, 'predictions off');
     // what is on screen is what the next frame drew
     const off = await frames(a, 2);
     expect(off.playerPredictions!.predictions).toEqual([]);
     expect(off.playerPredictions!.marker).toBeNull();
+    expect(await a.page.isVisible('#legend')).toBe(false);
     await a.page.click('#player-predictions');
     await answered(a, STEP);
+    await shows(a, '#legend', 'stays up');
+    expect(await a.page.isVisible('#legend')).toBe(true);
 
     // the live screen, the same performance from a reset: the piece's inputs given by a scripted
     // performer at the steps they were recorded, the pointer off the stage
@@ -158,11 +163,16 @@ describe("the player's predictions", () => {
   test('on a phone (390 × 844, touch), a gallery piece\'s link shows its predictions, legible, beside the character', async () => {
     const a = await suite.open({ width: 390, height: 844, touch: true, hash: link });
     await until(a, (s) => s.player !== null, 'the piece');
+    // opened straight into the player: no empty legend under the status box before anything is drawn
+    const legend = a.page.locator('#legend');
+    if (await legend.isVisible()) expect((await legend.textContent())!.trim()).not.toBe('');
     await manualClock(a);
     await playTo(a, STEP);
     const s = await answered(a, STEP);
     const p = s.playerPredictions!;
     expect(p.predictions.length).toBeGreaterThanOrEqual(3);
+    await shows(a, '#legend', 'stays up');
+    expect(await a.page.isVisible('#legend')).toBe(true);
     // not lifted 90 px for the finger (nobody's finger is on the square while a recording plays):
     // each stands by its input, moved at most a little to keep clear of the character's body
     for (const o of offsets(s)) expect(Math.hypot(o.dx, o.dy)).toBeLessThan(p.spacing / 2);

@@ -2,6 +2,8 @@
 // on screen now (a falling future only while those are shown, violet only while a mirror preview
 // is, the red dot only while automatic control steers).
 
+import type { OnScreen } from './live-view';
+
 export interface LegendState {
   visible: boolean;
   predictions: boolean;
@@ -28,10 +30,25 @@ const ITEMS: { key: keyof LegendState | 'ok'; swatch: string; text: (s: LegendSt
   { key: 'held', swatch: 'held', text: (s) => (s.held === 'touch' ? 'input held: touch and drag' : 'input held: move onto the ring') },
 ];
 
+/** The legend's entries for the miniatures and marks as drawn (the live screen's or the player's). */
+export function drawnLegend(o: OnScreen): Pick<LegendState, 'predictions' | 'falling' | 'failed' | 'motion'> {
+  const drawn = [...o.drawn.values()];
+  return {
+    predictions: drawn.length > 0,
+    falling: drawn.some((d) => d.look === 'falling'),
+    failed: drawn.some((d) => d.failed) ? 'faint' : o.culled.length > 0 ? 'marked' : null,
+    motion: drawn.some((d) => d.motion !== null),
+  };
+}
+
 export class Legend {
   private key = '';
 
-  constructor(private readonly root: HTMLElement) {}
+  // hidden until there is something to say: a link opens straight into the player, which never
+  // has the legend show, and an empty one is a bare dark bar under the status box
+  constructor(private readonly root: HTMLElement) {
+    root.hidden = true;
+  }
 
   update(s: LegendState): void {
     const shown = ITEMS.filter((i) => (i.key === 'ok' ? s.predictions : Boolean(s[i.key])));

@@ -73,7 +73,7 @@ export class PlayerMode {
   private readonly replays: (ReplayPredictionOptions & { predictions: ReplayPredictions }) | null;
   /** the input square of the last frame drawn (the manual clock's frames ask with it) */
   private square: Square | null = null;
-  private onScreen: OnScreen = NOTHING;
+  private drawn: OnScreen = NOTHING;
   private marker: Point | null = null;
   /** the recording's challenge, judged again from its replay when it was opened; null for none */
   private judged: Judged | null = null;
@@ -140,7 +140,7 @@ export class PlayerMode {
     const r = this.replays;
     if (!p || !r) return null;
     const s = r.settings();
-    const shown = this.onScreen.shown;
+    const shown = this.drawn.shown;
     return {
       on: r.predictions.on,
       step: p.step,
@@ -154,13 +154,18 @@ export class PlayerMode {
       sourceStep: shown?.source.steps ?? null,
       sourceHash: shown?.source.stateHash ?? null,
       current: shown?.current ?? false,
-      predictions: stateEntries(this.onScreen),
+      predictions: stateEntries(this.drawn),
     };
   }
 
   /** The set of predictions drawn in the last frame, null when none. */
   drawnPredictions(): DisplayedSet | null {
-    return this.onScreen.shown;
+    return this.drawn.shown;
+  }
+
+  /** The miniatures and marks drawn in the last frame. */
+  onScreen(): OnScreen {
+    return this.drawn;
   }
 
   /** The manual clock on or off (glimpse.debug.clock while the player shows a recording). */
@@ -260,7 +265,7 @@ export class PlayerMode {
     this.current = player;
     this.look = look;
     this.custom = this.canKeep ? rec.mappings.filter((m) => m.custom !== undefined).map((m) => m.name) : [];
-    this.onScreen = NOTHING;
+    this.drawn = NOTHING;
     this.marker = null;
     this.judged = judgeRecording(rec);
     // a recording opens playing in real time, whatever clock a test gave the one before
@@ -290,7 +295,7 @@ export class PlayerMode {
     this.current = null;
     this.look = null;
     this.replays?.predictions.stop();
-    this.onScreen = NOTHING;
+    this.drawn = NOTHING;
     this.marker = null;
     this.bar.update(null);
     this.onClose();
@@ -326,7 +331,7 @@ export class PlayerMode {
     const stage = stageLayout(width, height);
     this.ask(p, stage.square);
     if (!r.predictions.on) {
-      this.onScreen = NOTHING;
+      this.drawn = NOTHING;
       this.marker = null;
       return;
     }
@@ -341,7 +346,7 @@ export class PlayerMode {
       trails: s.trails,
       motion: s.motionCue,
     });
-    this.onScreen = drawn.onScreen;
+    this.drawn = drawn.onScreen;
     this.marker = drawn.marker;
   }
 

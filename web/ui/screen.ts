@@ -13,7 +13,7 @@ import { fit, type Surface } from './canvas';
 import type { AutoHud, Hud, HudInfo, PredictionHud } from './hud';
 import type { Coach } from '../core/coach';
 import type { CoachCard } from './coach-card';
-import type { Legend } from './legend';
+import { drawnLegend, type Legend } from './legend';
 import type { LiveView } from './live-view';
 import type { PlayerMode } from './player-mode';
 import type { TimelineBar } from './timeline-bar';
@@ -110,13 +110,9 @@ export class Screen {
     const display = p.session.settings.display;
     const ch = p.challenge();
     this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch) : null });
-    const drawn = [...p.view.onScreen.drawn.values()];
     p.legend.update({
       visible: display.legend,
-      predictions: drawn.length > 0,
-      falling: drawn.some((d) => d.look === 'falling'),
-      failed: drawn.some((d) => d.failed) ? 'faint' : p.view.onScreen.culled.length > 0 ? 'marked' : null,
-      motion: drawn.some((d) => d.motion !== null),
+      ...drawnLegend(p.view.onScreen),
       alternate: p.view.altOnScreen.drawn.size > 0 ? (f.alternates?.modeSwitch.key ?? null) : null,
       auto: f.auto !== null,
       held: p.held() === null ? null : p.coach.touch() ? 'touch' : 'pickup',
@@ -187,9 +183,10 @@ export class Screen {
       p.view.clear();
     }
     const display = p.session.settings.display;
-    p.legend.update({ visible: false, predictions: false, falling: false, failed: null, motion: false, alternate: null, auto: false, held: null });
     p.coach.card.show(null);
     p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display);
+    // a viewer of a link sees the performer's predictions: the same colours, the same words
+    p.legend.update({ visible: display.legend, ...drawnLegend(p.player.onScreen()), alternate: null, auto: p.player.player?.auto ?? false, held: null });
     this.meter.add(realSeconds, performance.now() - began);
     const s = p.player.state();
     const replay = s ? { name: s.name, character: s.character, time: s.time, duration: s.duration, speed: s.speed, playing: s.playing } : null;

@@ -31,6 +31,22 @@ async function replayToEnd(b: App): Promise<GlimpseState> {
   return until(b, (x) => x.player!.verdict !== null, 'the verdict at the end of the replay');
 }
 
+/** The player's bar lies inside the page, and every control of it inside the bar, its words on one line. */
+async function barWhole(b: App, width: number, height: number): Promise<void> {
+  const r = await b.page.evaluate(() => {
+    const box = (e: Element) => e.getBoundingClientRect().toJSON() as { x: number; y: number; width: number; height: number; right: number; bottom: number };
+    const bar = document.getElementById('player')!;
+    const parts = [...bar.children].filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => ({ id: e.id, box: box(e), lines: Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || '16')) }));
+    return { bar: box(bar), parts };
+  });
+  const where = JSON.stringify(r);
+  expect(r.bar.x >= 0 && r.bar.y >= 0 && r.bar.right <= width + 0.5 && r.bar.bottom <= height + 0.5, where).toBe(true);
+  for (const p of r.parts) {
+    expect(p.box.x >= r.bar.x - 0.5 && p.box.right <= r.bar.right + 0.5 && p.box.y >= r.bar.y - 0.5 && p.box.bottom <= r.bar.bottom + 0.5, `${p.id} inside the bar: ${where}`).toBe(true);
+    if (p.id !== 'player-scrub') expect(p.box.height, `${p.id} on one line: ${where}`).toBeLessThan(32);
+  }
+}
+
 describe('challenges', () => {
   test('choose one, perform it, and it is done at the step the judge says; the best time stays; its link is verified where it is opened', async () => {
     const a = await suite.open();
@@ -115,7 +131,9 @@ describe('challenges', () => {
   for (const [id, title] of [['luxo-steps', 'Up three steps'], ['biped-box', 'Step up onto the box'], ['luxo-ramp-gap', 'Over the gap']] as const) {
     test(`the terrain challenge ${id}: its verified link replays in its world and shows the verdict, on a desktop and on a phone`, async () => {
       const link = readFileSync(`${DIR}${id}.link`, 'utf8').trim();
-      for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }]) {
+      // (and beside the panel on a 1024 px screen, once: the bar's controls in two rows there)
+      const sizes = [{ width: 1280, height: 800 }, { width: 390, height: 844, touch: true }, ...(id === 'luxo-steps' ? [{ width: 1024, height: 768 }] : [])];
+      for (const size of sizes) {
         const b = await suite.open({ ...size, hash: link });
         const opened = await until(b, (x) => x.playerChallenge !== null, 'the judged link');
         expect(opened.playerChallenge).toMatchObject({ id, verdict: 'done', verified: true });
@@ -124,6 +142,7 @@ describe('challenges', () => {
         const end = await replayToEnd(b);
         expect(end.player!.verdict).toBe('exact');
         await frames(b, 2);
+        await barWhole(b, size.width, size.height);
         await b.page.screenshot({ path: screenshotPath(`glimpse-challenge-${id}-verified-${size.width}x${size.height}.png`) });
       }
     });

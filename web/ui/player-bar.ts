@@ -76,7 +76,7 @@ export class PlayerBar {
     this.scrub.addEventListener('input', () => controls.seek(Number(this.scrub.value)));
     this.scrub.addEventListener('change', release);
     this.time = el('span', 'player-time', 'bar-time');
-    const loopLabel = el('label', 'player-loop-label');
+    const loopLabel = el('label', 'player-loop-label', 'player-toggle');
     this.loop = el('input', 'player-loop');
     this.loop.type = 'checkbox';
     this.loop.addEventListener('change', (e) => {
@@ -93,7 +93,7 @@ export class PlayerBar {
       release(e);
     });
     this.predictionsLabel.append(this.predictions, ' predictions');
-    this.verdict = el('span', 'player-verdict');
+    this.verdict = el('span', 'player-verdict', 'player-verdict');
     this.verdict.setAttribute('role', 'status');
     // a recording performed with someone's own mappings carries them: the viewer can keep them
     this.keep = el('button', 'player-keep');

@@ -132,6 +132,10 @@ describe('the first minute', () => {
     const body = a.page.locator('.help-body');
     const { scrollHeight, clientHeight } = await body.evaluate((el) => ({ scrollHeight: el.scrollHeight, clientHeight: el.clientHeight }));
     expect(scrollHeight).toBeGreaterThan(clientHeight);
+    // each colour's meaning: beside its name on a desktop, under it (the whole width) on a phone
+    const [dt, dd] = await a.page.evaluate(() => [...document.querySelectorAll('.help-cues dt, .help-cues dd')].slice(0, 2).map((e) => e.getBoundingClientRect().toJSON() as DOMRect));
+    if (touch) expect(dd!.x === dt!.x && dd!.y >= dt!.y + dt!.height - 0.5, JSON.stringify({ dt, dd })).toBe(true);
+    else expect(dd!.x, JSON.stringify({ dt, dd })).toBeGreaterThan(dt!.x + dt!.width);
     await a.page.screenshot({ path: screenshotPath(`first-minute-help-${name}.png`) });
     const b = (await body.boundingBox())!;
     if (touch) await touchDrag(a, { x: b.x + b.width / 2, y: b.y + b.height * 0.8 }, { x: b.x + b.width / 2, y: b.y + b.height * 0.2 }, 10);

@@ -44,8 +44,8 @@ export function drawnLegend(o: OnScreen): Pick<LegendState, 'predictions' | 'fal
 export class Legend {
   private key = '';
 
-  // hidden until there is something to say: a link opens straight into the player, which never
-  // has the legend show, and an empty one is a bare dark bar under the status box
+  // hidden until there is something to say (a link opens straight into the player, which has drawn
+  // nothing yet): an empty legend is a bare dark bar under the status box
   constructor(private readonly root: HTMLElement) {
     root.hidden = true;
   }

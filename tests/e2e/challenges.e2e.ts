@@ -36,7 +36,7 @@ async function barWhole(b: App, width: number, height: number): Promise<void> {
   const r = await b.page.evaluate(() => {
     const box = (e: Element) => e.getBoundingClientRect().toJSON() as { x: number; y: number; width: number; height: number; right: number; bottom: number };
     const bar = document.getElementById('player')!;
-    const parts = [...bar.children].filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => ({ id: e.id, box: box(e), lines: Math.round(e.getBoundingClientRect().height / parseFloat(getComputedStyle(e).lineHeight || '16')) }));
+    const parts = [...bar.children].filter((e) => (e as HTMLElement).offsetParent !== null).map((e) => ({ id: e.id, box: box(e) }));
     return { bar: box(bar), parts };
   });
   const where = JSON.stringify(r);

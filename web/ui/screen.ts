@@ -57,8 +57,15 @@ export class Screen {
   private playerWasActive = false;
   private cardsAt = '';
   private statusAt = { size: '', px: 0 };
+  /** the stage's bottom bar and top-left column, whose sizes as drawn the layout keeps clear of */
+  private readonly bar: HTMLElement | null;
+  private readonly column: HTMLElement | null;
 
-  constructor(private readonly p: ScreenParts) {}
+  constructor(private readonly p: ScreenParts) {
+    const area = p.canvas.parentElement;
+    this.bar = area?.querySelector<HTMLElement>('.bottom') ?? null;
+    this.column = area?.querySelector<HTMLElement>('.top-left') ?? null;
+  }
 
   /** One animation frame at rAF's `now`. */
   frame(now: number): void {
@@ -68,8 +75,7 @@ export class Screen {
     this.lastNow = now;
     fit(p.canvas, p.surf);
     // the bar at the bottom grows a row when it wraps (the player on a phone): keep clear of it as drawn
-    const bar = p.canvas.parentElement?.querySelector<HTMLElement>('.bottom');
-    this.stage = stageLayout(p.surf.width, p.surf.height, bar ? bar.offsetHeight + 18 : undefined, this.statusRoom());
+    this.stage = stageLayout(p.surf.width, p.surf.height, this.bar ? this.bar.offsetHeight + 18 : undefined, this.statusRoom());
     p.live.square = this.stage.square;
     this.placeCards();
     p.timeline.visible = !p.player.active;
@@ -82,10 +88,9 @@ export class Screen {
   // The bottom of the status box and legend as drawn, the most it has been at this stage size: a
   // line more (a challenge's goal, a lowered tempo) moves the ground at most once, never back and forth.
   private statusRoom(): number {
-    const column = this.p.canvas.parentElement?.querySelector<HTMLElement>('.top-left');
     const size = `${this.p.surf.width}x${this.p.surf.height}`;
     if (size !== this.statusAt.size) this.statusAt = { size, px: 0 };
-    if (column) this.statusAt.px = Math.max(this.statusAt.px, column.offsetTop + column.offsetHeight);
+    if (this.column) this.statusAt.px = Math.max(this.statusAt.px, this.column.offsetTop + this.column.offsetHeight);
     return this.statusAt.px;
   }
 

@@ -11,7 +11,7 @@ import { Session } from '../web/core/session';
 import { KEYFRAME_SECONDS } from '../web/core/takes/live-take';
 import { defaultSettings, type KeyValueStore, Preferences } from '../web/core/preferences';
 import { simPhysics } from '../web/core/sim-physics';
-import { KEEP_MIN_STEPS } from '../web/core/takes/takes';
+import { KEEP_MIN_STEPS, takeLabel } from '../web/core/takes/takes';
 import { Sim } from '../web/physics';
 import { loadWasm } from './support/wasm';
 
@@ -215,6 +215,17 @@ describe('scrubbing back and re-taking', () => {
     s.reset();
     expect(s.timeline.state().takes.map((t) => [t.name, t.live])).toEqual([['take 1', false], ['take 2', true]]);
     expect(s.timeline.takes.finished()[0]!.recording.endStep).toBeGreaterThanOrEqual(KEEP_MIN_STEPS);
+  });
+
+  test('the bar\'s list names a take\'s character only once the takes are of more than one', () => {
+    const { s, perform } = bipedSession();
+    perform(180);
+    s.reset();
+    const label = () => s.timeline.state().takes.map((t, _, all) => takeLabel(t, all, s.sim.dt));
+    expect(label()).toEqual(['take 1 · 3.0 s', '● take 2']);
+    perform(180);
+    s.setCharacter('luxo');
+    expect(label()).toEqual(['take 1 · biped · 3.0 s', 'take 2 · biped · 3.0 s', '● take 3 · luxo']);
   });
 
   test('a take stops at the longest a recording holds; scrubbing back re-takes from a good moment', () => {

@@ -347,6 +347,34 @@ describe('the first minute', () => {
     }
   });
 
+  test('a small phone (320 × 640), first visit: every character\'s every mapping says its directions in a card clear of the square\'s bottom labels', async () => {
+    // the directions' step is the guide's longest, and its words are each mapping's own
+    const a = await suite.open({ width: 320, height: 640, touch: true, firstVisit: true });
+    let s = await frames(a, 3);
+    for (const c of s.characters) {
+      if (s.character !== c) {
+        await (await panelControl(a, 'Character')).selectOption(c);
+        await a.page.tap('.pn-close');
+      }
+      s = await frames(a, 3);
+      expect(s.coach?.text, c).toMatch(/Touch the square and drag/);
+      const sq = s.inputSquare;
+      const mid = { x: sq.x + sq.size / 2, y: sq.y + sq.size / 2 };
+      await touchDrag(a, mid, { x: mid.x + 4, y: mid.y }, 2);
+      for (const m of s.mappings) {
+        if ((await a.state()).mapping !== m) {
+          await (await panelControl(a, 'Mapping')).selectOption(m);
+          await a.page.tap('.pn-close');
+        }
+        const now = await frames(a, 2);
+        expect(now.mapping).toBe(m);
+        expect(now.coach?.text, `${c} ${m}`).toMatch(/^Up and down/);
+        await cardUnderSquare(a, 2);
+      }
+    }
+    await a.page.screenshot({ path: screenshotPath('first-minute-small-phone-directions.png') });
+  });
+
   test.each([[844, 390], [667, 375]])('a phone held sideways (%i × %i), first visit: the panel starts closed, the character stands whole, clear of the status column and the guide\'s card, which keeps over the square', async (width, height) => {
     const a = await suite.open({ width, height, touch: true, firstVisit: true });
     const s = await frames(a, 3);

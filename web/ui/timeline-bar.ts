@@ -3,6 +3,7 @@
 // between branches, and "now" to return to the head. Re-taking is done by resuming (Space) at a
 // past moment; the bar says so while scrubbing.
 import type { RecordingState } from '../core/takes/live-take';
+import { takeLabel } from '../core/takes/takes';
 
 export interface TimelineControls {
   scrubTo(step: number): void;
@@ -89,8 +90,7 @@ export class TimelineBar {
         ...r.takes.map((t) => {
           const o = document.createElement('option');
           o.value = String(t.id);
-          const from = t.parent !== null && t.from !== null ? ` (re-take at ${(t.from * dt).toFixed(1)} s)` : '';
-          o.textContent = `${t.live ? '● ' : ''}${t.name} · ${t.character}${from}${t.live ? '' : ` · ${(t.steps * dt).toFixed(1)} s`}`;
+          o.textContent = takeLabel(t, r.takes, dt);
           return o;
         }),
       );

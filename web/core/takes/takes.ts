@@ -30,6 +30,17 @@ export interface TakeInfo extends TakeHead {
   live: boolean;
 }
 
+/**
+ * A take's line in the bar's list: "● take 2 · 3.1 s", with the character named only when the
+ * takes are of more than one (the status box names the one on screen, and a phone's list is
+ * 96 px wide), and a re-take's moment.
+ */
+export function takeLabel(t: TakeInfo, all: readonly TakeInfo[], dt: number): string {
+  const who = all.some((o) => o.character !== t.character) ? ` · ${t.character}` : '';
+  const from = t.parent !== null && t.from !== null ? ` (re-take at ${(t.from * dt).toFixed(1)} s)` : '';
+  return `${t.live ? '● ' : ''}${t.name}${who}${from}${t.live ? '' : ` · ${(t.steps * dt).toFixed(1)} s`}`;
+}
+
 /** A finished take with everything needed to keep it across a reload (takes/take-archive.ts). */
 export interface FinishedTake extends TakeHead {
   recording: Recording;

@@ -182,7 +182,20 @@ describe("the player's predictions", () => {
       expect(q.at!.y).toBeGreaterThanOrEqual(0);
       expect(q.at!.y).toBeLessThanOrEqual(844);
     }
+    // the square's edges say what each direction did in this mapping, as while performing, not u and v
+    await a.page.evaluate(() => {
+      const seen = new Set<string>();
+      const fill = CanvasRenderingContext2D.prototype.fillText;
+      CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
+        seen.add(text);
+        return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
+      };
+      (window as Window & { drawnTexts?: () => string[] }).drawnTexts = () => [...seen];
+    });
     await frames(a, 2);
+    const texts = await a.page.evaluate(() => (window as Window & { drawnTexts?: () => string[] }).drawnTexts!());
+    expect(texts).toEqual(expect.arrayContaining(['↑ stretch', '↓ crouch', '← lean back', 'lean forward →']));
+    expect(texts).not.toContain('u →');
     await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions-phone.png') });
   }, 60_000);
 });

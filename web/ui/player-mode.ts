@@ -6,6 +6,7 @@
 // (core/predictions/replay-predictions.ts, ui/replay-view.ts), unless the bar's toggle is off.
 import { judgeRecording, verdictText, type Judged } from '../core/challenges/challenge';
 import { characterExtent, parseCharacterDrawing, type CharacterDrawing, type Extent } from '../core/character';
+import { parsePerform, type PerformWords } from '../core/coach';
 import type { Input, Square } from '../core/input';
 import { ManualClock, type Advanced, type AdvanceRequest } from '../core/manual-clock';
 import { Player, type PlayerState } from '../core/player';
@@ -57,9 +58,16 @@ export interface ReplayPredictionsState {
 
 const NOTHING: OnScreen = { shown: null, drawn: new Map(), culled: [] };
 
+/** How the replay's character is drawn, and its words for the square's directions. */
+interface Look {
+  drawing: CharacterDrawing;
+  extent: Extent;
+  words: PerformWords | null;
+}
+
 export class PlayerMode {
   private current: Player | null = null;
-  private look: { drawing: CharacterDrawing; extent: Extent } | null = null;
+  private look: Look | null = null;
   private readonly painter = new SimFramePainter();
   private readonly bar: PlayerBar;
   private readonly physics: Physics;
@@ -248,13 +256,14 @@ export class PlayerMode {
   /** Opens `rec`, paused at its in mark. */
   open(rec: Recording, what = 'This recording'): boolean {
     let player: Player;
-    let look: { drawing: CharacterDrawing; extent: Extent };
+    let look: Look;
     try {
       // a character from a file comes with the recording: known from here on, as if opened
       if (rec.characterJson !== undefined) this.physics.adopt?.(rec.character, rec.characterJson);
       const sim = this.physics.create(rec.character, worldOf(rec));
-      const drawing = parseCharacterDrawing(this.physics.characterSpec(rec.character));
-      look = { drawing, extent: characterExtent(drawing, sim.linkPoses()) };
+      const spec = this.physics.characterSpec(rec.character);
+      const drawing = parseCharacterDrawing(spec);
+      look = { drawing, extent: characterExtent(drawing, sim.linkPoses()), words: parsePerform(spec) };
       // the player owns the Sim from here (and frees it if it cannot play the recording)
       player = new Player(rec, sim);
     } catch (e) {

@@ -95,4 +95,14 @@ describe('stage layout', () => {
     expect(desk.square.x).toBeGreaterThan(desk.characterX);
     expect(desk.square.y + desk.square.size).toBeLessThanOrEqual(desk.groundY);
   });
+
+  test('a phone\'s short stage above its open drawer keeps the square under the status column, its foot on the ground; where the column stands higher the square stays centred', () => {
+    // 390 px wide, 404 px over the drawer; the status box and legend reach 145 px down, over all of the width
+    const open = stageLayout(390, 404, BAR_ROOM, 145);
+    expect(open.square.y).toBeGreaterThanOrEqual(145);
+    expect(open.square.y + open.square.size).toBeLessThanOrEqual(open.groundY + 1e-9);
+    expect(open.square.size).toBe(stageLayout(390, 404).square.size);
+    // a desktop's column (its bottom at 110 px) is higher than the centred square's top
+    for (const [w, h] of [[1280, 720], [1024, 768], [844, 390]] as const) expect(stageLayout(w, h, BAR_ROOM, 110).square).toEqual(stageLayout(w, h).square);
+  });
 });

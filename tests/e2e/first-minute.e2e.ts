@@ -303,6 +303,12 @@ describe('the first minute', () => {
     const panel = (await a.page.locator('#panel').boundingBox())!;
     expect(overlap(panel, s.characterBox!)).toBe(0);
     expect(inside(panel, 390, 844)).toBe(true);
+    // on the short stage above it, the square and its top label stand under the status column,
+    // which gives up the legend's lines for the settings' moment
+    expect(await a.page.locator('#legend').isVisible()).toBe(false);
+    const column = (await a.page.locator('.top-left').boundingBox())!;
+    expect(s.inputSquare.y, `the square ${JSON.stringify(s.inputSquare)} under the column ${JSON.stringify(column)}`).toBeGreaterThanOrEqual(column.y + column.height);
+    expect(s.inputSquare.y + s.inputSquare.size).toBeLessThanOrEqual(panel.y);
     await a.page.screenshot({ path: screenshotPath('first-minute-phone-drawer.png') });
     // the player's bar fits too, its title whole
     await panelButton(a, 'Luxo backflip');

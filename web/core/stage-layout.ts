@@ -66,7 +66,9 @@ export function stageLayout(width: number, height: number, bar = BAR_ROOM, top =
   const size = Math.max(1, Math.min(h * 0.62, w * 0.44, groundY - EDGE, h - barRoom - EDGE));
   const right = w * 0.5;
   const x = Math.min(w - EDGE - size, right + (w - right - size) / 2);
-  const y = Math.max(EDGE, Math.min((h - size) / 2, groundY - size, h - barRoom - size));
+  // centred in the height, but under the status column where the square's foot can still reach
+  // the ground (a phone's short stage above its open settings drawer: the column spans its width)
+  const y = Math.max(EDGE, Math.min(Math.max((h - size) / 2, top + EDGE / 2), groundY - size, h - barRoom - size));
   const characterX = Math.max(w * 0.25, Math.min(w * 0.34, x - size * 0.45));
   return { square: { x, y, size }, characterX, groundY, characterShare: 0.42, characterRoom: Math.min(characterX, x - characterX) - EDGE, height: h };
 }

@@ -1,6 +1,7 @@
 // What the performer does with a recording: share it as a link, save it as a file and open one,
 // export it as video or motion data. It acts on the recording in front of the performer: the one
 // the player shows, else the live take (cut at its out mark). Every failure is said in the notice.
+import { parsePerform } from '../core/coach';
 import { characterExtent, parseCharacterDrawing } from '../core/character';
 import { fullAppUrl } from '../core/embed';
 import { bodyNames, motionCsv, motionData, motionJson } from '../core/motion-export';
@@ -106,7 +107,8 @@ export class RecordingDesk implements RecordingActions {
     this.attempt('The video could not be exported', async () => {
       const rec = this.current();
       const { physics } = this.o;
-      const drawing = parseCharacterDrawing(physics.characterSpec(rec.character));
+      const spec = physics.characterSpec(rec.character);
+      const drawing = parseCharacterDrawing(spec);
       const probe = physics.create(rec.character, worldOf(rec));
       const extent = characterExtent(drawing, probe.linkPoses());
       const seconds = (rec.endStep - rec.marks.in) * probe.dt;
@@ -117,6 +119,7 @@ export class RecordingDesk implements RecordingActions {
         const blob = await exportWebm(rec, physics.create(rec.character, worldOf(rec)), {
           drawing,
           extent,
+          words: parsePerform(spec),
           wireframe: this.o.wireframe(),
           onProgress: (f) => this.o.notice.show('info', `Exporting video… ${Math.round(100 * f)} %`),
         });

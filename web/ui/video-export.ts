@@ -2,6 +2,7 @@
 // drawn onto a canvas of its own, captured with canvas.captureStream + MediaRecorder. Real time
 // because MediaRecorder stamps frames with the wall clock: the video then runs at the speed of
 // the physics. From the in mark to the end of the (shared, cut) recording.
+import type { PerformWords } from '../core/coach';
 import type { CharacterDrawing, Extent } from '../core/character';
 import { Replayer, type Recording, type SimLike } from '../core/recording';
 import { SimFramePainter, type SimFrameSource } from './sim-frame';
@@ -13,6 +14,8 @@ export interface VideoOptions {
   drawing: CharacterDrawing;
   extent: Extent;
   wireframe: boolean;
+  /** the character's words for the square's directions */
+  words?: PerformWords | null;
   width?: number;
   height?: number;
   fps?: number;
@@ -49,7 +52,7 @@ export async function exportWebm(rec: Recording, sim: VideoSim, o: VideoOptions)
   try {
     const replayer = new Replayer(rec, sim, { keyframeEvery: 0 });
     replayer.advance(rec.marks.in);
-    const draw = (realSeconds: number) => painter.draw(ctx, width, height, sim, { drawing: o.drawing, extent: o.extent, wireframe: o.wireframe, inputSquare: true, auto: replayer.auto }, realSeconds);
+    const draw = (realSeconds: number) => painter.draw(ctx, width, height, sim, { drawing: o.drawing, extent: o.extent, wireframe: o.wireframe, inputSquare: true, auto: replayer.auto, words: o.words ?? null }, realSeconds);
     draw(0);
     const stream = canvas.captureStream(o.fps ?? 30);
     const recorder = new MediaRecorder(stream, { mimeType: type, videoBitsPerSecond: 4_000_000 });

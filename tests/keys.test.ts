@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { PATTERN_TABLE } from '../web/core/sampling';
+import { bannerFor } from '../web/ui/hud';
 import { actionFor, SHORTCUTS, type KeyLike } from '../web/ui/keys';
 
 const key = (k: string, code: string, extra: Partial<KeyLike> = {}): KeyLike => ({
@@ -81,5 +82,24 @@ describe('keyboard shortcuts', () => {
     const at = PATTERN_TABLE.map((row) => p.indexOf(row.label));
     expect(at.every((i) => i >= 0)).toBe(true);
     expect([...at].sort((a, b) => a - b)).toEqual(at);
+  });
+});
+
+describe('the banner on a touch screen', () => {
+  test('names no key and offers the key\'s own action as a button; with a keyboard it names the key', () => {
+    const at = (s: Partial<{ error: string | null; failed: boolean; paused: boolean }>, touch: boolean) => bannerFor({ error: null, failed: false, paused: false, touch, ...s });
+    const r = actionFor(key('r', 'KeyR'))!.type;
+    const space = actionFor(key(' ', 'Space'))!.type;
+    expect(at({ failed: true }, true)).toEqual({ text: 'Fallen', kind: 'failed', action: { label: 'Start again', command: r } });
+    expect(at({ paused: true }, true)).toMatchObject({ kind: 'paused', action: { label: 'Play', command: space } });
+    expect(at({ error: 'NaN in the state', failed: true }, true)).toMatchObject({ kind: 'error', text: 'Simulation error: NaN in the state', action: { command: r } });
+    for (const s of [{ failed: true }, { paused: true }, { error: 'x' }]) {
+      expect(at(s, true).text).not.toMatch(/press|Space|\bR\b/);
+      expect(at(s, false).action).toBeNull();
+      expect(at(s, false).text).toMatch(/press R|Space plays/);
+    }
+    // the error wins over a fall, a fall over a pause; nothing to say, no banner
+    expect(at({ failed: true, paused: true }, true).kind).toBe('failed');
+    expect(at({}, true)).toEqual({ text: '', kind: '', action: null });
   });
 });

@@ -79,7 +79,7 @@ async function start(): Promise<void> {
   const pointer = stagePointer(canvas, { session, live, label, held: () => held() || pad.state().holding });
   const screen = new Screen({
     canvas, surf: view.surface, session, live, view, player, timeline, predictions, autopilot,
-    hud: new Hud(byId('hud'), byId('banner')),
+    hud: new Hud(byId('hud'), byId('banner'), (command) => run({ type: command })),
     archive: new TakeArchive(store, (m) => notice.show('error', m)),
     workers: () => pool.size,
     legend: new Legend(byId('legend')),

@@ -1,7 +1,7 @@
 // The main screen in headless Chromium, against the production build: what a performer sees and
 // what every control does, read back through window.glimpse and the canvas pixels.
 import { describe, expect, test } from 'vitest';
-import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, screenshotPath, shows, touchDrag, until, type App } from './browser';
+import { advance, browserSuite, frames, inputReaches, manualClock, moveToInput, open, panelButton, panelControl, screenshotPath, shows, touchDrag, until, type App } from './browser';
 
 // every test also insists the page logged no error and loaded every resource (see browserSuite)
 const suite = browserSuite();
@@ -100,6 +100,30 @@ describe('the main screen', () => {
     // a drag of a tenth of the square right and a fifth down, started anywhere
     await touchDrag(a, { x: sq.x + 40, y: sq.y + 40 }, { x: sq.x + 40 + 0.1 * sq.size, y: sq.y + 40 + 0.2 * sq.size });
     await inputReaches(a, s.input.u + 0.1, s.input.v - 0.2);
+  });
+
+  test('on a touch screen the banner names no key: a fall offers Start again, a pause Play, each a button a finger takes', async () => {
+    const a = await start({ width: 390, height: 844, touch: true });
+    await (await panelControl(a, 'Character')).selectOption('biped');
+    await a.page.tap('.pn-close');
+    const sq = (await a.state()).inputSquare;
+    await touchDrag(a, { x: sq.x + 0.5 * sq.size, y: sq.y + 0.5 * sq.size }, { x: sq.x + 0.55 * sq.size, y: sq.y + 0.5 * sq.size }, 2);
+    // leaning all the way forward for 4 s: the biped falls
+    await a.page.evaluate(() => window.glimpse!.debug.holdInput(1, 1, 720));
+    expect((await frames(a, 3)).failed).toBe(true);
+    await shows(a, '#banner', 'Fallen');
+    expect(await a.page.textContent('#banner')).not.toMatch(/press R/);
+    await a.page.screenshot({ path: screenshotPath('glimpse-phone-fallen.png') });
+    await a.page.tap('#banner .banner-action');
+    const again = await until(a, (x) => !x.failed && x.steps < 60, 'started again');
+    expect(again.character).toBe('biped');
+    expect(await a.page.isVisible('#banner')).toBe(false);
+    await a.page.keyboard.press('Space');
+    await shows(a, '#banner', 'Paused');
+    expect(await a.page.textContent('#banner')).not.toMatch(/Space/);
+    await a.page.tap('#banner .banner-action');
+    expect((await frames(a, 2)).paused).toBe(false);
+    expect(await a.page.isVisible('#banner')).toBe(false);
   });
 
   test('Space pauses (time stops), . steps one frame, Space resumes', async () => {

@@ -5,7 +5,7 @@
 // turns them off; a character with nothing to switch to shows none.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, moveToInput, panelControl, pause, screenshotPath, until, type App } from './browser';
+import { browserSuite, frames, moveToInput, panelControl, pause, screenshotPath, touchDrag, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -92,6 +92,41 @@ describe('mode-change previews', () => {
     await box.click();
     await pause(a);
     await bothSettled(a);
+  });
+
+  test('on a touch screen the marker names the control a finger uses, not a key: Mirror, or the Mapping list\'s entry', async () => {
+    const a = await suite.open({ width: 390, height: 844, touch: true });
+    await a.page.evaluate(() => {
+      const seen = new Set<string>();
+      const fill = CanvasRenderingContext2D.prototype.fillText;
+      CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
+        seen.add(text);
+        return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
+      };
+      (window as Window & { drawnTexts?: () => string[] }).drawnTexts = () => {
+        const out = [...seen];
+        seen.clear();
+        return out;
+      };
+    });
+    const drawn = () => a.page.evaluate(() => (window as Window & { drawnTexts?: () => string[] }).drawnTexts!());
+    for (const [character, cap, what] of [['biped', 'Mirror', 'swap legs'], ['cat', 'Mapping', '2 · trot']] as const) {
+      await (await panelControl(a, 'Character')).selectOption(character);
+      await a.page.tap('.pn-close');
+      const sq = (await a.state()).inputSquare;
+      const mid = { x: sq.x + sq.size / 2, y: sq.y + sq.size / 2 };
+      await touchDrag(a, { x: mid.x, y: mid.y + 20 }, mid, 4);
+      await pause(a);
+      await drawn();
+      await until(a, (x) => x.alternates !== null && x.alternates.current && x.alternates.predictions.some((q) => q.drawn), `${character}'s previews drawn`);
+      await frames(a, 2);
+      const texts = await drawn();
+      expect(texts, character).toEqual(expect.arrayContaining([cap, what]));
+      expect(texts, character).not.toContain('Tab');
+      expect(await a.page.textContent('#legend'), character).toContain(`after ${cap}`);
+      await a.page.screenshot({ path: screenshotPath(`glimpse-mode-previews-touch-${character}.png`) });
+      await a.page.keyboard.press('Space');
+    }
   });
 
   test('on the cat\'s unmirrored mapping the preview is the next mapping, its key the digit', async () => {

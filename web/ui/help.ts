@@ -48,7 +48,7 @@ export class Help {
     for (const text of [
       'The square beside the character (under it on a phone) is your input: every place in it is a pose. Move the pointer onto the ring to take hold. Off the square the input holds still, so you can reach for the settings without moving the character. A click in the square jumps there. On a touch screen, touch anywhere and drag.',
       'The small figures around the input are predictions. Each one stands where you could move to, and shows the pose the character reaches if you move there and hold for the look-ahead (the mouse wheel sets it). Move towards the future you want.',
-      'Fallen? R starts again. Space pauses; the predictions keep answering, so you can look ahead from a still moment. [ and ] change the tempo. Without a keyboard, Settings has Pause and Reset.',
+      'Fallen? R starts again. Space pauses; the predictions keep answering, so you can look ahead from a still moment. [ and ] change the tempo. On a touch screen the banner\'s button starts again or plays; Settings has Pause and Reset too.',
       'A turns on automatic control: it steers one direction of the square to keep the balance (the red dot) while you steer the other.',
     ])
       first.append(el('li', text));

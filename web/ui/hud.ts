@@ -1,6 +1,7 @@
 // The performer's status box (character and mapping, tempo and look-ahead, automatic control,
 // the take being recorded; on request the budget figures and the state hash) and the banner
-// (fallen, paused, simulation error). Plain DOM text, updated a few times a second so the numbers
+// (fallen, paused, simulation error; on a touch screen with the button that moves on, where a
+// keyboard's performer has a key). Plain DOM text, updated a few times a second so the numbers
 // are readable; state changes show at once.
 import { formatTempo } from '../core/tempo';
 
@@ -59,6 +60,23 @@ export interface HudInfo {
   take: string | null;
   /** the challenge being attempted: its line (core/challenges/live-challenge.ts challengeLine); null hides it */
   challenge: { text: string; kind: 'run' | 'done' | 'fail' } | null;
+  /** a finger performs: the banner offers its way on as a button instead of naming a key */
+  touch: boolean;
+}
+
+/** What the banner says about the stage's state, and on a touch screen the button that moves on. */
+export interface Banner {
+  text: string;
+  kind: '' | 'error' | 'failed' | 'paused';
+  action: { label: string; command: 'reset' | 'pause' } | null;
+}
+
+export function bannerFor(info: Pick<HudInfo, 'error' | 'failed' | 'paused' | 'touch'>): Banner {
+  const t = info.touch;
+  if (info.error) return { text: t ? `Simulation error: ${info.error}` : `Simulation error: ${info.error} — press R to reset`, kind: 'error', action: t ? { label: 'Reset', command: 'reset' } : null };
+  if (info.failed) return { text: t ? 'Fallen' : 'Fallen — press R to start again', kind: 'failed', action: t ? { label: 'Start again', command: 'reset' } : null };
+  if (info.paused) return { text: t ? 'Paused; the predictions keep answering' : 'Paused — Space plays; the predictions keep answering', kind: 'paused', action: t ? { label: 'Play', command: 'pause' } : null };
+  return { text: '', kind: '', action: null };
 }
 
 export interface ReplayHud {
@@ -116,7 +134,10 @@ export class Hud {
   private lastKey = '';
   private startedAt: number | null = null;
 
-  constructor(root: HTMLElement, banner: HTMLElement) {
+  private bannerKey = '';
+
+  /** `act`: runs the banner button's command (the keys' own: R's reset, Space's pause) */
+  constructor(root: HTMLElement, banner: HTMLElement, private readonly act: (command: 'reset' | 'pause') => void) {
     this.root = root;
     this.banner = banner;
     const line = (name: string) => {
@@ -159,22 +180,24 @@ export class Hud {
     this.showBanner(info);
   }
 
+  // rebuilt only when it changes: a button replaced every frame would lose the finger's tap
   private showBanner(info: HudInfo): void {
-    let text = '';
-    let kind = '';
-    if (info.error) {
-      text = `Simulation error: ${info.error} — press R to reset`;
-      kind = 'error';
-    } else if (info.failed) {
-      text = 'Fallen — press R to start again';
-      kind = 'failed';
-    } else if (info.paused) {
-      text = 'Paused — Space plays; the predictions keep answering';
-      kind = 'paused';
+    const b = bannerFor(info);
+    const key = `${b.kind}|${b.text}|${b.action?.label ?? ''}`;
+    if (key === this.bannerKey) return;
+    this.bannerKey = key;
+    this.banner.replaceChildren(b.text);
+    if (b.action) {
+      const { command } = b.action;
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'banner-action';
+      button.textContent = b.action.label;
+      button.addEventListener('click', () => this.act(command));
+      this.banner.append(' ', button);
     }
-    this.banner.textContent = text;
-    this.banner.hidden = text === '';
-    this.banner.dataset.kind = kind;
+    this.banner.hidden = b.text === '';
+    this.banner.dataset.kind = b.kind;
   }
 
   // a replay: what is playing and where; the live screen's lines and banner are not about it
@@ -184,7 +207,8 @@ export class Hud {
     title.textContent = `replay · ${r.name || 'untitled'} · ${r.character}`;
     time.textContent = `t ${r.time.toFixed(2)} / ${r.duration.toFixed(2)} s · ${r.playing ? 'playing' : 'paused'} at ${r.speed}×`;
     if (info.details) figures.textContent = `${info.fps.toFixed(0)} fps · frame ${info.workMs.toFixed(1)} ms`;
-    this.banner.textContent = '';
+    this.banner.replaceChildren();
+    this.bannerKey = '';
     this.banner.hidden = true;
     this.banner.dataset.kind = '';
   }

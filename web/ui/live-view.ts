@@ -9,6 +9,7 @@ import type { FrameData } from '../core/live';
 import type { StageLayout } from '../core/stage-layout';
 import { inputToPoint } from '../core/input';
 import { bodyBox, layoutMiniatures, type CulledMark, type MiniatureItem } from '../core/predictions/miniature-layout';
+import { fingerSwitch } from '../core/predictions/mode-previews';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Prediction } from '../core/predictions/predictions';
 import type { Point } from '../core/sampling';
@@ -77,7 +78,7 @@ export class LiveView {
     private readonly underlays: readonly OverlayLayer[] = [],
   ) {}
 
-  draw(f: FrameData, stage: StageLayout, pointer: { type: string; held: Point | null }, at: number): void {
+  draw(f: FrameData, stage: StageLayout, pointer: { type: string; held: Point | null; touch: boolean }, at: number): void {
     const pointerType = pointer.type;
     const { square } = stage;
     const { session } = this;
@@ -137,7 +138,7 @@ export class LiveView {
       this.onScreen.culled = l.culled;
       // the previews' one marker: which key makes the switch they show, clear of automatic control's dot
       const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
-      if (alt && previews) drawAltLabel(surf.ctx, alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
+      if (alt && previews) drawAltLabel(surf.ctx, pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
     }
     const drawn = this.onScreen.drawn;
     this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });

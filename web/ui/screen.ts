@@ -6,6 +6,7 @@ import type { AutoPilot } from '../core/control/auto-pilot';
 import { stageLayout, type StageLayout } from '../core/stage-layout';
 import type { FrameData, LiveLoop } from '../core/live';
 import { FrameMeter } from '../core/loop';
+import { fingerSwitch } from '../core/predictions/mode-previews';
 import type { PredictionDriver } from '../core/predictions/prediction-driver';
 import type { Session } from '../core/session';
 import type { TakeArchive } from '../core/takes/take-archive';
@@ -110,7 +111,8 @@ export class Screen {
   present(f: FrameData, began: number, now: number): void {
     const { p } = this;
     this.last = f;
-    p.view.draw(f, this.stage, { type: p.pointer().type, held: p.held() }, began);
+    const touch = p.coach.touch();
+    p.view.draw(f, this.stage, { type: p.pointer().type, held: p.held(), touch }, began);
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
     const ch = p.challenge();
@@ -118,9 +120,9 @@ export class Screen {
     p.legend.update({
       visible: display.legend,
       ...drawnLegend(p.view.onScreen),
-      alternate: p.view.altOnScreen.drawn.size > 0 ? (f.alternates?.modeSwitch.key ?? null) : null,
+      alternate: p.view.altOnScreen.drawn.size > 0 && f.alternates ? (touch ? fingerSwitch(f.alternates.modeSwitch) : f.alternates.modeSwitch).key : null,
       auto: f.auto !== null,
-      held: p.held() === null ? null : p.coach.touch() ? 'touch' : 'pickup',
+      held: p.held() === null ? null : touch ? 'touch' : 'pickup',
     });
     const c = p.coach;
     c.card.show(c.active() ? c.guide.frame(p.session.stepper.performerInput(), p.held() === null, f.tick.realSeconds, c.touch()) : null);
@@ -215,6 +217,7 @@ export class Screen {
         mapping: session.sim.mapping(),
         mirror: session.sim.mirror(),
         paused: session.paused,
+        touch: this.p.coach.touch(),
         predictions: this.predictionHud(),
         ...own,
       },

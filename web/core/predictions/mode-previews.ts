@@ -33,3 +33,12 @@ export function alternateMode(mappings: readonly string[], mapping: string, mirr
   const digit = ((i + 1) % mappings.length) + 1;
   return { mode: { mapping: next }, key: String(digit), label: `${digit}: ${next}` };
 }
+
+/**
+ * The switch as a finger makes it, where there is no key: the settings' Mirror button, or the
+ * Mapping list and its entry ("2 · nod", as the list writes it).
+ */
+export function fingerSwitch(s: ModeSwitch): ModeSwitch {
+  if (s.mode.mirror !== undefined) return { ...s, key: 'Mirror', label: `Mirror: ${s.label.replace(/^Tab: /, '')}` };
+  return { ...s, key: 'Mapping', label: `Mapping: ${s.key} · ${s.mode.mapping ?? ''}` };
+}

@@ -54,6 +54,19 @@ describe('the guide', () => {
     }
   });
 
+  test('on a touch screen the move to try names the Mirror button, not the Tab key', () => {
+    const { coach } = guide('biped', 'cossack');
+    const still = { u: 0.5, v: 0.5 };
+    coach.frame(still, true, 1 / 60, true);
+    for (const [du, dv] of [[0, -1], [0, 1], [-1, 0], [1, 0]]) coach.frame({ u: 0.5 + (du! * AXES_SPAN.u) / 2, v: 0.5 + (dv! * AXES_SPAN.v) / 2 }, true, 1 / 60, true);
+    const touch = coach.frame(still, true, 1 / 60, true)!;
+    expect(touch.kind).toBe('try');
+    const text = touch.parts.map((p) => p.text).join('');
+    expect(text).toMatch(/Mirror swaps the legs/);
+    expect(text).not.toMatch(/Tab/);
+    expect(coach.frame(still, true, 1 / 60, false)!.parts.map((p) => p.text).join('')).toMatch(/Tab swaps the legs/);
+  });
+
   test('words that are not there are refused, naming the field', () => {
     expect(() => parsePerform(JSON.stringify({ perform: { who: 'x', mappings: { hop: { left: 'a', right: 'b', down: 'c', up: '' } } } }))).toThrow(/perform\.mappings\.hop\.up/);
     expect(parsePerform(JSON.stringify({ name: 'plain' }))).toBeNull();

@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { PATTERN_TABLE } from '../web/core/sampling';
+import { challengeLine, type ChallengeState } from '../web/core/challenges/live-challenge';
 import { bannerFor } from '../web/ui/hud';
 import { actionFor, SHORTCUTS, type KeyLike } from '../web/ui/keys';
 
@@ -103,3 +104,19 @@ describe('the banner on a touch screen', () => {
     expect(at({}, true)).toEqual({ text: '', kind: '', action: null });
   });
 });
+
+describe('a challenge\'s line on a touch screen', () => {
+  test('names the settings\' buttons where a keyboard\'s line names R and S, for every verdict', () => {
+    const base: ChallengeState = { id: 'biped-box', title: 'Step up onto the box', goal: '', world: 'box', attempt: 2, elapsed: 3.5, limit: 20, verdict: 'running', progress: { done: 0, of: 1, unit: 's' }, stage: 0, stages: 1, best: null, finishX: null };
+    for (const verdict of ['done', 'fell', 'timeUp', 'interrupted'] as const) {
+      const keys = challengeLine({ ...base, verdict }).text;
+      const touch = challengeLine({ ...base, verdict }, true).text;
+      expect(keys, verdict).toMatch(/\bR (again|for a new attempt)/);
+      expect(touch, verdict).not.toMatch(/\b[RS]\b/);
+      expect(touch, verdict).toMatch(/Reset (again|for a new attempt)/);
+      expect(touch.replace(/Share link/g, 'S').replace(/Reset/g, 'R'), verdict).toBe(keys);
+    }
+    expect(challengeLine({ ...base, verdict: 'done' }, true).text).toMatch(/Share link shares it/);
+  });
+});
+

@@ -155,7 +155,7 @@ export class Coach {
                 { text: `: ${m.left} ↔ ${m.right}. The small figures show where each move leads in ${this.host.lookahead().toFixed(2)} s.` },
               ]
             : [{ text: 'Move around the square', strong: true }, { text: `: each place is a pose. The small figures show where each move leads in ${this.host.lookahead().toFixed(2)} s.` }]
-          : [{ text: m?.try ?? 'Try a quick move and watch the figures: green ones stay up.', strong: true }];
+          : [{ text: m ? (touch ? m.try.replace(/\bTab\b/g, 'Mirror') : m.try) : 'Try a quick move and watch the figures: green ones stay up.', strong: true }];
     return { character, kind, step: this.step + 1, of: COACH_STEPS.length, parts };
   }
 }

@@ -116,7 +116,7 @@ export class Screen {
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
     const ch = p.challenge();
-    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch) : null });
+    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch, p.coach.touch()) : null });
     p.legend.update({
       visible: display.legend,
       ...drawnLegend(p.view.onScreen),

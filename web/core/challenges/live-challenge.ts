@@ -181,19 +181,23 @@ function readBest(store: KeyValueStore | null): Record<string, number> {
   return out;
 }
 
-/** The HUD's line for a challenge state: what, which attempt, the clock or the verdict, the best. */
-export function challengeLine(c: ChallengeState): { text: string; kind: 'run' | 'done' | 'fail' } {
+/**
+ * The HUD's line for a challenge state: what, which attempt, the clock or the verdict, the best.
+ * `touch`: a finger performs, and the line names the settings' buttons instead of the keys.
+ */
+export function challengeLine(c: ChallengeState, touch = false): { text: string; kind: 'run' | 'done' | 'fail' } {
   const best = c.best === null ? '' : ` · best ${c.best.toFixed(2)} s`;
   const head = `${c.title} · attempt ${c.attempt}`;
+  const [r, s] = touch ? ['Reset', 'Share link'] : ['R', 'S'];
   switch (c.verdict) {
     case 'done':
-      return { text: `✓ ${c.title} in ${c.elapsed.toFixed(2)} s${best} — S shares it, R again`, kind: 'done' };
+      return { text: `✓ ${c.title} in ${c.elapsed.toFixed(2)} s${best} — ${s} shares it, ${r} again`, kind: 'done' };
     case 'fell':
-      return { text: `✗ ${head}: fell at ${c.elapsed.toFixed(2)} s — R again`, kind: 'fail' };
+      return { text: `✗ ${head}: fell at ${c.elapsed.toFixed(2)} s — ${r} again`, kind: 'fail' };
     case 'timeUp':
-      return { text: `✗ ${head}: time up (${c.limit} s) — R again`, kind: 'fail' };
+      return { text: `✗ ${head}: time up (${c.limit} s) — ${r} again`, kind: 'fail' };
     case 'interrupted':
-      return { text: `${head}: not judged after going back — R for a new attempt`, kind: 'fail' };
+      return { text: `${head}: not judged after going back — ${r} for a new attempt`, kind: 'fail' };
     default: {
       const p = c.progress;
       const part = p.unit === 'times' ? ` · ${p.done} of ${p.of}` : p.unit === 's' ? ` · held ${p.done.toFixed(1)} of ${p.of} s` : '';

@@ -253,6 +253,29 @@ export async function reveal(a: App, target: Locator): Promise<Locator> {
   return target.first();
 }
 
+/**
+ * Watches the texts the page draws on its canvases from now on: returns a function that gives
+ * those drawn since it was last called (the first call: since the watch began), for checking
+ * what a canvas says.
+ */
+export async function watchCanvasTexts(a: App): Promise<() => Promise<string[]>> {
+  type Watched = Window & { drawnTexts?: () => string[] };
+  await a.page.evaluate(() => {
+    const seen = new Set<string>();
+    const fill = CanvasRenderingContext2D.prototype.fillText;
+    CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
+      seen.add(text);
+      return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
+    };
+    (window as Watched).drawnTexts = () => {
+      const out = [...seen];
+      seen.clear();
+      return out;
+    };
+  });
+  return () => a.page.evaluate(() => (window as Watched).drawnTexts!());
+}
+
 /** Clicks the settings panel's button labelled `name`, opening the panel and its section if need be. */
 export async function panelButton(a: App, name: string): Promise<void> {
   // the part of the panel for what is on screen (performing, or the player)

@@ -5,7 +5,7 @@
 // turns them off; a character with nothing to switch to shows none.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, frames, moveToInput, panelControl, pause, screenshotPath, touchDrag, until, type App } from './browser';
+import { browserSuite, frames, moveToInput, panelControl, pause, screenshotPath, touchDrag, until, watchCanvasTexts, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -96,20 +96,7 @@ describe('mode-change previews', () => {
 
   test('on a touch screen the marker names the control a finger uses, not a key: Mirror, or the Mapping list\'s entry', async () => {
     const a = await suite.open({ width: 390, height: 844, touch: true });
-    await a.page.evaluate(() => {
-      const seen = new Set<string>();
-      const fill = CanvasRenderingContext2D.prototype.fillText;
-      CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
-        seen.add(text);
-        return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
-      };
-      (window as Window & { drawnTexts?: () => string[] }).drawnTexts = () => {
-        const out = [...seen];
-        seen.clear();
-        return out;
-      };
-    });
-    const drawn = () => a.page.evaluate(() => (window as Window & { drawnTexts?: () => string[] }).drawnTexts!());
+    const drawn = await watchCanvasTexts(a);
     for (const [character, cap, what] of [['biped', 'Mirror', 'swap legs'], ['cat', 'Mapping', '2 · trot']] as const) {
       await (await panelControl(a, 'Character')).selectOption(character);
       await a.page.tap('.pn-close');

@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, type Recording } from '../../web/core/recording';
 import type { GlimpseState, PredictionDetail } from '../../web/ui/automation';
-import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, shows, until, type App, performInputs } from './browser';
+import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, shows, until, type App, performInputs, watchCanvasTexts } from './browser';
 
 const suite = browserSuite();
 
@@ -183,17 +183,9 @@ describe("the player's predictions", () => {
       expect(q.at!.y).toBeLessThanOrEqual(844);
     }
     // the square's edges say what each direction did in this mapping, as while performing, not u and v
-    await a.page.evaluate(() => {
-      const seen = new Set<string>();
-      const fill = CanvasRenderingContext2D.prototype.fillText;
-      CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
-        seen.add(text);
-        return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
-      };
-      (window as Window & { drawnTexts?: () => string[] }).drawnTexts = () => [...seen];
-    });
+    const drawn = await watchCanvasTexts(a);
     await frames(a, 2);
-    const texts = await a.page.evaluate(() => (window as Window & { drawnTexts?: () => string[] }).drawnTexts!());
+    const texts = await drawn();
     expect(texts).toEqual(expect.arrayContaining(['↑ stretch', '↓ crouch', '← lean back', 'lean forward →']));
     expect(texts).not.toContain('u →');
     await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions-phone.png') });

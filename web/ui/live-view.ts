@@ -136,7 +136,7 @@ export class LiveView {
       this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l, { motion: p.motionCue }));
       this.onScreen.drawn = drawnOf(l.items, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails, motion: p.motionCue }));
       this.onScreen.culled = l.culled;
-      // the previews' one marker: which key makes the switch they show, clear of automatic control's dot
+      // the previews' one marker: which key (a finger: which control) makes the switch they show, clear of automatic control's dot
       const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
       if (alt && previews) drawAltLabel(surf.ctx, pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
     }

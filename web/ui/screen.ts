@@ -116,7 +116,7 @@ export class Screen {
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
     const ch = p.challenge();
-    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch, p.coach.touch()) : null });
+    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch, touch) : null });
     p.legend.update({
       visible: display.legend,
       ...drawnLegend(p.view.onScreen),
@@ -125,7 +125,7 @@ export class Screen {
       held: p.held() === null ? null : touch ? 'touch' : 'pickup',
     });
     const c = p.coach;
-    c.card.show(c.active() ? c.guide.frame(p.session.stepper.performerInput(), p.held() === null, f.tick.realSeconds, c.touch()) : null);
+    c.card.show(c.active() ? c.guide.frame(p.session.stepper.performerInput(), p.held() === null, f.tick.realSeconds, touch) : null);
     p.timeline.update(p.session.timeline.state(), p.session.sim.dt, now);
     p.archive.update(p.session.timeline.takes.finished(), () => p.session.timeline.kept(), now);
   }

@@ -1,9 +1,10 @@
 // axe-core's checks (WCAG 2.1 A and AA) on every screen a performer meets, at a desktop's and a
-// phone's size (and a small phone's live screen): none of the serious or critical kind may be found.
+// phone's size (and a small phone's live screen, and a touch screen's banner): none of the serious or
+// critical kind may be found.
 import AxeBuilder from '@axe-core/playwright';
 import { describe, expect, test } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { browserSuite, frames, panelButton, panelControl, screenshotPath, until, type App } from './browser';
+import { browserSuite, frames, panelButton, panelControl, screenshotPath, touchDrag, until, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -85,4 +86,15 @@ test('accessibility on a small phone (320 × 568), where the panel\'s switch is 
   await frames(a, 2);
   expect(await serious(a)).toEqual([]);
   await a.page.screenshot({ path: screenshotPath('axe-live-small-phone.png') });
+});
+
+test('accessibility of a touch screen\'s banner: paused, its Play is a named button axe finds nothing against', async () => {
+  const a = await suite.open({ width: 390, height: 844, touch: true });
+  const sq = (await frames(a, 3)).inputSquare;
+  await touchDrag(a, { x: sq.x + sq.size / 2, y: sq.y + sq.size / 2 }, { x: sq.x + sq.size / 2 + 10, y: sq.y + sq.size / 2 }, 2);
+  await a.page.keyboard.press('Space');
+  await until(a, (s) => s.paused, 'paused');
+  await frames(a, 2);
+  expect(await a.page.getByRole('button', { name: 'Play' }).isVisible()).toBe(true);
+  expect(await serious(a)).toEqual([]);
 });

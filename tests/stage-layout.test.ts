@@ -96,6 +96,14 @@ describe('stage layout', () => {
     expect(desk.square.y + desk.square.size).toBeLessThanOrEqual(desk.groundY);
   });
 
+  test('a low stage keeps its ground line above the bar as drawn (an embedded player\'s two rows in a 480 × 300 frame)', () => {
+    const low = stageLayout(480, 300, 79);
+    expect(low.groundY).toBeLessThanOrEqual(300 - 79);
+    expect(low.square.y + low.square.size).toBeLessThanOrEqual(low.groundY + 1e-9);
+    // a desktop's ground stays at four fifths of the height
+    expect(stageLayout(1280, 720, 52).groundY).toBe(576);
+  });
+
   test('a phone\'s short stage above its open drawer keeps the square under the status column, its foot on the ground; where the column stands higher the square stays centred', () => {
     // 390 px wide, 404 px over the drawer; the status box and legend reach 145 px down, over all of the width
     const open = stageLayout(390, 404, BAR_ROOM, 145);

@@ -88,6 +88,26 @@ describe('the embeddable player', () => {
     }
   });
 
+  test('in a small frame (480 × 300) the character stands on a ground line above the player\'s bar, which takes two rows there', async () => {
+    const a = await suite.open();
+    const take = await takeToShare(a);
+    const code = take.code.replace('width="640" height="400"', 'width="480" height="300"');
+    expect(code).not.toBe(take.code);
+    const host = await hostPage(suite.browser(), code, 800, 600);
+    try {
+      const { frame } = host;
+      await frame.waitForFunction(() => window.glimpse!.state().inputSquare.size > 0);
+      const at = await frame.evaluate(() => ({ size: [innerWidth, innerHeight], groundY: window.glimpse!.state().groundY, bar: document.getElementById('player')!.getBoundingClientRect().toJSON() as DOMRect }));
+      expect(at.size).toEqual([480, 300]);
+      expect(at.bar.height).toBeGreaterThan(50);
+      expect(at.groundY, JSON.stringify(at)).toBeLessThan(at.bar.y - 8);
+      await host.page.screenshot({ path: screenshotPath('glimpse-embed-480x300.png') });
+      expect(host.problems).toEqual([]);
+    } finally {
+      await host.context.close();
+    }
+  });
+
   test('a malformed embed link shows the same clear error the player shows, as text', async () => {
     const broken = '#r=AAAA-not-a-recording';
     const full = await suite.open({ hash: broken });

@@ -61,8 +61,10 @@ export function stageLayout(width: number, height: number, bar = BAR_ROOM, top =
     const share = Math.max(TALL_LEAST, Math.min(0.28, Math.max(TALL_SHARE, (groundY - HUD_ROOM - EDGE) / h), under));
     return { square: { x: (w - size) / 2, y: groundY + EDGE, size }, characterX: w / 2, groundY, characterShare: share, characterRoom: w / 2 - EDGE, height: h };
   }
-  // the character in the left part, the square in the right part, the square's foot near the ground
-  const groundY = Math.round(h * 0.8);
+  // the character in the left part, the square in the right part, the square's foot near the
+  // ground; the ground above the bar, where a low stage's bar (an embedded player's two rows at
+  // 480 × 300) would otherwise cover the character's feet
+  const groundY = Math.round(Math.min(h * 0.8, h - barRoom));
   const size = Math.max(1, Math.min(h * 0.62, w * 0.44, groundY - EDGE, h - barRoom - EDGE));
   const right = w * 0.5;
   const x = Math.min(w - EDGE - size, right + (w - right - size) / 2);

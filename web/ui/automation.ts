@@ -53,6 +53,8 @@ export interface PredictionState {
 export interface GlimpseState extends SessionState {
   /** the input square on screen, CSS px relative to the page */
   inputSquare: Square;
+  /** the screen y of the stage's ground line (CSS px): the live take's and the player's */
+  groundY: number;
   /** the help overlay is showing */
   help: boolean;
   predictionsOn: boolean;
@@ -319,6 +321,7 @@ export function glimpseState(a: AutomationParts): GlimpseState {
   return {
     ...session.state(),
     inputSquare: { ...a.screen.stage.square },
+    groundY: a.screen.stage.groundY,
     help: a.help.open,
     predictionsOn: p.on,
     pattern: predictions.patternOverride ?? p.pattern,

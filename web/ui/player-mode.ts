@@ -16,7 +16,7 @@ import { ReplayPredictions } from '../core/predictions/replay-predictions';
 import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, worldOf, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
 import type { PatternName, Point } from '../core/sampling';
-import { stageLayout } from '../core/stage-layout';
+import { stageLayout, type StageLayout } from '../core/stage-layout';
 import { stateEntries, type OnScreen } from './live-view';
 import type { Notice } from './notice';
 import type { PredictionState } from './automation';
@@ -310,8 +310,11 @@ export class PlayerMode {
     this.onClose();
   }
 
-  /** One animation frame: plays, draws the replay onto the stage, updates the bar. */
-  frame(ctx: CanvasRenderingContext2D, width: number, height: number, realSeconds: number, display: { wireframe: boolean; inputSquare: boolean }): void {
+  /**
+   * One animation frame: plays, draws the replay onto the stage, updates the bar. `stage`: the
+   * screen's layout (clear of the bar and the status column as drawn).
+   */
+  frame(ctx: CanvasRenderingContext2D, width: number, height: number, realSeconds: number, display: { wireframe: boolean; inputSquare: boolean }, stage: StageLayout = stageLayout(width, height)): void {
     const p = this.current;
     if (!p || !this.look) return;
     const wasAt = p.step;
@@ -320,9 +323,9 @@ export class PlayerMode {
     // a loop back to the start is a cut; otherwise the camera follows in simulated time, so it
     // keeps up at 4× as it does at 1×
     if (p.step < wasAt) this.painter.cut();
-    const { square, camera } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1));
+    const { square, camera } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1), stage);
     this.square = square;
-    this.drawPredictions(ctx, p, width, height, camera.y);
+    this.drawPredictions(ctx, p, stage, camera.y);
     this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null, this.challenge());
   }
 
@@ -333,11 +336,10 @@ export class PlayerMode {
   }
 
   // `groundY`: the world height the replay's camera stands on its ground line
-  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, width: number, height: number, groundY: number): void {
+  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, stage: StageLayout, groundY: number): void {
     const r = this.replays;
     if (!r || !this.look) return;
-    // the stage the replay was just drawn on (SimFramePainter lays it out the same way)
-    const stage = stageLayout(width, height);
+    // on the stage the replay was just drawn on
     this.ask(p, stage.square);
     if (!r.predictions.on) {
       this.drawn = NOTHING;

@@ -191,7 +191,7 @@ export class Screen {
     }
     const display = p.session.settings.display;
     p.coach.card.show(null);
-    p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display);
+    p.player.frame(p.surf.ctx, p.surf.width, p.surf.height, realSeconds, display, this.stage);
     // a viewer of a link sees the performer's predictions: the same colours, the same words
     p.legend.update({ visible: display.legend, ...drawnLegend(p.player.onScreen()), alternate: null, auto: p.player.player?.auto ?? false, held: null });
     this.meter.add(realSeconds, performance.now() - began);

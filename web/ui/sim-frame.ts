@@ -5,7 +5,7 @@
 import { CameraRig, stageCamera, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing, type Extent } from '../core/character';
 import type { Square } from '../core/input';
-import { stageLayout } from '../core/stage-layout';
+import { stageLayout, type StageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene, drawSquareLabels } from './presenter';
 import type { PerformWords } from '../core/coach';
@@ -36,11 +36,11 @@ export class SimFramePainter {
     this.key++;
   }
 
-  draw(ctx: CanvasRenderingContext2D, width: number, height: number, sim: SimFrameSource, o: SimFrameOptions, realSeconds: number): { camera: Camera; square: Square } {
+  /** `stage`: where things stand (absent: the layout of a `width` × `height` stage with a one-row bar) */
+  draw(ctx: CanvasRenderingContext2D, width: number, height: number, sim: SimFrameSource, o: SimFrameOptions, realSeconds: number, stage: StageLayout = stageLayout(width, height)): { camera: Camera; square: Square } {
     const poses = sim.linkPoses();
     const i = sim.input();
     const input = { u: i[0], v: i[1] };
-    const stage = stageLayout(width, height);
     const world = worldShape(sim);
     const body = characterExtent(o.drawing, poses);
     const camera = stageCamera(this.rig.follow(this.key, sim.com()[0]!, body, world, realSeconds), stage, o.extent, width);

@@ -96,6 +96,15 @@ describe('stage layout', () => {
     expect(desk.square.y + desk.square.size).toBeLessThanOrEqual(desk.groundY);
   });
 
+  test('on a phone the player, which shows no guide\'s card, keeps no room for one: its square is the width\'s', () => {
+    const live = stageLayout(390, 844, 100, 110);
+    const player = stageLayout(390, 844, 100, 110, 0);
+    expect(player.groundY).toBe(live.groundY);
+    expect(player.square.size).toBeGreaterThan(live.square.size);
+    expect(player.square.size).toBe(390 - 32);
+    expect(player.square.y + player.square.size).toBeLessThanOrEqual(844 - 100);
+  });
+
   test('a low stage keeps its ground line above the bar as drawn (an embedded player\'s two rows in a 480 × 300 frame)', () => {
     const low = stageLayout(480, 300, 79);
     expect(low.groundY).toBeLessThanOrEqual(300 - 79);

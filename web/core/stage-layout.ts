@@ -39,9 +39,11 @@ const TALL_LEAST = 0.14;
 
 /**
  * `bar`: px kept clear at the bottom (the bar's height as drawn; BAR_ROOM by default). `top`: the
- * bottom of the status box and legend as drawn, px from the stage's top (0: not known).
+ * bottom of the status box and legend as drawn, px from the stage's top (0: not known). `card`: on
+ * a tall stage, the room under the square for the guide's card and the banner (the player, which
+ * shows neither, keeps none).
  */
-export function stageLayout(width: number, height: number, bar = BAR_ROOM, top = 0): StageLayout {
+export function stageLayout(width: number, height: number, bar = BAR_ROOM, top = 0, card = CARD_ROOM): StageLayout {
   const w = Math.max(1, width), h = Math.max(1, height);
   const barRoom = Math.max(BAR_ROOM, bar);
   if (h > TALL * w) {
@@ -49,9 +51,9 @@ export function stageLayout(width: number, height: number, bar = BAR_ROOM, top =
     // the square the guide's card, clear of both. On a small phone the status box and legend wrap
     // to more lines than the character's least share leaves room for: the ground goes lower, so
     // the character stands whole under them, as far as the square keeps TALL_SQUARE of the width.
-    const lowest = h - barRoom - CARD_ROOM - 2 * EDGE - TALL_SQUARE * w;
+    const lowest = h - barRoom - card - 2 * EDGE - TALL_SQUARE * w;
     const groundY = Math.round(Math.max(h * 0.42, Math.min(top + EDGE + TALL_SHARE * h, lowest)));
-    const room = h - groundY - barRoom - CARD_ROOM - 2 * EDGE;
+    const room = h - groundY - barRoom - card - 2 * EDGE;
     const size = Math.max(1, Math.min(w - 2 * EDGE, room));
     // the status box and the legend stand over the character's place on a phone: the character
     // standing (Luxo stretched up) stays under them where the stage is tall enough, and where the

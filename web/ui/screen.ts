@@ -3,7 +3,7 @@
 // live.ts, drawn by LiveView), and around them the HUD, the timeline and the kept takes.
 import { challengeLine, type ChallengeState } from '../core/challenges/live-challenge';
 import type { AutoPilot } from '../core/control/auto-pilot';
-import { stageLayout, type StageLayout } from '../core/stage-layout';
+import { CARD_ROOM, stageLayout, type StageLayout } from '../core/stage-layout';
 import type { FrameData, LiveLoop } from '../core/live';
 import { FrameMeter } from '../core/loop';
 import { fingerSwitch } from '../core/predictions/mode-previews';
@@ -76,7 +76,7 @@ export class Screen {
     this.lastNow = now;
     fit(p.canvas, p.surf);
     // the bar at the bottom grows a row when it wraps (the player on a phone): keep clear of it as drawn
-    this.stage = stageLayout(p.surf.width, p.surf.height, this.bar ? this.bar.offsetHeight + 18 : undefined, this.statusRoom());
+    this.stage = stageLayout(p.surf.width, p.surf.height, this.bar ? this.bar.offsetHeight + 18 : undefined, this.statusRoom(), p.player.active ? 0 : CARD_ROOM);
     p.live.square = this.stage.square;
     this.placeCards();
     p.timeline.visible = !p.player.active;

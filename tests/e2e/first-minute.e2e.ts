@@ -232,6 +232,8 @@ describe('the first minute', () => {
     const visible = await a.page.locator('#panel :is(button, select, input):visible').count();
     expect(visible).toBeLessThanOrEqual(16);
     expect(await a.page.locator('#panel details[open]').count()).toBe(0);
+    // with a mouse, the essentials' keys stand beside them (Space, R, Tab, [ ], wheel, S, ?, …)
+    expect(await a.page.locator('#panel .pn-key:visible').count()).toBeGreaterThanOrEqual(8);
     // every control, folded or not, has a tooltip in words that screen readers also get
     const tips = await a.page.$$eval('#panel :is(button, select, input)', (els) =>
       els.filter((e) => !e.closest('summary')).map((e) => ({ what: e.textContent || e.id, tip: document.getElementById(e.getAttribute('aria-describedby') ?? '')?.textContent ?? '' })),
@@ -306,6 +308,9 @@ describe('the first minute', () => {
     // on the short stage above it, the square and its top label stand under the status column,
     // which gives up the legend's lines for the settings' moment
     expect(await a.page.locator('#legend').isVisible()).toBe(false);
+    // no key caps beside the controls on a touch screen
+    expect(await a.page.locator('#panel .pn-key').count()).toBeGreaterThan(0);
+    expect(await a.page.locator('#panel .pn-key:visible').count()).toBe(0);
     const column = (await a.page.locator('.top-left').boundingBox())!;
     expect(s.inputSquare.y, `the square ${JSON.stringify(s.inputSquare)} under the column ${JSON.stringify(column)}`).toBeGreaterThanOrEqual(column.y + column.height);
     expect(s.inputSquare.y + s.inputSquare.size).toBeLessThanOrEqual(panel.y);

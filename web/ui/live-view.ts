@@ -9,7 +9,7 @@ import type { FrameData } from '../core/live';
 import type { StageLayout } from '../core/stage-layout';
 import { inputToPoint } from '../core/input';
 import { bodyBox, layoutMiniatures, type CulledMark, type MiniatureItem } from '../core/predictions/miniature-layout';
-import { fingerSwitch } from '../core/predictions/mode-previews';
+import { fingerSwitch, type ModeSwitch } from '../core/predictions/mode-previews';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Prediction } from '../core/predictions/predictions';
 import type { Point } from '../core/sampling';
@@ -60,6 +60,8 @@ export class LiveView {
   /** the ordinary set and the previews as last drawn */
   onScreen: OnScreen = NOTHING;
   altOnScreen: OnScreen = NOTHING;
+  /** the switch the previews' marker named in the last frame (a finger's control, or the key), null when none */
+  altMarker: ModeSwitch | null = null;
   /** the camera of the last frame drawn, null before one */
   camera: Camera | null = null;
   /** the character's box on screen in the last frame, CSS px */
@@ -114,6 +116,7 @@ export class LiveView {
     const previews = alt?.shown ?? null;
     this.onScreen = { shown: f.shown, drawn: new Map(), culled: [] };
     this.altOnScreen = { shown: previews, drawn: new Map(), culled: [] };
+    this.altMarker = null;
     const spacing = (ordinary ?? previews)?.source.spacing;
     if (spacing !== undefined) {
       // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
@@ -138,7 +141,10 @@ export class LiveView {
       this.onScreen.culled = l.culled;
       // the previews' one marker: which key (a finger: which control) makes the switch they show, clear of automatic control's dot
       const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
-      if (alt && previews) drawAltLabel(surf.ctx, pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
+      if (alt && previews) {
+        this.altMarker = pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch;
+        drawAltLabel(surf.ctx, this.altMarker, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
+      }
     }
     const drawn = this.onScreen.drawn;
     this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });
@@ -150,6 +156,7 @@ export class LiveView {
   clear(): void {
     this.onScreen = NOTHING;
     this.altOnScreen = NOTHING;
+    this.altMarker = null;
     this.ghostDrawn = false;
   }
 }

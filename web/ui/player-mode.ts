@@ -16,7 +16,7 @@ import { ReplayPredictions } from '../core/predictions/replay-predictions';
 import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, worldOf, type Recording } from '../core/recording';
 import type { Physics } from '../core/physics-port';
 import type { PatternName, Point } from '../core/sampling';
-import { stageLayout, type StageLayout } from '../core/stage-layout';
+import type { StageLayout } from '../core/stage-layout';
 import { stateEntries, type OnScreen } from './live-view';
 import type { Notice } from './notice';
 import type { PredictionState } from './automation';
@@ -314,7 +314,7 @@ export class PlayerMode {
    * One animation frame: plays, draws the replay onto the stage, updates the bar. `stage`: the
    * screen's layout (clear of the bar and the status column as drawn).
    */
-  frame(ctx: CanvasRenderingContext2D, width: number, height: number, realSeconds: number, display: { wireframe: boolean; inputSquare: boolean }, stage: StageLayout = stageLayout(width, height)): void {
+  frame(ctx: CanvasRenderingContext2D, width: number, height: number, realSeconds: number, display: { wireframe: boolean; inputSquare: boolean }, stage: StageLayout): void {
     const p = this.current;
     if (!p || !this.look) return;
     const wasAt = p.step;

@@ -6,7 +6,6 @@ import type { AutoPilot } from '../core/control/auto-pilot';
 import { CARD_ROOM, stageLayout, type StageLayout } from '../core/stage-layout';
 import type { FrameData, LiveLoop } from '../core/live';
 import { FrameMeter } from '../core/loop';
-import { fingerSwitch } from '../core/predictions/mode-previews';
 import type { PredictionDriver } from '../core/predictions/prediction-driver';
 import type { Session } from '../core/session';
 import type { TakeArchive } from '../core/takes/take-archive';
@@ -116,11 +115,11 @@ export class Screen {
     this.meter.add(f.tick.realSeconds, performance.now() - began);
     const display = p.session.settings.display;
     const ch = p.challenge();
-    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch, touch) : null });
+    this.showHud(now, { hash: display.hash ? p.session.sim.stateHash() : null, failed: p.session.sim.failed(), error: p.session.error, auto: this.autoHud(f), replay: null, take: this.takeHud(), challenge: ch ? challengeLine(ch, touch) : null, touch });
     p.legend.update({
       visible: display.legend,
       ...drawnLegend(p.view.onScreen),
-      alternate: p.view.altOnScreen.drawn.size > 0 && f.alternates ? (touch ? fingerSwitch(f.alternates.modeSwitch) : f.alternates.modeSwitch).key : null,
+      alternate: p.view.altOnScreen.drawn.size > 0 ? (p.view.altMarker?.key ?? null) : null,
       auto: f.auto !== null,
       held: p.held() === null ? null : touch ? 'touch' : 'pickup',
     });
@@ -197,11 +196,11 @@ export class Screen {
     this.meter.add(realSeconds, performance.now() - began);
     const s = p.player.state();
     const replay = s ? { name: s.name, character: s.character, time: s.time, duration: s.duration, speed: s.speed, playing: s.playing } : null;
-    this.showHud(now, { hash: display.hash && p.player.player ? p.player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay, take: null, challenge: null });
+    this.showHud(now, { hash: display.hash && p.player.player ? p.player.player.sim.stateHash() : null, failed: false, error: null, auto: null, replay, take: null, challenge: null, touch: p.coach.touch() });
   }
 
   // the HUD's lines; the player and the live frame differ only in what `own` says
-  private showHud(now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take' | 'challenge'>): void {
+  private showHud(now: number, own: Pick<HudInfo, 'hash' | 'failed' | 'error' | 'auto' | 'replay' | 'take' | 'challenge' | 'touch'>): void {
     const { session, player, live } = this.p;
     this.p.hud.update(
       {
@@ -217,7 +216,6 @@ export class Screen {
         mapping: session.sim.mapping(),
         mirror: session.sim.mirror(),
         paused: session.paused,
-        touch: this.p.coach.touch(),
         predictions: this.predictionHud(),
         ...own,
       },

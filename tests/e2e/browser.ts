@@ -259,21 +259,37 @@ export async function reveal(a: App, target: Locator): Promise<Locator> {
  * what a canvas says.
  */
 export async function watchCanvasTexts(a: App): Promise<() => Promise<string[]>> {
-  type Watched = Window & { drawnTexts?: () => string[] };
+  const boxes = await watchCanvasTextBoxes(a);
+  return async () => [...new Set((await boxes()).map((b) => b.text))];
+}
+
+/**
+ * Starts recording where each text is filled on the canvas: a call of the returned function gives
+ * the texts filled since the last call, each with its ink's box in CSS px of the page (from the
+ * context's own measure, alignment, baseline and transform).
+ */
+export async function watchCanvasTextBoxes(a: App): Promise<() => Promise<{ text: string; x: number; y: number; width: number; height: number }[]>> {
+  type Drawn = { text: string; x: number; y: number; width: number; height: number };
+  type Watched = Window & { drawnTextBoxes?: () => Drawn[] };
   await a.page.evaluate(() => {
-    const seen = new Set<string>();
+    let seen: Drawn[] = [];
     const fill = CanvasRenderingContext2D.prototype.fillText;
     CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, w?: number) {
-      seen.add(text);
+      const m = this.measureText(text);
+      const t = this.getTransform();
+      const page = this.canvas.getBoundingClientRect();
+      const css = page.width / this.canvas.width;
+      const [x0, x1, y0, y1] = [x - m.actualBoundingBoxLeft, x + m.actualBoundingBoxRight, y - m.actualBoundingBoxAscent, y + m.actualBoundingBoxDescent];
+      seen.push({ text, x: page.x + (t.a * x0 + t.e) * css, y: page.y + (t.d * y0 + t.f) * css, width: t.a * (x1 - x0) * css, height: t.d * (y1 - y0) * css });
       return w === undefined ? fill.call(this, text, x, y) : fill.call(this, text, x, y, w);
     };
-    (window as Watched).drawnTexts = () => {
-      const out = [...seen];
-      seen.clear();
+    (window as Watched).drawnTextBoxes = () => {
+      const out = seen;
+      seen = [];
       return out;
     };
   });
-  return () => a.page.evaluate(() => (window as Watched).drawnTexts!());
+  return () => a.page.evaluate(() => (window as Watched).drawnTextBoxes!());
 }
 
 /** Clicks the settings panel's button labelled `name`, opening the panel and its section if need be. */

@@ -4,7 +4,7 @@
 // itself, the phone layout keeps the character in view, and the small things a user trips over.
 // Simulated time runs under the manual clock: what happens depends on the steps, not the machine.
 import { describe, expect, test } from 'vitest';
-import { advance, browserSuite, frames, manualClock, moveToInput, open, panelButton, panelControl, screenshotPath, shows, takeHold, touchDrag, touchPath, until, type App } from './browser';
+import { advance, browserSuite, frames, manualClock, moveToInput, open, panelButton, panelControl, screenshotPath, shows, takeHold, touchDrag, touchPath, until, watchCanvasTextBoxes, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -384,6 +384,34 @@ describe('the first minute', () => {
       }
     }
     await a.page.screenshot({ path: screenshotPath('first-minute-small-phone-directions.png') });
+  });
+
+  test('a phone (360 × 740), the input at rest: every character\'s direction labels stand inside the square, clear of every miniature drawn', async () => {
+    // at the paper's 75 px spacing the cross's top and bottom figures stood on the up and down labels of a 270 px square
+    const a = await suite.open({ width: 360, height: 740, touch: true });
+    await manualClock(a);
+    const labels = await watchCanvasTextBoxes(a);
+    let s = await frames(a, 3);
+    for (const c of s.characters) {
+      if (s.character !== c) {
+        await (await panelControl(a, 'Character')).selectOption(c);
+        await a.page.tap('.pn-close');
+      }
+      s = await until(a, (t) => t.character === c && t.predictions.some((p) => p.drawn) && (t.alternates === null || t.alternates.predictions.some((p) => p.drawn)), `${c}'s predictions drawn`);
+      await labels();
+      s = await frames(a, 2);
+      const words = /^(↑ |↓ |← )|( →)$/;
+      const drawn = new Map((await labels()).filter((t) => words.test(t.text)).map((t) => [t.text, t]));
+      const figures = [...s.predictions, ...(s.alternates?.predictions ?? [])].flatMap((p) => (p.box ? [{ x: p.box.x, y: p.box.y, width: p.box.w, height: p.box.h }] : []));
+      const sq = s.inputSquare;
+      expect([...drawn.keys()].length, `${c}: the four labels`).toBe(4);
+      expect(figures.length, c).toBeGreaterThanOrEqual(5);
+      for (const [text, box] of drawn) {
+        expect(figures.filter((f) => overlap(f, box) > 0), `${c}: "${text}" at ${JSON.stringify(box)}`).toEqual([]);
+        expect(box.x >= sq.x && box.x + box.width <= sq.x + sq.size && box.y >= sq.y && box.y + box.height <= sq.y + sq.size, `${c}: "${text}" inside the square`).toBe(true);
+      }
+      await a.page.screenshot({ path: screenshotPath(`first-minute-phone-labels-${c}.png`) });
+    }
   });
 
   test.each([[844, 390], [667, 375]])('a phone held sideways (%i × %i), first visit: the panel starts closed, the character stands whole, clear of the status column and the guide\'s card, which keeps over the square', async (width, height) => {

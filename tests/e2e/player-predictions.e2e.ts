@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { fromFragment, type Recording } from '../../web/core/recording';
 import type { GlimpseState, PredictionDetail } from '../../web/ui/automation';
-import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, shows, until, type App, performInputs, watchCanvasTexts } from './browser';
+import { advance, browserSuite, frames, manualClock, panelButton, screenshotPath, shows, until, type App, performInputs, watchCanvasTextBoxes } from './browser';
 
 const suite = browserSuite();
 
@@ -182,13 +182,44 @@ describe("the player's predictions", () => {
       expect(q.at!.y).toBeGreaterThanOrEqual(0);
       expect(q.at!.y).toBeLessThanOrEqual(844);
     }
-    // the square's edges say what each direction did in this mapping, as while performing, not u and v
-    const drawn = await watchCanvasTexts(a);
-    await frames(a, 2);
-    const texts = await drawn();
+    // the square's edges say what each direction did in this mapping, as while performing, not u
+    // and v, each where no miniature stands on it
+    const drawn = await watchCanvasTextBoxes(a);
+    const now = await frames(a, 2);
+    const boxes = await drawn();
+    const texts = boxes.map((b) => b.text);
     expect(texts).toEqual(expect.arrayContaining(['↑ stretch', '↓ crouch', '← lean back', 'lean forward →']));
     expect(texts).not.toContain('u →');
+    const figures = now.playerPredictions!.predictions.flatMap((q) => (q.box ? [q.box] : []));
+    expect(figures.length).toBeGreaterThanOrEqual(3);
+    for (const b of boxes.filter((t) => ['↑ stretch', '↓ crouch', '← lean back', 'lean forward →'].includes(t.text))) {
+      const on = figures.filter((f) => f.x < b.x + b.width && f.x + f.w > b.x && f.y < b.y + b.height && f.y + f.h > b.y);
+      expect(on, `"${b.text}" at ${JSON.stringify(b)}`).toEqual([]);
+    }
     await a.page.screenshot({ path: screenshotPath('glimpse-player-predictions-phone.png') });
+  }, 60_000);
+
+  test('in a small embed (480 × 300), the square\'s direction labels stand clear of the miniatures at the piece\'s start', async () => {
+    // the 186 px square under a low frame's top: the up and down figures stood on "stretch" and "crouch"
+    const a = await suite.open({ width: 480, height: 300, hash: `?embed${link}` });
+    await until(a, (s) => s.player !== null, 'the piece');
+    await manualClock(a);
+    const s = await answered(a, 0);
+    const drawn = await watchCanvasTextBoxes(a);
+    await frames(a, 2);
+    // the last frame's of each (the manual clock holds the replay still, so every frame draws the same)
+    const labels = [...new Map((await drawn()).filter((t) => /^(↑ |↓ |← )|( →)$/.test(t.text)).map((t) => [t.text, t])).values()];
+    expect(labels.length).toBe(4);
+    const figures = s.playerPredictions!.predictions.flatMap((q) => (q.box ? [q.box] : []));
+    expect(figures.length).toBeGreaterThanOrEqual(3);
+    // up and down slide along their edges; the sides, in their corners, have only inwards to go, where the bottom figure stands in this frame
+    for (const b of labels.filter((t) => /^(↑|↓) /.test(t.text))) {
+      const on = figures.filter((f) => f.x < b.x + b.width && f.x + f.w > b.x && f.y < b.y + b.height && f.y + f.h > b.y);
+      expect(on, `"${b.text}" at ${JSON.stringify(b)}`).toEqual([]);
+    }
+    const sq = s.inputSquare;
+    for (const b of labels) expect(b.x >= sq.x && b.x + b.width <= sq.x + sq.size && b.y >= sq.y && b.y + b.height <= sq.y + sq.size, `"${b.text}" inside the square`).toBe(true);
+    await a.page.screenshot({ path: screenshotPath('glimpse-embed-480x300-labels.png') });
   }, 60_000);
 });
 

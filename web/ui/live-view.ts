@@ -20,6 +20,7 @@ import { AUTO_DOT_RADIUS } from './auto-dot';
 import { drawAltLabel, drawAlternates, drawMiniatures, type DrawnMiniature } from './miniatures';
 import { worldShape } from '../core/world';
 import { drawOverlays, drawScene, drawSquareLabels, type OverlayLayer } from './presenter';
+import { layoutObstacles, SquareLabels } from '../core/square-labels';
 
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
 const DRAWN_LOG = 600;
@@ -70,6 +71,7 @@ export class LiveView {
   ghostDrawn = false;
   readonly drawnLog: DrawnRecord[] = [];
   private readonly rig = new CameraRig();
+  private readonly labels = new SquareLabels();
 
   constructor(
     readonly surface: Surface,
@@ -109,7 +111,6 @@ export class LiveView {
       axes,
     });
     drawOverlays(surf.ctx, this.underlays, { camera, square, cursor: f.question.cursor, predictions: f.shown, world });
-    if (display.inputSquare && axes) drawSquareLabels(surf.ctx, square, axes);
     const e = session.standingExtent;
     const alt = f.alternates;
     const ordinary = f.shown && p.on ? f.shown : null;
@@ -118,22 +119,27 @@ export class LiveView {
     this.altOnScreen = { shown: previews, drawn: new Map(), culled: [] };
     this.altMarker = null;
     const spacing = (ordinary ?? previews)?.source.spacing;
-    if (spacing !== undefined) {
-      // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
-      const l = layoutMiniatures(ordinary?.predictions ?? [], {
-        square,
-        spacing,
-        standingHeight: e.maxY - Math.min(0, e.minY),
-        standingWidth: e.maxX - e.minX,
-        drawing: session.drawing,
-        mainRootX: f.poses[0]!,
-        originY: camera.y,
-        offset: calloutOffset(pointerType),
-        showFailed: p.showFailed,
-        paired: alt !== null,
-        alternates: previews?.predictions ?? [],
-        keepOut: bodyBox(stage, e),
-      });
+    // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
+    const l = spacing === undefined ? null : layoutMiniatures(ordinary?.predictions ?? [], {
+      square,
+      spacing,
+      standingHeight: e.maxY - Math.min(0, e.minY),
+      standingWidth: e.maxX - e.minX,
+      drawing: session.drawing,
+      mainRootX: f.poses[0]!,
+      originY: camera.y,
+      offset: calloutOffset(pointerType),
+      showFailed: p.showFailed,
+      paired: alt !== null,
+      alternates: previews?.predictions ?? [],
+      keepOut: bodyBox(stage, e),
+    });
+    if (display.inputSquare && axes) {
+      // the input's crosshair, the held ring and automatic control's dot
+      const marks = [session.input(), ...(f.auto ? [f.auto] : [])].map((i) => inputToPoint(i, square)).concat(pointer.held ?? []).map((c) => ({ x: c.x - 14, y: c.y - 14, w: 28, h: 28 }));
+      drawSquareLabels(surf.ctx, square, axes, this.labels, [...(l ? layoutObstacles(l) : []), ...marks]);
+    }
+    if (l) {
       const drawnOf = (items: MiniatureItem[], drawn: DrawnMiniature[]) => new Map(items.map((item, k) => [item.prediction, drawn[k]!]));
       // the previews first, so the set the pointer drives now is drawn over them
       this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l, { motion: p.motionCue }));

@@ -10,6 +10,7 @@ import { parsePerform, type PerformWords } from '../core/coach';
 import type { Input, Square } from '../core/input';
 import { ManualClock, type Advanced, type AdvanceRequest } from '../core/manual-clock';
 import { Player, type PlayerState } from '../core/player';
+import type { MiniatureLayout } from '../core/predictions/miniature-layout';
 import type { DisplayedSet, PredictionDriver } from '../core/predictions/prediction-driver';
 import type { PredictionSettings } from '../core/predictions/prediction-settings';
 import { ReplayPredictions } from '../core/predictions/replay-predictions';
@@ -17,11 +18,12 @@ import { decode, fromFragment, MAX_PACKED_BYTES, RecordingError, worldOf, type R
 import type { Physics } from '../core/physics-port';
 import type { PatternName, Point } from '../core/sampling';
 import type { StageLayout } from '../core/stage-layout';
+import { layoutObstacles } from '../core/square-labels';
 import { stateEntries, type OnScreen } from './live-view';
 import type { Notice } from './notice';
 import type { PredictionState } from './automation';
 import { PlayerBar } from './player-bar';
-import { drawReplayPredictions } from './replay-view';
+import { drawReplayPredictions, layoutReplayPredictions, type ReplayDrawOptions } from './replay-view';
 import { SimFramePainter } from './sim-frame';
 import { yieldToEvents } from './yield';
 import { messageOf } from '../core/text';
@@ -57,6 +59,13 @@ export interface ReplayPredictionsState {
 }
 
 const NOTHING: OnScreen = { shown: null, drawn: new Map(), culled: [] };
+
+/** The set a frame shows, where it stands, and how it is drawn. */
+interface PredictionsShot {
+  set: DisplayedSet | null;
+  layout: MiniatureLayout | null;
+  o: ReplayDrawOptions;
+}
 
 /** How the replay's character is drawn, and its words for the square's directions. */
 interface Look {
@@ -323,9 +332,12 @@ export class PlayerMode {
     // a loop back to the start is a cut; otherwise the camera follows in simulated time, so it
     // keeps up at 4× as it does at 1×
     if (p.step < wasAt) this.painter.cut();
-    const { square, camera } = this.painter.draw(ctx, width, height, p.sim, { ...this.look, ...display, auto: p.auto }, realSeconds * (p.playing ? p.speed : 1), stage);
-    this.square = square;
-    this.drawPredictions(ctx, p, stage, camera.y);
+    const look = { ...this.look, ...display, auto: p.auto };
+    const camera = this.painter.camera(width, p.sim, look, realSeconds * (p.playing ? p.speed : 1), stage);
+    this.square = stage.square;
+    const shot = this.predictionsShot(p, stage, camera.y);
+    this.painter.draw(ctx, width, height, p.sim, look, camera, stage, shot?.layout ? layoutObstacles(shot.layout) : []);
+    this.drawPredictions(ctx, shot);
     this.bar.update(p.state(), this.custom, this.replays ? this.replays.predictions.on : null, this.challenge());
   }
 
@@ -335,19 +347,16 @@ export class PlayerMode {
     r?.predictions.frame(p, square, r.settings(), performance.now());
   }
 
+  // the frame's question, and where the set to show stands; null while the predictions are off.
   // `groundY`: the world height the replay's camera stands on its ground line
-  private drawPredictions(ctx: CanvasRenderingContext2D, p: Player, stage: StageLayout, groundY: number): void {
+  private predictionsShot(p: Player, stage: StageLayout, groundY: number): PredictionsShot | null {
     const r = this.replays;
-    if (!r || !this.look) return;
-    // on the stage the replay was just drawn on
+    if (!r || !this.look) return null;
+    // on the stage the replay is drawn on
     this.ask(p, stage.square);
-    if (!r.predictions.on) {
-      this.drawn = NOTHING;
-      this.marker = null;
-      return;
-    }
+    if (!r.predictions.on) return null;
     const s = r.settings();
-    const drawn = drawReplayPredictions(ctx, this.look.drawing, r.predictions.shown(p), {
+    const o: ReplayDrawOptions = {
       stage,
       extent: this.look.extent,
       rootX: p.sim.linkPoses()[0]!,
@@ -356,7 +365,18 @@ export class PlayerMode {
       showFailed: s.showFailed,
       trails: s.trails,
       motion: s.motionCue,
-    });
+    };
+    const set = r.predictions.shown(p);
+    return { set, layout: set ? layoutReplayPredictions(this.look.drawing, set, o) : null, o };
+  }
+
+  private drawPredictions(ctx: CanvasRenderingContext2D, shot: PredictionsShot | null): void {
+    if (!shot || !this.look) {
+      this.drawn = NOTHING;
+      this.marker = null;
+      return;
+    }
+    const drawn = drawReplayPredictions(ctx, this.look.drawing, shot.set, shot.layout, shot.o);
     this.drawn = drawn.onScreen;
     this.marker = drawn.marker;
   }

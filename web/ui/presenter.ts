@@ -4,7 +4,9 @@
 // in order: the prediction miniatures (ui/miniatures.ts), then any overlay layers (drawOverlays).
 import { worldToScreen, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing } from '../core/character';
-import { axisLabelLines, inputToPoint, type Input, type Square } from '../core/input';
+import { inputToPoint, type Input, type Square } from '../core/input';
+import type { Box } from '../core/predictions/screen-box';
+import type { LabelName, SquareLabels } from '../core/square-labels';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
 import { surfaceAt, type WorldShape } from '../core/world';
@@ -145,36 +147,31 @@ function drawInputSquare(ctx: CanvasRenderingContext2D, sq: Square, input: Input
 }
 
 /**
- * Each direction's meaning inside the input square: up at the top edge's middle, the rest along
- * the bottom edge (`axisLabelLines` says why). Drawn over the layers under the miniatures, so the
- * key poses standing in the bottom corners do not hide them, and with a halo of the backdrop's
- * colour that keeps them legible over those poses' lines.
+ * Each direction's meaning inside the input square, where `labels` places it: up at the top
+ * edge's middle, the rest along the bottom edge, each slid along its edge off `avoid` (what the
+ * predictions draw; core/square-labels.ts says why). Drawn over the layers under the miniatures,
+ * so the key poses standing in the bottom corners do not hide them, and with a halo of the
+ * backdrop's colour that keeps them legible over those poses' lines.
  */
-export function drawSquareLabels(ctx: CanvasRenderingContext2D, sq: Square, axes: NonNullable<SceneFrame['axes']>): void {
+export function drawSquareLabels(ctx: CanvasRenderingContext2D, sq: Square, axes: NonNullable<SceneFrame['axes']>, labels: SquareLabels, avoid: readonly Box[]): void {
   ctx.save();
   ctx.font = '11px system-ui, sans-serif';
   ctx.fillStyle = 'rgba(255, 255, 255, 0.5)';
   ctx.strokeStyle = 'rgba(26, 30, 38, 0.85)';
   ctx.lineWidth = 3;
   ctx.lineJoin = 'round';
-  const text = (t: string, x: number, y: number) => {
-    ctx.strokeText(t, x, y);
-    ctx.fillText(t, x, y);
-  };
-  const [m, line] = [6, 14];
-  const [left, right, down] = [`← ${axes.left}`, `${axes.right} →`, `↓ ${axes.down}`];
+  const words: Record<LabelName, string> = { up: `↑ ${axes.up}`, left: `← ${axes.left}`, right: `${axes.right} →`, down: `↓ ${axes.down}` };
   const width = (t: string) => ctx.measureText(t).width;
-  const up = axisLabelLines({ left: width(left), right: width(right), down: width(down) }, sq.size - 2 * m, 12);
-  const bottom = sq.y + sq.size - m;
-  ctx.textBaseline = 'bottom';
+  const at = labels.place(sq, { up: width(words.up), left: width(words.left), right: width(words.right), down: width(words.down) }, avoid);
   ctx.textAlign = 'left';
-  text(left, sq.x + m, bottom - up.left * line);
-  ctx.textAlign = 'right';
-  text(right, sq.x + sq.size - m, bottom - up.right * line);
-  ctx.textAlign = 'center';
-  text(down, sq.x + sq.size / 2, bottom);
-  ctx.textBaseline = 'top';
-  text(`↑ ${axes.up}`, sq.x + sq.size / 2, sq.y + m);
+  for (const name of ['up', 'left', 'right', 'down'] as const) {
+    const b = at[name];
+    // the up label hangs from its top, the others stand on their bottom line
+    ctx.textBaseline = name === 'up' ? 'top' : 'bottom';
+    const y = name === 'up' ? b.y : b.y + b.h;
+    ctx.strokeText(words[name], b.x, y);
+    ctx.fillText(words[name], b.x, y);
+  }
   ctx.restore();
 }
 

@@ -3,7 +3,7 @@
 // input's point: where the performer's pointer was. Returns what it drew, for window.glimpse.
 import type { CharacterDrawing, Extent } from '../core/character';
 import { inputToPoint, type Input } from '../core/input';
-import { bodyBox, layoutMiniatures, type MiniatureItem } from '../core/predictions/miniature-layout';
+import { bodyBox, layoutMiniatures, type MiniatureItem, type MiniatureLayout } from '../core/predictions/miniature-layout';
 import type { DisplayedSet } from '../core/predictions/prediction-driver';
 import type { Point } from '../core/sampling';
 import type { StageLayout } from '../core/stage-layout';
@@ -26,33 +26,36 @@ export interface ReplayDrawOptions {
   motion: boolean;
 }
 
+/** Where the miniatures of `set` stand, with the options the live screen lays its set out with, less the previews (none in the player). */
+export function layoutReplayPredictions(drawing: CharacterDrawing, set: DisplayedSet, o: ReplayDrawOptions): MiniatureLayout {
+  const e = o.extent;
+  return layoutMiniatures(set.predictions, {
+    square: o.stage.square,
+    spacing: set.source.spacing,
+    standingHeight: e.maxY - Math.min(0, e.minY),
+    standingWidth: e.maxX - e.minX,
+    drawing,
+    mainRootX: o.rootX,
+    originY: o.originY ?? 0,
+    offset: { dx: 0, dy: 0 },
+    showFailed: o.showFailed,
+    keepOut: bodyBox(o.stage, e),
+  });
+}
+
 /**
- * The miniatures of `set` and the marker. The miniatures stand on their points, as on the live
- * screen; the marker is drawn last, over them, because it is the reference they are read from.
+ * The miniatures of `set`, as `layout` (its `layoutReplayPredictions`) places them, and the marker.
+ * The miniatures stand on their points, as on the live screen; the marker is drawn last, over
+ * them, because it is the reference they are read from.
  */
-export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
+export function drawReplayPredictions(ctx: CanvasRenderingContext2D, drawing: CharacterDrawing, set: DisplayedSet | null, layout: MiniatureLayout | null, o: ReplayDrawOptions): { onScreen: OnScreen; marker: Point } {
   const onScreen: OnScreen = { shown: set, drawn: new Map(), culled: [] };
-  const { square } = o.stage;
-  if (set) {
-    const e = o.extent;
-    // the options the live screen lays its set out with, less the previews (none in the player)
-    const layout = layoutMiniatures(set.predictions, {
-      square,
-      spacing: set.source.spacing,
-      standingHeight: e.maxY - Math.min(0, e.minY),
-      standingWidth: e.maxX - e.minX,
-      drawing,
-      mainRootX: o.rootX,
-      originY: o.originY ?? 0,
-      offset: { dx: 0, dy: 0 },
-      showFailed: o.showFailed,
-      keepOut: bodyBox(o.stage, e),
-    });
+  if (set && layout) {
     const drawn = drawMiniatures(ctx, drawing, layout, { trails: o.trails, motion: o.motion });
     onScreen.culled = layout.culled;
     layout.items.forEach((item: MiniatureItem, k) => onScreen.drawn.set(item.prediction, drawn[k]!));
   }
-  const marker = inputToPoint(o.input, square);
+  const marker = inputToPoint(o.input, o.stage.square);
   drawPointerMarker(ctx, marker);
   return { onScreen, marker };
 }

@@ -4,8 +4,10 @@
 // automatic control.
 import { CameraRig, stageCamera, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing, type Extent } from '../core/character';
-import type { Square } from '../core/input';
-import { stageLayout, type StageLayout } from '../core/stage-layout';
+import { inputToPoint } from '../core/input';
+import type { Box } from '../core/predictions/screen-box';
+import { SquareLabels } from '../core/square-labels';
+import type { StageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene, drawSquareLabels } from './presenter';
 import type { PerformWords } from '../core/coach';
@@ -30,28 +32,33 @@ export interface SimFrameOptions {
 export class SimFramePainter {
   private readonly rig = new CameraRig();
   private key = 0;
+  private readonly labels = new SquareLabels();
 
   /** The next frame starts a new shot: the camera snaps to the character instead of panning. */
   cut(): void {
     this.key++;
   }
 
-  /** `stage`: where things stand (absent: the layout of a `width` × `height` stage with a one-row bar) */
-  draw(ctx: CanvasRenderingContext2D, width: number, height: number, sim: SimFrameSource, o: SimFrameOptions, realSeconds: number, stage: StageLayout = stageLayout(width, height)): { camera: Camera; square: Square } {
+  /** The frame's camera, following the character: once a frame, before `draw`. */
+  camera(width: number, sim: SimFrameSource, o: SimFrameOptions, realSeconds: number, stage: StageLayout): Camera {
+    const body = characterExtent(o.drawing, sim.linkPoses());
+    return stageCamera(this.rig.follow(this.key, sim.com()[0]!, body, worldShape(sim), realSeconds), stage, o.extent, width);
+  }
+
+  /**
+   * `camera` from `camera()`; `stage`: where things stand; `avoid`: what the caller draws over the
+   * square (its predictions), which the square's labels keep clear of, as they do of the input's mark.
+   */
+  draw(ctx: CanvasRenderingContext2D, width: number, height: number, sim: SimFrameSource, o: SimFrameOptions, camera: Camera, stage: StageLayout, avoid: readonly Box[] = []): void {
     const poses = sim.linkPoses();
     const i = sim.input();
     const input = { u: i[0], v: i[1] };
     const world = worldShape(sim);
-    const body = characterExtent(o.drawing, poses);
-    const camera = stageCamera(this.rig.follow(this.key, sim.com()[0]!, body, world, realSeconds), stage, o.extent, width);
     const { square } = stage;
     const axes = o.words?.mappings[sim.mapping()] ?? null;
     drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world, axes });
-    if (o.inputSquare && axes) drawSquareLabels(ctx, square, axes);
-    if (o.auto) {
-      const p = { x: square.x + input.u * square.size, y: square.y + (1 - input.v) * square.size };
-      drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null, world });
-    }
-    return { camera, square };
+    const p = inputToPoint(input, square);
+    if (o.inputSquare && axes) drawSquareLabels(ctx, square, axes, this.labels, [...avoid, { x: p.x - 14, y: p.y - 14, w: 28, h: 28 }]);
+    if (o.auto) drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null, world });
   }
 }

@@ -7,6 +7,7 @@ import type { CharacterDrawing, Extent } from '../core/character';
 import { Replayer, type Recording, type SimLike } from '../core/recording';
 import { SimFramePainter, type SimFrameSource } from './sim-frame';
 import type { PhysicsSim } from '../core/physics-port';
+import { stageLayout } from '../core/stage-layout';
 
 export type VideoSim = SimLike & SimFrameSource & Pick<PhysicsSim, 'dt' | 'free'>;
 
@@ -52,7 +53,11 @@ export async function exportWebm(rec: Recording, sim: VideoSim, o: VideoOptions)
   try {
     const replayer = new Replayer(rec, sim, { keyframeEvery: 0 });
     replayer.advance(rec.marks.in);
-    const draw = (realSeconds: number) => painter.draw(ctx, width, height, sim, { drawing: o.drawing, extent: o.extent, wireframe: o.wireframe, inputSquare: true, auto: replayer.auto, words: o.words ?? null }, realSeconds);
+    const stage = stageLayout(width, height);
+    const draw = (realSeconds: number) => {
+      const look = { drawing: o.drawing, extent: o.extent, wireframe: o.wireframe, inputSquare: true, auto: replayer.auto, words: o.words ?? null };
+      painter.draw(ctx, width, height, sim, look, painter.camera(width, sim, look, realSeconds, stage), stage);
+    };
     draw(0);
     const stream = canvas.captureStream(o.fps ?? 30);
     const recorder = new MediaRecorder(stream, { mimeType: type, videoBitsPerSecond: 4_000_000 });

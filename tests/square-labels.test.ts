@@ -133,6 +133,20 @@ describe('SquareLabels: the direction labels slide off the predictions on their 
     expect(none).toEqual(free);
   });
 
+  test('a side\'s label slides only within its half of the square, where it still reads as that side\'s', () => {
+    const sq = { x: 0, y: 0, size: 400 };
+    const free = new SquareLabels().place(sq, widths, []);
+    // two figures on the bottom line from the left corner: the label slides right of them, short of the middle
+    const row = [0, 60].map((x): Box => ({ x: x + 10, y: 330, w: 44, h: 60 }));
+    const at = new SquareLabels().place(sq, widths, row);
+    expect(at.left.x + at.left.w).toBeLessThanOrEqual(200);
+    expect(row.filter((b) => meets(b, at.left))).toEqual([]);
+    // one more figure and the left half has no room on any line: the label stays in its corner
+    const full = new SquareLabels().place(sq, widths, [...row, { x: 130, y: 330, w: 44, h: 60 }]);
+    expect(full.left).toEqual(free.left);
+    expect(full.down.x).toBeGreaterThan(200 - widths.down / 2);
+  });
+
   test('as the top cell moves across the top edge, the up label it pushed stays on one side of it until that side runs out', () => {
     const sq = { x: 0, y: 0, size: 300 };
     const labels = new SquareLabels();
@@ -154,14 +168,19 @@ describe('SquareLabels: the direction labels slide off the predictions on their 
         const want = new SquareLabels().place(sq, widths, []);
         const at = new SquareLabels().place(sq, widths, avoid);
         for (const a of NAMES) for (const b of NAMES) if (a < b && meets(at[a], at[b])) return false;
+        const mid = sq.x + sq.size / 2;
+        if (at.left.x > Math.max(sq.x + LABEL_MARGIN, mid - at.left.w) || at.right.x < Math.min(sq.x + sq.size - LABEL_MARGIN - at.right.w, mid)) return false;
         return NAMES.every((name) => {
           const l = at[name];
           if (!avoid.some((o) => meets(o, l, 3 - 1e-6))) return true;
           // still on something: it is where it would stand, and no place on its line or the two inwards is clear of the obstacles
           if (l.x !== want[name].x || l.y !== want[name].y) return false;
+          // a side's label within its half
+          const [lo, hi, mid] = [sq.x + LABEL_MARGIN, sq.x + sq.size - LABEL_MARGIN - l.w, sq.x + sq.size / 2];
+          const [from, to] = name === 'left' ? [lo, Math.max(lo, mid - l.w)] : name === 'right' ? [Math.min(hi, mid), hi] : [lo, hi];
           for (const k of [0, 1, 2]) {
             const y = l.y + k * (name === 'up' ? LABEL_LINE : -LABEL_LINE);
-            for (let x = sq.x + LABEL_MARGIN; x + l.w <= sq.x + sq.size - LABEL_MARGIN; x += 0.5) if (!avoid.some((o) => meets(o, { ...l, x, y }, 3 + 1e-6))) return false;
+            for (let x = from; x <= to; x += 0.5) if (!avoid.some((o) => meets(o, { ...l, x, y }, 3 + 1e-6))) return false;
           }
           return true;
         });

@@ -84,10 +84,11 @@ export class SquareLabels {
   /**
    * Each label's box, from its widths (px at the drawn font) and what it must keep clear of. The
    * up label first, then the sides at their corners, then down between them, each kept clear of
-   * those placed before it. A label slides along its line first; with no free place there, along
-   * the next line inwards (a line under the top edge, a line over the bottom one: a cell standing
-   * on the point nearest the edge covers the edge's line with its feet only), then the one after.
-   * A label with no free place on any of them stays where it would stand.
+   * those placed before it, a side's label within its half. A label slides along its line first;
+   * with no free place there, along the next line inwards (a line under the top edge, a line over
+   * the bottom one: a cell standing on the point nearest the edge covers the edge's line with its
+   * feet only), then the one after. A label with no free place on any of them stays where it
+   * would stand.
    */
   place(sq: Square, widths: Record<LabelName, number>, avoid: readonly Box[]): Record<LabelName, Box> {
     const m = LABEL_MARGIN;
@@ -100,6 +101,15 @@ export class SquareLabels {
       left: { x: lo, y: line(lines.left), w: widths.left, h: LABEL_H },
       right: { x: hi - widths.right, y: line(lines.right), w: widths.right, h: LABEL_H },
       down: { x: sq.x + sq.size / 2 - widths.down / 2, y: line(0), w: widths.down, h: LABEL_H },
+    };
+    // where each label's left edge may go: a side's label stays in its half of the square (past
+    // the middle it would read as the other side's), up and down anywhere along their edge
+    const mid = sq.x + sq.size / 2;
+    const range: Record<LabelName, readonly [number, number]> = {
+      up: [lo, hi - widths.up],
+      left: [lo, Math.max(lo, mid - widths.left)],
+      right: [Math.min(hi - widths.right, mid), hi - widths.right],
+      down: [lo, hi - widths.down],
     };
     const obstacles = avoid.map((b) => grow(b, CLEARANCE));
     const placed: Box[] = [];
@@ -114,7 +124,7 @@ export class SquareLabels {
       for (let k = 0; k <= INWARD_LINES; k++) {
         const y = b.y + k * inwards;
         const blocked = others.filter((o) => o.y < y + b.h && o.y + o.h > y).map((o) => [o.x, o.x + o.w] as const);
-        const slid = slideClear(b.x, b.w, lo, hi - b.w, blocked, k === 0 ? this.sides[name] : 0);
+        const slid = slideClear(b.x, b.w, range[name][0], range[name][1], blocked, k === 0 ? this.sides[name] : 0);
         if (slid) {
           [at, side] = [{ ...b, x: slid.x, y }, k === 0 ? slid.side : 0];
           break;

@@ -17,7 +17,7 @@ import type { Session } from '../core/session';
 import type { DrawnRecord, PredictionState } from './automation';
 import type { Surface } from './canvas';
 import { AUTO_DOT_RADIUS } from './auto-dot';
-import { drawAltLabel, drawAlternates, drawMiniatures, type DrawnMiniature } from './miniatures';
+import { drawAltLabel, drawAlternates, drawMiniatures, placeAltLabel, type DrawnMiniature } from './miniatures';
 import { worldShape } from '../core/world';
 import { drawOverlays, drawScene, drawSquareLabels, type OverlayLayer } from './presenter';
 import { layoutObstacles, SquareLabels } from '../core/square-labels';
@@ -117,7 +117,6 @@ export class LiveView {
     const previews = alt?.shown ?? null;
     this.onScreen = { shown: f.shown, drawn: new Map(), culled: [] };
     this.altOnScreen = { shown: previews, drawn: new Map(), culled: [] };
-    this.altMarker = null;
     const spacing = (ordinary ?? previews)?.source.spacing;
     // both sets in one layout: each preview in the cell of its input, beside its ordinary miniature
     const l = spacing === undefined ? null : layoutMiniatures(ordinary?.predictions ?? [], {
@@ -134,10 +133,14 @@ export class LiveView {
       alternates: previews?.predictions ?? [],
       keepOut: bodyBox(stage, e),
     });
+    // the previews' one marker: which key (a finger: which control) makes the switch they show, clear of automatic control's dot
+    this.altMarker = l && alt && previews ? (pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch) : null;
+    const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
+    const marker = l && this.altMarker ? placeAltLabel(surf.ctx, this.altMarker, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot) : null;
     if (display.inputSquare && axes) {
       // the input's crosshair, the held ring and automatic control's dot
       const marks = [session.input(), ...(f.auto ? [f.auto] : [])].map((i) => inputToPoint(i, square)).concat(pointer.held ?? []).map((c) => ({ x: c.x - 14, y: c.y - 14, w: 28, h: 28 }));
-      drawSquareLabels(surf.ctx, square, axes, this.labels, [...(l ? layoutObstacles(l) : []), ...marks]);
+      drawSquareLabels(surf.ctx, square, axes, this.labels, [...(l ? layoutObstacles(l) : []), ...marks, ...(marker ? [marker.box] : [])]);
     }
     if (l) {
       const drawnOf = (items: MiniatureItem[], drawn: DrawnMiniature[]) => new Map(items.map((item, k) => [item.prediction, drawn[k]!]));
@@ -145,13 +148,8 @@ export class LiveView {
       this.altOnScreen.drawn = drawnOf(l.alternates, drawAlternates(surf.ctx, session.drawing, l, { motion: p.motionCue }));
       this.onScreen.drawn = drawnOf(l.items, drawMiniatures(surf.ctx, session.drawing, l, { trails: p.trails, motion: p.motionCue }));
       this.onScreen.culled = l.culled;
-      // the previews' one marker: which key (a finger: which control) makes the switch they show, clear of automatic control's dot
-      const dot = f.auto ? [{ ...inputToPoint(f.auto, square), r: AUTO_DOT_RADIUS + 3 }] : [];
-      if (alt && previews) {
-        this.altMarker = pointer.touch ? fingerSwitch(alt.modeSwitch) : alt.modeSwitch;
-        drawAltLabel(surf.ctx, this.altMarker, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot);
-      }
     }
+    if (marker) drawAltLabel(surf.ctx, marker);
     const drawn = this.onScreen.drawn;
     this.drawnLog.push({ at, generation: f.shown?.generation ?? null, generations: [...drawn.values()].map((d) => d.generation), lag: drawn.size > 0 ? (f.lag?.frames ?? null) : null, tempo: session.runningTempo });
     if (this.drawnLog.length > DRAWN_LOG) this.drawnLog.shift();

@@ -238,18 +238,26 @@ export function drawAlternates(ctx: CanvasRenderingContext2D, drawing: Character
 const LABEL_FONT = '11px system-ui, sans-serif';
 const LABEL_H = 19;
 
+/** The previews' one marker, placed: its box, the key and what it does, and the key cap's width. */
+export interface AltMarker {
+  box: Box;
+  key: string;
+  what: string;
+  capW: number;
+}
+
 /**
- * The previews' one marker, next to the set (under it, else over it, never on automatic
- * control's dot): the key as a violet key cap and what it does, e.g. [Tab] swap legs. Returns
- * where it was drawn, null when there is nothing to label.
+ * Where the previews' one marker goes: next to the set (under it, else over it, never on
+ * automatic control's dot), sized to the key as a violet key cap and what it does, e.g.
+ * [Tab] swap legs. Null when there is nothing to label.
  */
-export function drawAltLabel(
+export function placeAltLabel(
   ctx: CanvasRenderingContext2D,
   mode: { key: string; label: string },
   layout: MiniatureLayout,
   bounds: Box,
   avoid: readonly { x: number; y: number; r: number }[] = [],
-): Box | null {
+): AltMarker | null {
   if (!layout.footprint || layout.alternates.length === 0) return null;
   const prefix = `${mode.key}: `;
   const what = mode.label.startsWith(prefix) ? mode.label.slice(prefix.length) : mode.label;
@@ -257,29 +265,36 @@ export function drawAltLabel(
   ctx.font = LABEL_FONT;
   const capW = Math.ceil(ctx.measureText(mode.key).width) + 8;
   const textW = Math.ceil(ctx.measureText(what).width);
-  const size = { w: 4 + capW + 5 + textW + 6, h: LABEL_H };
-  const b = labelPlace(layout.footprint, size, bounds, avoid);
+  ctx.restore();
+  const box = labelPlace(layout.footprint, { w: 4 + capW + 5 + textW + 6, h: LABEL_H }, bounds, avoid);
+  return { box, key: mode.key, what, capW };
+}
+
+/** Draws the previews' marker where `placeAltLabel` put it. */
+export function drawAltLabel(ctx: CanvasRenderingContext2D, m: AltMarker): void {
+  const { box: b, capW } = m;
+  ctx.save();
+  ctx.font = LABEL_FONT;
   const x = Math.round(b.x) + 0.5, y = Math.round(b.y) + 0.5;
   ctx.globalAlpha = 0.92;
   ctx.fillStyle = '#1a1330';
   ctx.strokeStyle = ALT_COLOR;
   ctx.lineWidth = 1;
   ctx.beginPath();
-  ctx.roundRect(x, y, size.w, size.h, 4);
+  ctx.roundRect(x, y, b.w, b.h, 4);
   ctx.fill();
   ctx.stroke();
   // the key cap: filled violet, dark letters, as a key reads
   ctx.globalAlpha = 1;
   ctx.fillStyle = ALT_COLOR;
   ctx.beginPath();
-  ctx.roundRect(x + 3, y + 3, capW, size.h - 6, 3);
+  ctx.roundRect(x + 3, y + 3, capW, b.h - 6, 3);
   ctx.fill();
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   ctx.fillStyle = '#1a1330';
-  ctx.fillText(mode.key, x + 7, y + size.h / 2 + 0.5);
+  ctx.fillText(m.key, x + 7, y + b.h / 2 + 0.5);
   ctx.fillStyle = ALT_COLOR;
-  ctx.fillText(what, x + 4 + capW + 5, y + size.h / 2 + 0.5);
+  ctx.fillText(m.what, x + 4 + capW + 5, y + b.h / 2 + 0.5);
   ctx.restore();
-  return b;
 }

@@ -5,7 +5,7 @@
 // turns them off; a character with nothing to switch to shows none.
 import { describe, expect, test } from 'vitest';
 import type { GlimpseState } from '../../web/ui/automation';
-import { browserSuite, frames, moveToInput, panelControl, pause, screenshotPath, touchDrag, until, watchCanvasTexts, type App } from './browser';
+import { browserSuite, frames, moveToInput, panelControl, pause, screenshotPath, touchDrag, until, watchCanvasTextBoxes, watchCanvasTexts, type App } from './browser';
 
 const suite = browserSuite();
 
@@ -114,6 +114,27 @@ describe('mode-change previews', () => {
       await a.page.screenshot({ path: screenshotPath(`glimpse-mode-previews-touch-${character}.png`) });
       await a.page.keyboard.press('Space');
     }
+  });
+
+  test('in a narrow window, the input low in the square: the direction labels keep clear of the previews\' marker under the set', async () => {
+    // at 390 px wide the marker under the crouching set stood on "↓ crouch"
+    const a = await suite.open({ width: 390, height: 844 });
+    await biped(a);
+    await moveToInput(a, 0.5, 0.1, 3);
+    await until(a, (x) => Math.abs(x.input.v - 0.1) < 0.01, 'the input low');
+    await pause(a);
+    // the sample under the bottom edge is left out: four in each set
+    await until(a, (x) => x.predictionsCurrent && x.alternates !== null && x.alternates.current && x.predictions.length > 0 && x.predictions.every((q) => q.drawn || q.failed) && x.alternates.predictions.some((q) => q.drawn), 'both sets drawn');
+    const boxes = await watchCanvasTextBoxes(a);
+    await frames(a, 2);
+    const drawn = [...new Map((await boxes()).map((t) => [t.text, t])).values()];
+    const marker = drawn.filter((t) => t.text === 'Tab' || t.text === 'swap legs');
+    const labels = drawn.filter((t) => /^(↑ |↓ |← )|( →)$/.test(t.text));
+    expect(marker.length).toBe(2);
+    expect(labels.length).toBe(4);
+    const meets = (p: { x: number; y: number; width: number; height: number }, q: typeof p) => p.x < q.x + q.width && p.x + p.width > q.x && p.y < q.y + q.height && p.y + p.height > q.y;
+    for (const l of labels) expect(marker.filter((m) => meets(m, l)), `"${l.text}" at ${JSON.stringify(l)}`).toEqual([]);
+    await a.page.screenshot({ path: screenshotPath('glimpse-mode-previews-marker-labels.png') });
   });
 
   test('on the cat\'s unmirrored mapping the preview is the next mapping, its key the digit', async () => {

@@ -74,6 +74,14 @@ export function layoutObstacles(l: MiniatureLayout): Box[] {
   ];
 }
 
+/** px each way from an input's point that its mark reaches: the crosshair, the held ring (r 13), automatic control's dot */
+const MARK_REACH = 14;
+
+/** What the labels keep clear of around the input's marks at these points. */
+export function markBoxes(points: readonly { x: number; y: number }[]): Box[] {
+  return points.map((c) => ({ x: c.x - MARK_REACH, y: c.y - MARK_REACH, w: 2 * MARK_REACH, h: 2 * MARK_REACH }));
+}
+
 /**
  * Places the four labels, remembering for each which way it last slid (see `slideClear`). One
  * instance per view, as the sides are that view's.

@@ -20,7 +20,7 @@ import { AUTO_DOT_RADIUS } from './auto-dot';
 import { drawAltLabel, drawAlternates, drawMiniatures, placeAltLabel, type DrawnMiniature } from './miniatures';
 import { worldShape } from '../core/world';
 import { drawOverlays, drawScene, drawSquareLabels, type OverlayLayer } from './presenter';
-import { layoutObstacles, SquareLabels } from '../core/square-labels';
+import { layoutObstacles, markBoxes, SquareLabels } from '../core/square-labels';
 
 /** Frames of drawn sets kept for glimpse.debug.drawn(): about 10 s at 60 Hz. */
 const DRAWN_LOG = 600;
@@ -139,7 +139,7 @@ export class LiveView {
     const marker = l && this.altMarker ? placeAltLabel(surf.ctx, this.altMarker, l, { x: 0, y: 0, w: surf.width, h: surf.height }, dot) : null;
     if (display.inputSquare && axes) {
       // the input's crosshair, the held ring and automatic control's dot
-      const marks = [session.input(), ...(f.auto ? [f.auto] : [])].map((i) => inputToPoint(i, square)).concat(pointer.held ?? []).map((c) => ({ x: c.x - 14, y: c.y - 14, w: 28, h: 28 }));
+      const marks = markBoxes([session.input(), ...(f.auto ? [f.auto] : [])].map((i) => inputToPoint(i, square)).concat(pointer.held ?? []));
       drawSquareLabels(surf.ctx, square, axes, this.labels, [...(l ? layoutObstacles(l) : []), ...marks, ...(marker ? [marker.box] : [])]);
     }
     if (l) {

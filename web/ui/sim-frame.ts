@@ -6,7 +6,7 @@ import { CameraRig, stageCamera, type Camera } from '../core/camera';
 import { characterExtent, type CharacterDrawing, type Extent } from '../core/character';
 import { inputToPoint } from '../core/input';
 import type { Box } from '../core/predictions/screen-box';
-import { SquareLabels } from '../core/square-labels';
+import { markBoxes, SquareLabels } from '../core/square-labels';
 import type { StageLayout } from '../core/stage-layout';
 import { autoDotLayer } from './auto-dot';
 import { drawOverlays, drawScene, drawSquareLabels } from './presenter';
@@ -58,7 +58,7 @@ export class SimFramePainter {
     const axes = o.words?.mappings[sim.mapping()] ?? null;
     drawScene(ctx, { width, height, camera, drawing: o.drawing, poses, target: o.wireframe ? sim.targetPoses() : null, inputSquare: o.inputSquare ? square : null, input, world, axes });
     const p = inputToPoint(input, square);
-    if (o.inputSquare && axes) drawSquareLabels(ctx, square, axes, this.labels, [...avoid, { x: p.x - 14, y: p.y - 14, w: 28, h: 28 }]);
+    if (o.inputSquare && axes) drawSquareLabels(ctx, square, axes, this.labels, [...avoid, ...markBoxes([p])]);
     if (o.auto) drawOverlays(ctx, [autoDotLayer(() => ({ objective: '', u: input.u, v: input.v, saturated: false }))], { camera, square, cursor: p, predictions: null, world });
   }
 }

@@ -160,6 +160,20 @@ describe('SquareLabels: the direction labels slide off the predictions on their 
     expect(xs.every((x) => x < 150)).toBe(true);
   });
 
+  test('pushed aside, a label keeps still while its spot stays clear, though the figure beside it changes a little each frame; it goes home once home is clear', () => {
+    const sq = { x: 0, y: 0, size: 300 };
+    const labels = new SquareLabels();
+    const home = labels.place(sq, widths, []).up;
+    const figure = (x: number): Box => ({ x, y: -20, w: 50, h: 40 });
+    const first = labels.place(sq, widths, [figure(140)]).up;
+    expect(first.x).not.toBe(home.x);
+    for (const x of [141, 143, 145, 142, 140]) expect(labels.place(sq, widths, [figure(x)]).up).toEqual(first);
+    // the figure moves onto its spot: pushed on, to the same side
+    const pushed = labels.place(sq, widths, [figure(first.x + 10)]).up;
+    expect(Math.sign(pushed.x - home.x)).toBe(Math.sign(first.x - home.x));
+    expect(labels.place(sq, widths, [figure(260)]).up).toEqual(home);
+  });
+
   test('over random obstacles: no two labels meet, and each stays put only where none of its lines has a free place', () => {
     const sq = { x: 20, y: 40, size: 240 };
     const box = fc.record({ x: fc.double({ min: 0, max: 280, noNaN: true }), y: fc.double({ min: 20, max: 300, noNaN: true }), w: fc.double({ min: 4, max: 80, noNaN: true }), h: fc.double({ min: 4, max: 80, noNaN: true }) });

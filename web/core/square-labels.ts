@@ -83,11 +83,13 @@ export function markBoxes(points: readonly { x: number; y: number }[]): Box[] {
 }
 
 /**
- * Places the four labels, remembering for each which way it last slid (see `slideClear`). One
- * instance per view, as the sides are that view's.
+ * Places the four labels, remembering for each where it stood last and which way it last slid
+ * (see `slideClear`). One instance per view, as that memory is the view's.
  */
 export class SquareLabels {
   private readonly sides: Record<LabelName, Side> = { up: 0, left: 0, right: 0, down: 0 };
+  /** where each label stood off its home last time: its line inwards, and x from the square's left edge */
+  private readonly last: Record<LabelName, { k: number; dx: number } | null> = { up: null, left: null, right: null, down: null };
 
   /**
    * Each label's box, from its widths (px at the drawn font) and what it must keep clear of. The
@@ -127,20 +129,23 @@ export class SquareLabels {
       const inwards = name === 'up' ? LABEL_LINE : -LABEL_LINE;
       // the labels placed so far keep a gap to either side, not above and below: the lines are a line apart
       const others = [...obstacles, ...placed.map((p) => ({ ...p, x: p.x - LABEL_GAP / 2, w: p.w + LABEL_GAP }))];
-      let at: Box = b;
-      let side: Side = 0;
-      for (let k = 0; k <= INWARD_LINES; k++) {
-        const y = b.y + k * inwards;
-        const blocked = others.filter((o) => o.y < y + b.h && o.y + o.h > y).map((o) => [o.x, o.x + o.w] as const);
-        const slid = slideClear(b.x, b.w, range[name][0], range[name][1], blocked, k === 0 ? this.sides[name] : 0);
-        if (slid) {
-          [at, side] = [{ ...b, x: slid.x, y }, k === 0 ? slid.side : 0];
-          break;
-        }
+      const [from, to] = range[name];
+      const blockedOn = (y: number) => others.filter((o) => o.y < y + b.h && o.y + o.h > y).map((o) => [o.x, o.x + o.w] as const);
+      const clear = (x: number, y: number) => x >= from - 1e-9 && x <= to + 1e-9 && slideClear(x, b.w, x, x, blockedOn(y), 0) !== null;
+      // home when it is clear; else where it stood last frame while that is clear, so a label
+      // beside a figure whose box changes a little each frame keeps still; else the nearest place
+      let at: { k: number; x: number; side: Side } | null = clear(b.x, b.y) ? { k: 0, x: b.x, side: 0 } : null;
+      const last = this.last[name];
+      if (!at && last && clear(sq.x + last.dx, b.y + last.k * inwards)) at = { k: last.k, x: sq.x + last.dx, side: this.sides[name] };
+      for (let k = 0; !at && k <= INWARD_LINES; k++) {
+        const slid = slideClear(b.x, b.w, from, to, blockedOn(b.y + k * inwards), k === 0 ? this.sides[name] : 0);
+        if (slid) at = { k, x: slid.x, side: k === 0 ? slid.side : 0 };
       }
-      this.sides[name] = side;
-      out[name] = at;
-      placed.push(at);
+      const box = at ? { ...b, x: at.x, y: b.y + at.k * inwards } : b;
+      this.sides[name] = at?.side ?? 0;
+      this.last[name] = at && (at.k !== 0 || at.x !== b.x) ? { k: at.k, dx: at.x - sq.x } : null;
+      out[name] = box;
+      placed.push(box);
     }
     return out;
   }

@@ -94,11 +94,11 @@ export class SquareLabels {
   /**
    * Each label's box, from its widths (px at the drawn font) and what it must keep clear of. The
    * up label first, then the sides at their corners, then down between them, each kept clear of
-   * those placed before it, a side's label within its half. A label slides along its line first;
-   * with no free place there, along the next line inwards (a line under the top edge, a line over
-   * the bottom one: a cell standing on the point nearest the edge covers the edge's line with its
-   * feet only), then the one after. A label with no free place on any of them stays where it
-   * would stand.
+   * those placed before it, a side's label within its half. A label off its home stays where it
+   * stood last while that is clear; else it slides along its line; with no free place there,
+   * along the next line inwards (a line under the top edge, a line over the bottom one: a cell
+   * standing on the point nearest the edge covers the edge's line with its feet only), then the
+   * one after. A label with no free place on any of them stays where it would stand.
    */
   place(sq: Square, widths: Record<LabelName, number>, avoid: readonly Box[]): Record<LabelName, Box> {
     const m = LABEL_MARGIN;
